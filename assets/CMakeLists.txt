@@ -1,0 +1,1 @@
+lightlab_embed(lightlab_assets pyramid_texture.png)

@@ -1,0 +1,21 @@
+# The render library: no window, no UI. It links no GL provider either: each executable links exactly
+# one (libOSMesa headless, libGL in the editor), which resolves the core-profile prototypes.
+add_library(lightlab_render STATIC
+  builtin_models.cpp
+  camera.cpp
+  gltf_export.cpp
+  gltf_loader.cpp
+  normals.cpp
+  offscreen.cpp
+  png_io.cpp
+  renderer.cpp
+  scene.cpp
+  settings.cpp
+  shader_program.cpp
+)
+target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lightlab_render PUBLIC GLM_FORCE_XYZW_ONLY LIGHTLAB_VERSION="${PROJECT_VERSION}")
+target_link_libraries(lightlab_render
+  PUBLIC glm::glm Threads::Threads
+  PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG
+          nlohmann_json::nlohmann_json PkgConfig::STB)

@@ -1,0 +1,1 @@
+#include "builtin_models.hpp"

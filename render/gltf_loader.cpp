@@ -1,0 +1,1 @@
+#include "gltf_loader.hpp"

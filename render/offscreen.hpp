@@ -1,0 +1,32 @@
+#pragma once
+// An offscreen framebuffer (optionally multisampled) and its read-back to top-down RGBA8.
+#include <cstdint>
+#include <vector>
+
+#include "gl_objects.hpp"
+
+namespace lightlab {
+
+/// Colour + depth render target of a fixed size; MSAA resolves into a single-sample copy on read.
+class OffscreenTarget {
+ public:
+  /// Throws Error if the size is outside 1..GL_MAX_RENDERBUFFER_SIZE or the framebuffer is incomplete.
+  OffscreenTarget(int width, int height, int samples);
+  void bind() const;
+  /// Resolves and reads the colour buffer; rows top to bottom, RGBA8.
+  std::vector<std::uint8_t> readRgba() const;
+  int width() const { return m_width; }
+  int height() const { return m_height; }
+  int samples() const { return m_samples; }
+  /// GL_MAX_RENDERBUFFER_SIZE of the current context.
+  static int maxSize();
+
+ private:
+  int m_width, m_height, m_samples;
+  gl::Framebuffer m_fbo;
+  gl::Renderbuffer m_color, m_depth;
+  gl::Framebuffer m_resolveFbo;
+  gl::Renderbuffer m_resolveColor;
+};
+
+}  // namespace lightlab

@@ -1,0 +1,61 @@
+#pragma once
+// The renderer: draws a Scene under Settings with the seed's ambient + diffuse lighting into the
+// currently bound framebuffer. It uploads only what changed and picks the shader variant the scene needs.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "camera.hpp"
+#include "gl_objects.hpp"
+#include "normals.hpp"
+#include "scene.hpp"
+#include "settings.hpp"
+
+namespace lightlab {
+
+/// What the last frame cost, for --stats and the editor's stats line.
+struct RenderStats {
+  double normalsMs = 0.0;  ///< time of the last normal recompute (0 if none this frame)
+  double uploadMs = 0.0;   ///< buffer and texture uploads this frame
+  double drawMs = 0.0;     ///< CPU time issuing the draw calls (GPU work is asynchronous)
+  std::size_t triangles = 0;
+  bool normalsRecomputed = false;
+};
+
+/// Draws one scene; needs a current GL 3.3+ core context for its whole life.
+class Renderer {
+ public:
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Replaces the scene (kept by pointer, must outlive the renderer or the next setScene).
+  void setScene(const Scene* scene);
+  const Scene* scene() const { return m_scene; }
+
+  /// Draws into the bound framebuffer at viewport (0, 0, width, height), clearing it first.
+  void draw(const Settings& settings, int width, int height);
+
+  const RenderStats& stats() const { return m_stats; }
+  /// The camera of the last draw (for picking and gizmos).
+  const CameraMatrices& camera() const { return m_camera; }
+  /// The shaded mesh currently used for scene mesh `mesh` (built on demand).
+  const ShadedMesh& shadedMesh(int mesh, const NormalSettings& settings);
+
+  /// GL_RENDERER of the current context.
+  static std::string glRendererName();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+  const Scene* m_scene = nullptr;
+  RenderStats m_stats;
+  CameraMatrices m_camera;
+};
+
+/// The matrix that takes normals to world space in `mode` (the inverse transpose or the seed's world).
+glm::mat3 normalMatrix(const glm::mat4& world, NormalMatrixMode mode);
+
+}  // namespace lightlab

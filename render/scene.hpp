@@ -1,0 +1,80 @@
+#pragma once
+// The CPU-side scene: meshes in object space, their instances, materials and images.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace lightlab {
+
+/// An 8-bit RGBA image, rows top to bottom.
+struct Image {
+  std::string name;
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+  bool srgb = false;  ///< colour data in sRGB (glTF base colour textures are)
+};
+
+/// The subset of a glTF material that the seed's lighting uses.
+struct Material {
+  glm::vec4 baseColorFactor{1.0f};
+  int baseColorTexture = -1;  ///< index into Scene::images, -1 for none
+  bool doubleSided = false;   ///< glTF: no back-face culling, back faces lit with the flipped normal
+  bool operator==(const Material& o) const {
+    return baseColorFactor == o.baseColorFactor && baseColorTexture == o.baseColorTexture &&
+           doubleSided == o.doubleSided;
+  }
+};
+
+/// One triangle list with its attributes in object space (a glTF primitive after conversion).
+/// Invariant: indices.size() is a multiple of 3 and every index is below positions.size(); every
+/// non-empty attribute array has positions.size() entries.
+struct Mesh {
+  std::string name;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  ///< the file's NORMAL (analytic for built-ins); empty if none
+  std::vector<glm::vec2> texcoords;  ///< TEXCOORD_0; empty if none
+  std::vector<glm::vec4> colors;     ///< COLOR_0 as RGBA; empty if none
+  std::vector<std::uint32_t> indices;
+  int material = -1;  ///< index into Scene::materials, -1 for the default white material
+  std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+/// A mesh placed in the world by its node's matrix.
+struct MeshInstance {
+  int mesh = 0;
+  glm::mat4 world{1.0f};
+};
+
+/// An axis-aligned box; empty until a point is added.
+struct Bounds {
+  glm::vec3 min{std::numeric_limits<float>::max()};
+  glm::vec3 max{std::numeric_limits<float>::lowest()};
+  bool empty() const { return min.x > max.x; }
+  void extend(const glm::vec3& p) {
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+  }
+  glm::vec3 center() const { return empty() ? glm::vec3(0.0f) : 0.5f * (min + max); }
+  float radius() const { return empty() ? 1.0f : 0.5f * glm::length(max - min); }
+};
+
+/// What a model file (or a built-in) becomes: everything the renderer needs, nothing of glTF's.
+struct Scene {
+  std::string source;  ///< the path or builtin:NAME it came from
+  std::vector<Mesh> meshes;
+  std::vector<MeshInstance> instances;
+  std::vector<Material> materials;
+  std::vector<Image> images;
+  std::vector<std::string> warnings;  ///< things skipped or repaired while loading
+  Bounds bounds;                      ///< world-space bounds of all instances
+  std::size_t triangleCount() const;
+};
+
+/// World-space bounds of every instance's vertices.
+Bounds computeWorldBounds(const Scene& scene);
+
+}  // namespace lightlab

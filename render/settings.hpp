@@ -1,0 +1,108 @@
+#pragma once
+// Settings: everything that decides a picture, as plain structs with defaults and operator==, and
+// their JSON form (the --settings file, the PNG metadata, the editor's saved setups).
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "normals.hpp"
+
+namespace lightlab {
+
+/// The seed's light: `direction` is the way the light travels, in world space.
+struct DirectionalLight {
+  glm::vec3 color{1.0f};
+  float ambientIntensity = 0.1f;  // the seed uses 0; a little ambient lets the dark side read
+  glm::vec3 direction{1.0f, 0.0f, 0.0f};  // the seed's demo: left to right
+  float diffuseIntensity = 0.8f;
+  bool operator==(const DirectionalLight& o) const {
+    return color == o.color && ambientIntensity == o.ambientIntensity && direction == o.direction &&
+           diffuseIntensity == o.diffuseIntensity;
+  }
+};
+
+enum class Shading { Fragment, Vertex };
+enum class NormalMatrixMode { InverseTranspose, World };
+/// What the fragment colour shows: the seed's sum, one of its terms, the cosine, or the normal.
+enum class ViewMode { Combined, Ambient, Diffuse, Cosine, Normals };
+
+struct ArrowSettings {
+  bool show = false;
+  float length = 0.1f;  ///< fraction of the scene's bounding radius
+  glm::vec3 color{1.0f, 0.85f, 0.1f};
+  bool operator==(const ArrowSettings& o) const {
+    return show == o.show && length == o.length && color == o.color;
+  }
+};
+
+/// A look-at camera; `automatic` frames the scene's bounding sphere from +Z instead.
+struct CameraSettings {
+  bool automatic = true;
+  glm::vec3 eye{0.0f, 0.0f, 3.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fovDeg = 45.0f;  ///< vertical
+  bool operator==(const CameraSettings& o) const {
+    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up &&
+           fovDeg == o.fovDeg;
+  }
+};
+
+struct OutputSettings {
+  int width = 1280;
+  int height = 720;
+  int msaa = 4;  ///< samples; 0 or 1 = off
+  glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  ///< alpha 0 = transparent
+  bool srgb = false;  ///< decode sRGB textures and encode the output (the seed has no gamma)
+  int pngCompression = 1;  ///< zlib level 0-9: 1 is fast and only a little larger
+  bool operator==(const OutputSettings& o) const {
+    return width == o.width && height == o.height && msaa == o.msaa && background == o.background &&
+           srgb == o.srgb && pngCompression == o.pngCompression;
+  }
+};
+
+/// Everything that decides a picture. The app owns it, the UI edits it, the renderer reads it.
+struct Settings {
+  DirectionalLight light;
+  NormalSettings normals;
+  Shading shading = Shading::Fragment;
+  NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
+  ViewMode view = ViewMode::Combined;
+  ArrowSettings arrows;
+  CameraSettings camera;
+  OutputSettings output;
+  bool operator==(const Settings& o) const {
+    return light == o.light && normals == o.normals && shading == o.shading &&
+           normalMatrix == o.normalMatrix && view == o.view && arrows == o.arrows && camera == o.camera &&
+           output == o.output;
+  }
+  bool operator!=(const Settings& o) const { return !(*this == o); }
+};
+
+/// The settings as pretty-printed JSON; every field is written.
+std::string settingsToJson(const Settings& settings);
+
+/// Reads settings JSON over `base` (missing fields keep base's values). Throws Error naming `source`
+/// on malformed JSON, unknown enum names, wrong types or out-of-range values.
+Settings settingsFromJson(const std::string& json, const std::string& source, const Settings& base = {});
+
+/// Reads a settings file: a .json file, or a PNG written by LightLab (its settings tEXt chunk).
+Settings loadSettingsFile(const std::string& path, const Settings& base = {});
+
+/// Throws Error(source, ...) if the light direction is zero or non-finite, or a value is out of range.
+void validateSettings(const Settings& settings, const std::string& source);
+
+/// Enum names as used in JSON and on the command line ("fragment", "inverse-transpose", ...).
+const char* toString(NormalMode v);
+const char* toString(Weighting v);
+const char* toString(Shading v);
+const char* toString(NormalMatrixMode v);
+const char* toString(ViewMode v);
+/// Parses an enum name; returns false if `name` is not one of them.
+bool fromString(const std::string& name, NormalMode& out);
+bool fromString(const std::string& name, Weighting& out);
+bool fromString(const std::string& name, Shading& out);
+bool fromString(const std::string& name, NormalMatrixMode& out);
+bool fromString(const std::string& name, ViewMode& out);
+
+}  // namespace lightlab

@@ -1,0 +1,1 @@
+lightlab_embed(lightlab_shaders lighting_common.glsl lighting.vert lighting.frag lines.vert lines.frag)

@@ -1,0 +1,49 @@
+layout (location = 0) in vec3 Position;
+layout (location = 1) in vec2 TexCoord;
+layout (location = 2) in vec3 Normal;
+#ifdef HAS_COLOR
+layout (location = 3) in vec4 Color;
+out vec4 Color0;
+#endif
+
+uniform mat4 gWVP;
+uniform mat3 gNormalMatrix;  // inverse transpose of the world matrix (or the world matrix itself)
+
+#ifdef HAS_TEXTURE
+out vec2 TexCoord0;
+#endif
+#ifdef SHADING_VERTEX
+out vec3 Light0;  // Gouraud: the light factor computed here and interpolated
+#ifdef DOUBLE_SIDED
+out vec3 BackLight0;
+#endif
+#else
+out vec3 Normal0;  // Phong: the normal interpolated and renormalized per pixel
+#endif
+
+void main()
+{
+    gl_Position = gWVP * vec4(Position, 1.0);
+#ifdef HAS_TEXTURE
+    TexCoord0 = TexCoord;
+#endif
+#ifdef HAS_COLOR
+    Color0 = Color;
+#endif
+    vec3 worldNormal = gNormalMatrix * Normal;
+#ifdef SHADING_VERTEX
+    // A zero normal (possible only through a singular world matrix) must not become NaN.
+    float len2 = dot(worldNormal, worldNormal);
+    vec3 n = len2 > 0.0 ? worldNormal * inversesqrt(len2) : vec3(0.0, 0.0, 1.0);
+#if VIEW_MODE == VIEW_NORMALS
+    Light0 = n * 0.5 + 0.5;
+#else
+    Light0 = LightFactor(n);
+#endif
+#ifdef DOUBLE_SIDED
+    BackLight0 = LightFactor(-n);
+#endif
+#else
+    Normal0 = worldNormal;
+#endif
+}

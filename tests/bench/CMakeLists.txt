@@ -1,0 +1,10 @@
+# Benchmarks (Google Benchmark). Each compares against a peer or floor measured in the same run.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src IN LISTS bench_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lightlab_render benchmark::benchmark lightlab_warnings)
+  if(name MATCHES "_gl_bench$")
+    target_link_libraries(${name} PRIVATE lightlab_headless)
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+# The GUI test: the real editor under Xvfb, driven with xdotool.
