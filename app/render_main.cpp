@@ -1,1 +1,278 @@
-int main() { return 0; }
+// lightlab-render: renders a model under a directional light to a PNG, headless (OSMesa).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "error.hpp"
+#include "gltf_export.hpp"
+#include "gltf_loader.hpp"
+#include "headless_context.hpp"
+#include "offscreen.hpp"
+#include "png_io.hpp"
+#include "renderer.hpp"
+#include "settings.hpp"
+
+namespace {
+
+using namespace lightlab;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Parses "A,B,C[,D]" into exactly `n` (or `n - 1` when the last is optional) finite numbers.
+template <int N>
+bool parseNumbers(const std::string& text, glm::vec<N, float>& out, bool lastOptional = false) {
+  std::stringstream in(text);
+  std::string item;
+  int count = 0;
+  glm::vec<N, float> v = out;
+  while (std::getline(in, item, ',')) {
+    if (count == N) return false;
+    try {
+      std::size_t used = 0;
+      const float f = std::stof(item, &used);
+      if (used != item.size() || !std::isfinite(f)) return false;
+      v[count++] = f;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  if (count != N && !(lastOptional && count == N - 1)) return false;
+  out = v;
+  return true;
+}
+
+// A CLI11 option that fills a glm vector from "X,Y,Z".
+template <int N>
+CLI::Option* addVector(CLI::App& app, const std::string& name, glm::vec<N, float>& target,
+                       const std::string& help, bool lastOptional = false) {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [&target, name, lastOptional](const std::string& text) {
+            if (!parseNumbers<N>(text, target, lastOptional))
+              throw CLI::ValidationError(name, "expected " + std::to_string(N) + " comma-separated numbers");
+          },
+          help)
+      ->type_name(N == 4 ? "R,G,B[,A]" : "X,Y,Z");
+}
+
+template <typename Enum>
+CLI::Option* addEnum(CLI::App& app, const std::string& name, Enum& target, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [&target, name](const std::string& text) {
+            if (!fromString(text, target)) throw CLI::ValidationError(name, "unknown value '" + text + "'");
+          },
+          help)
+      ->type_name("NAME");
+}
+
+std::string statsJson(const std::map<std::string, double>& ms, std::size_t triangles,
+                      const std::string& renderer) {
+  std::ostringstream out;
+  out << "{";
+  for (const auto& [name, value] : ms) out << "\"" << name << "_ms\": " << value << ", ";
+  out << "\"triangles\": " << triangles << ", \"renderer\": \"" << renderer << "\"}\n";
+  return out.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto processStart = Clock::now();
+  CLI::App app{
+      "lightlab-render: renders a glTF model (or builtin:NAME) under the seed's directional light to a PNG."};
+  app.set_version_flag("--version", std::string("lightlab-render ") + LIGHTLAB_VERSION);
+
+  std::string model = "builtin:pyramid";
+  std::string output;
+  std::string settingsFile;
+  std::string exportPath;
+  std::string size;
+  bool stats = false;
+  LoadOptions loadOptions;
+
+  // Command-line values land here after --settings is applied, so they override the file.
+  Settings cli;
+  const Settings defaults;
+  app.add_option("model", model,
+                 "a .gltf/.glb file or builtin:NAME[:TRIANGLES] (pyramid, cube, sphere, torus, plane)")
+      ->capture_default_str();
+  app.add_option("-o,--output", output, "the PNG to write (default: the model's name with .png)");
+  app.add_option("--settings", settingsFile, "start from a settings .json, or a PNG written by LightLab");
+  auto* sizeOpt = app.add_option("--size", size, "image size (default 1280x720)")->type_name("WxH");
+  auto* msaaOpt = app.add_option("--msaa", cli.output.msaa, "multisample count: 0 (off), 2, 4, 8 or 16")
+                      ->capture_default_str();
+  auto* bgOpt = addVector<4>(app, "--background", cli.output.background,
+                             "background colour, 0..1 (alpha 0 = transparent; default 0,0,0,1)", true);
+  auto* pngLevelOpt = app.add_option("--png-level", cli.output.pngCompression,
+                                     "PNG compression level 0-9 (1: fast, 9: smallest)")
+                          ->capture_default_str();
+  auto* dirOpt = addVector<3>(app, "--light-dir", cli.light.direction,
+                              "the way the light travels, world space (default 1,0,0: left to right)");
+  auto* colorOpt = addVector<3>(app, "--light-color", cli.light.color, "light colour, 0..1 (default 1,1,1)");
+  auto* ambientOpt =
+      app.add_option("--ambient", cli.light.ambientIntensity, "ambient intensity")->capture_default_str();
+  auto* diffuseOpt =
+      app.add_option("--diffuse", cli.light.diffuseIntensity, "diffuse intensity")->capture_default_str();
+  auto* normalsOpt = addEnum(app, "--normals", cli.normals.mode,
+                             "file | face | vertex (default file, or vertex when the model has no normals)");
+  auto* weightOpt =
+      addEnum(app, "--weighting", cli.normals.weighting,
+              "vertex normal weights: uniform (the seed's) | area | angle | max (default uniform)");
+  auto* weldOpt =
+      app.add_flag("--weld", cli.normals.weld, "merge vertices at the same position before smoothing");
+  auto* creaseOpt = app.add_option("--crease", cli.normals.creaseDeg,
+                                   "keep edges sharper than DEG degrees sharp (default 180: off)");
+  auto* shadingOpt = addEnum(app, "--shading", cli.shading,
+                             "fragment (per pixel, the seed's) | vertex (Gouraud) (default fragment)");
+  auto* nmOpt = addEnum(app, "--normal-matrix", cli.normalMatrix,
+                        "inverse-transpose (right under any scale) | world (the seed's shortcut) "
+                        "(default inverse-transpose)");
+  auto* viewOpt =
+      addEnum(app, "--view", cli.view, "combined | ambient | diffuse | cosine | normals (default combined)");
+  auto* srgbOpt = app.add_flag("--srgb", cli.output.srgb, "decode sRGB textures and encode the output");
+  auto* eyeOpt =
+      addVector<3>(app, "--camera-eye", cli.camera.eye, "camera position (default: frames the scene)");
+  auto* targetOpt =
+      addVector<3>(app, "--camera-target", cli.camera.target, "point looked at (default: scene centre)");
+  auto* upOpt = addVector<3>(app, "--camera-up", cli.camera.up, "camera up (default 0,1,0)");
+  auto* fovOpt =
+      app.add_option("--fov", cli.camera.fovDeg, "vertical field of view in degrees")->capture_default_str();
+  auto* arrowsOpt =
+      app.add_option("--show-normals", cli.arrows.length,
+                     "draw normal arrows this long, as a fraction of the scene's bounding radius");
+  auto* arrowColorOpt =
+      addVector<3>(app, "--normals-color", cli.arrows.color, "normal arrow colour (default 1,0.85,0.1)");
+  app.add_option("--export-gltf", exportPath,
+                 "also write the scene with its normals and light as .gltf/.glb");
+  app.add_flag("--allow-external-uris", loadOptions.allowExternalUris,
+               "allow buffer/image URIs that are absolute or leave the model's folder");
+  app.add_flag("--stats", stats,
+               "print load, normals, upload, render, readback and PNG times as JSON on stdout");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  const auto fail = [](const std::string& message) {
+    std::cerr << "lightlab-render: error: " << message << "\n";
+    return 1;
+  };
+
+  Settings settings;
+  try {
+    if (!settingsFile.empty()) settings = loadSettingsFile(settingsFile, defaults);
+  } catch (const Error& e) {
+    return fail(e.what());
+  }
+  // Options given on the command line win over the settings file.
+  auto given = [](const CLI::Option* o) { return o->count() > 0; };
+  if (given(sizeOpt)) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    std::istringstream in(size);
+    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra)) {
+      std::cerr << "lightlab-render: error: --size: expected WxH, e.g. 1920x1080\n";
+      return 2;
+    }
+    settings.output.width = w;
+    settings.output.height = h;
+  }
+  if (given(msaaOpt)) settings.output.msaa = cli.output.msaa;
+  if (given(bgOpt)) settings.output.background = cli.output.background;
+  if (given(pngLevelOpt)) settings.output.pngCompression = cli.output.pngCompression;
+  if (given(srgbOpt)) settings.output.srgb = cli.output.srgb;
+  if (given(dirOpt)) settings.light.direction = cli.light.direction;
+  if (given(colorOpt)) settings.light.color = cli.light.color;
+  if (given(ambientOpt)) settings.light.ambientIntensity = cli.light.ambientIntensity;
+  if (given(diffuseOpt)) settings.light.diffuseIntensity = cli.light.diffuseIntensity;
+  if (given(normalsOpt)) settings.normals.mode = cli.normals.mode;
+  if (given(weightOpt)) settings.normals.weighting = cli.normals.weighting;
+  if (given(weldOpt)) settings.normals.weld = cli.normals.weld;
+  if (given(creaseOpt)) settings.normals.creaseDeg = cli.normals.creaseDeg;
+  if (given(shadingOpt)) settings.shading = cli.shading;
+  if (given(nmOpt)) settings.normalMatrix = cli.normalMatrix;
+  if (given(viewOpt)) settings.view = cli.view;
+  if (given(eyeOpt) || given(targetOpt) || given(upOpt)) settings.camera.automatic = false;
+  if (given(eyeOpt)) settings.camera.eye = cli.camera.eye;
+  if (given(targetOpt)) settings.camera.target = cli.camera.target;
+  if (given(upOpt)) settings.camera.up = cli.camera.up;
+  if (given(fovOpt)) settings.camera.fovDeg = cli.camera.fovDeg;
+  if (given(arrowsOpt)) {
+    settings.arrows.show = true;
+    settings.arrows.length = cli.arrows.length;
+  }
+  if (given(arrowColorOpt)) settings.arrows.color = cli.arrows.color;
+  try {
+    validateSettings(settings, "command line");
+  } catch (const Error& e) {
+    std::cerr << "lightlab-render: error: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::map<std::string, double> ms;
+  try {
+    auto start = Clock::now();
+    Scene scene = loadScene(model, loadOptions);
+    ms["load"] = msSince(start);
+    for (const std::string& w : scene.warnings)
+      std::cerr << "lightlab-render: warning: " << model << ": " << w << "\n";
+    if (output.empty()) {
+      const std::string base = model.rfind("builtin:", 0) == 0 ? model.substr(8) : model;
+      const auto slash = base.find_last_of('/');
+      std::string stem = base.substr(slash == std::string::npos ? 0 : slash + 1);
+      stem = stem.substr(0, stem.find_first_of(".:"));
+      output = (stem.empty() ? "lightlab" : stem) + ".png";
+    }
+
+    start = Clock::now();
+    HeadlessContext context;
+    ms["context"] = msSince(start);
+    Renderer renderer;
+    renderer.setScene(&scene);
+    OffscreenTarget target(settings.output.width, settings.output.height, settings.output.msaa);
+    target.bind();
+    start = Clock::now();
+    renderer.draw(settings, target.width(), target.height());
+    glFinish();  // the draw is asynchronous: wait so the time covers the rasterisation
+    const RenderStats& rs = renderer.stats();
+    ms["normals"] = rs.normalsMs;
+    ms["upload"] = rs.uploadMs;
+    ms["render"] = msSince(start) - rs.normalsMs - rs.uploadMs;
+
+    start = Clock::now();
+    std::vector<std::uint8_t> pixels = target.readRgba();
+    if (settings.output.background.a < 1.0f) unpremultiplyAlpha(pixels);
+    ms["readback"] = msSince(start);
+
+    start = Clock::now();
+    writePng(output, target.width(), target.height(), pixels, settingsToJson(settings),
+             settings.output.pngCompression);
+    ms["png"] = msSince(start);
+
+    if (!exportPath.empty()) {
+      start = Clock::now();
+      exportGltf(exportPath, scene, settings);
+      ms["export"] = msSince(start);
+    }
+    ms["total"] = msSince(processStart);
+    if (stats)
+      std::cout << statsJson(ms, rs.triangles, Renderer::glRendererName());
+    else
+      std::cout << "lightlab-render: wrote " << output << " (" << target.width() << "x" << target.height()
+                << ", " << rs.triangles << " triangles)\n";
+  } catch (const Error& e) {
+    return fail(e.what());
+  }
+  return 0;
+}

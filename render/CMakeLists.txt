@@ -14,7 +14,7 @@ add_library(lightlab_render STATIC
   shader_program.cpp
 )
 target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(lightlab_render PUBLIC GLM_FORCE_XYZW_ONLY LIGHTLAB_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(lightlab_render PUBLIC LIGHTLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lightlab_render
   PUBLIC glm::glm Threads::Threads
   PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG

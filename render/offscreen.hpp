@@ -29,4 +29,8 @@ class OffscreenTarget {
   gl::Renderbuffer m_resolveColor;
 };
 
+/// Turns premultiplied RGBA8 (what blending over a transparent clear leaves) into straight alpha, as PNG
+/// expects; fully opaque and fully transparent pixels are unchanged.
+void unpremultiplyAlpha(std::vector<std::uint8_t>& rgba);
+
 }  // namespace lightlab

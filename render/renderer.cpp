@@ -1,1 +1,336 @@
 #include "renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "lightlab/lightlab_shaders.hpp"
+#include "shader_program.hpp"
+
+namespace lightlab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Vertex attribute locations, as in the seed's shaders (colour added after them).
+enum Attribute : GLuint { kPosition = 0, kTexCoord = 1, kNormal = 2, kColor = 3 };
+
+// The normal settings that actually decide a mesh's streams: File mode ignores weighting, weld and
+// crease (so changing them there recomputes nothing), and a mesh without normals smooths instead.
+NormalSettings effectiveNormalSettings(const Mesh& mesh, NormalSettings s) {
+  if (s.mode == NormalMode::File && mesh.normals.empty()) s.mode = NormalMode::Vertex;
+  if (s.mode == NormalMode::File || s.mode == NormalMode::Face) {
+    s.weighting = Weighting::Uniform;
+    s.weld = false;
+    s.creaseDeg = 180.0f;
+  }
+  return s;
+}
+
+// One bit per shader feature; a scene only pays for the features it uses.
+struct Variant {
+  bool vertexShading = false;
+  bool texture = false;
+  bool color = false;
+  bool doubleSided = false;
+  bool srgb = false;
+  ViewMode view = ViewMode::Combined;
+  unsigned key() const {
+    return unsigned(vertexShading) | unsigned(texture) << 1 | unsigned(color) << 2 |
+           unsigned(doubleSided) << 3 | unsigned(srgb) << 4 | unsigned(view) << 5;
+  }
+  std::string defines() const {
+    std::string d =
+        "#define VIEW_COMBINED 0\n#define VIEW_AMBIENT 1\n#define VIEW_DIFFUSE 2\n#define VIEW_COSINE 3\n"
+        "#define VIEW_NORMALS 4\n#define VIEW_MODE " +
+        std::to_string(int(view)) + "\n";
+    if (vertexShading) d += "#define SHADING_VERTEX 1\n";
+    if (texture) d += "#define HAS_TEXTURE 1\n";
+    if (color) d += "#define HAS_COLOR 1\n";
+    if (doubleSided) d += "#define DOUBLE_SIDED 1\n";
+    if (srgb) d += "#define SRGB_OUTPUT 1\n";
+    return d;
+  }
+};
+
+struct GpuMesh {
+  bool built = false;
+  NormalSettings key;
+  ShadedMesh shaded;
+  gl::VertexArray vao;
+  gl::Buffer vertices, colors, indices;
+};
+
+struct GpuTexture {
+  bool uploaded = false;
+  bool srgb = false;
+  gl::Texture texture;
+};
+
+struct ArrowKey {
+  bool valid = false;
+  float length = 0.0f;
+  NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
+  bool operator==(const ArrowKey& o) const {
+    return valid == o.valid && length == o.length && normalMatrix == o.normalMatrix;
+  }
+};
+
+}  // namespace
+
+glm::mat3 normalMatrix(const glm::mat4& world, NormalMatrixMode mode) {
+  const glm::mat3 m(world);
+  // The inverse transpose equals cofactor(m) / det(m). The cofactor matrix alone points every normal
+  // the same way up to det's sign, stays finite for singular and extreme scales, and needs no division;
+  // the shader renormalizes, so only the direction matters.
+  glm::mat3 n = m;
+  if (mode == NormalMatrixMode::InverseTranspose) {
+    glm::mat3 c;
+    c[0] = glm::cross(m[1], m[2]);
+    c[1] = glm::cross(m[2], m[0]);
+    c[2] = glm::cross(m[0], m[1]);
+    const float det = glm::dot(m[0], c[0]);
+    n = det < 0.0f ? -c : c;
+  }
+  float largest = 0.0f;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) largest = std::max(largest, std::abs(n[i][j]));
+  return (largest > 0.0f && std::isfinite(largest)) ? n / largest : glm::mat3(1.0f);
+}
+
+struct Renderer::Impl {
+  std::vector<GpuMesh> meshes;
+  std::vector<GpuTexture> textures;
+  std::unordered_map<unsigned, std::unique_ptr<ShaderProgram>> programs;
+  std::unique_ptr<ShaderProgram> lines;
+  gl::VertexArray arrowVao;
+  gl::Buffer arrowBuffer;
+  GLsizei arrowVertices = 0;
+  ArrowKey arrowKey;
+
+  ShaderProgram& program(const Variant& v) {
+    auto& slot = programs[v.key()];
+    if (!slot) {
+      slot = std::make_unique<ShaderProgram>(
+          std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_vert},
+          std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_frag},
+          v.defines());
+      slot->use();
+      glUniform1i(slot->uniform("gSampler"), 0);
+    }
+    return *slot;
+  }
+
+  ShaderProgram& linesProgram() {
+    if (!lines)
+      lines = std::make_unique<ShaderProgram>(std::vector<std::string_view>{embedded::k_lines_vert},
+                                              std::vector<std::string_view>{embedded::k_lines_frag}, "");
+    return *lines;
+  }
+
+  void upload(GpuMesh& g) {
+    const ShadedMesh& s = g.shaded;
+    glBindVertexArray(g.vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, g.vertices.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.vertices.size() * sizeof(Vertex)), s.vertices.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(kPosition);
+    glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
+    glEnableVertexAttribArray(kTexCoord);
+    glVertexAttribPointer(kTexCoord, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, m_tex)));
+    glEnableVertexAttribArray(kNormal);
+    glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
+    if (!s.colors.empty()) {
+      glBindBuffer(GL_ARRAY_BUFFER, g.colors.id());
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.colors.size() * sizeof(glm::vec4)), s.colors.data(),
+                   GL_STATIC_DRAW);
+      glEnableVertexAttribArray(kColor);
+      glVertexAttribPointer(kColor, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
+    } else {
+      glDisableVertexAttribArray(kColor);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(s.indices.size() * sizeof(std::uint32_t)),
+                 s.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+  }
+
+  void uploadTexture(GpuTexture& t, const Image& image, bool srgb) {
+    glBindTexture(GL_TEXTURE_2D, t.texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, image.rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    t.uploaded = true;
+    t.srgb = srgb;
+  }
+};
+
+Renderer::Renderer() : m_impl(std::make_unique<Impl>()) {}
+Renderer::~Renderer() = default;
+
+void Renderer::setScene(const Scene* scene) {
+  m_scene = scene;
+  m_impl->meshes.clear();
+  m_impl->textures.clear();
+  m_impl->arrowKey = {};
+  if (scene == nullptr) return;
+  m_impl->meshes.resize(scene->meshes.size());
+  m_impl->textures.resize(scene->images.size());
+}
+
+std::string Renderer::glRendererName() {
+  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return name ? name : "unknown";
+}
+
+const ShadedMesh& Renderer::shadedMesh(int mesh, const NormalSettings& settings) {
+  GpuMesh& g = m_impl->meshes.at(std::size_t(mesh));
+  const NormalSettings key = effectiveNormalSettings(m_scene->meshes[std::size_t(mesh)], settings);
+  if (!g.built || g.key != key) {
+    auto start = Clock::now();
+    g.shaded = buildShadedMesh(m_scene->meshes[std::size_t(mesh)], key);
+    m_stats.normalsMs += msSince(start);
+    m_stats.normalsRecomputed = true;
+    start = Clock::now();
+    m_impl->upload(g);
+    m_stats.uploadMs += msSince(start);
+    g.built = true;
+    g.key = key;
+    m_impl->arrowKey.valid = false;
+  }
+  return g.shaded;
+}
+
+void Renderer::draw(const Settings& settings, int width, int height) {
+  const bool keepNormalsTime = !m_stats.normalsRecomputed;
+  const double lastNormalsMs = m_stats.normalsMs;
+  m_stats = {};
+  const auto drawStart = Clock::now();
+
+  const glm::vec4 bg = settings.output.background;
+  glViewport(0, 0, width, height);
+  // Premultiplied, so a transparent background leaves anti-aliased edges correct after un-premultiplying.
+  glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (m_scene == nullptr) return;
+
+  const Bounds& bounds = m_scene->bounds;
+  m_camera = cameraMatrices(settings.camera, bounds, float(width) / float(std::max(height, 1)));
+  const glm::mat4 viewProj = m_camera.proj * m_camera.view;
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  const DirectionalLight& light = settings.light;
+  const float dirLength = glm::length(light.direction);
+  // validateSettings refuses a zero direction; this only keeps a stray one from reaching the shader.
+  const glm::vec3 direction = dirLength > 0.0f && std::isfinite(dirLength) ? light.direction / dirLength
+                                                                           : glm::vec3(1.0f, 0.0f, 0.0f);
+
+  for (const MeshInstance& instance : m_scene->instances) {
+    const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
+    if (mesh.indices.empty()) continue;
+    shadedMesh(instance.mesh, settings.normals);
+    const GpuMesh& g = m_impl->meshes[std::size_t(instance.mesh)];
+    static const Material kDefaultMaterial;
+    const Material& material = mesh.material >= 0 && std::size_t(mesh.material) < m_scene->materials.size()
+                                   ? m_scene->materials[std::size_t(mesh.material)]
+                                   : kDefaultMaterial;
+    Variant v;
+    v.vertexShading = settings.shading == Shading::Vertex;
+    v.texture = material.baseColorTexture >= 0 && !mesh.texcoords.empty() &&
+                std::size_t(material.baseColorTexture) < m_scene->images.size() &&
+                (settings.view == ViewMode::Combined || settings.view == ViewMode::Ambient ||
+                 settings.view == ViewMode::Diffuse);
+    v.color = !g.shaded.colors.empty();
+    v.doubleSided = material.doubleSided;
+    v.srgb = settings.output.srgb;
+    v.view = settings.view;
+    ShaderProgram& p = m_impl->program(v);
+    p.use();
+
+    if (v.texture) {
+      GpuTexture& t = m_impl->textures[std::size_t(material.baseColorTexture)];
+      if (!t.uploaded || t.srgb != settings.output.srgb) {
+        const auto start = Clock::now();
+        m_impl->uploadTexture(t, m_scene->images[std::size_t(material.baseColorTexture)],
+                              settings.output.srgb);
+        m_stats.uploadMs += msSince(start);
+      }
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, t.texture.id());
+    }
+
+    const glm::mat4 wvp = viewProj * instance.world;
+    const glm::mat3 nm = normalMatrix(instance.world, settings.normalMatrix);
+    glUniformMatrix4fv(p.uniform("gWVP"), 1, GL_FALSE, glm::value_ptr(wvp));
+    glUniformMatrix3fv(p.uniform("gNormalMatrix"), 1, GL_FALSE, glm::value_ptr(nm));
+    glUniform4fv(p.uniform("gBaseColorFactor"), 1, glm::value_ptr(material.baseColorFactor));
+    glUniform3fv(p.uniform("gDirectionalLight.Color"), 1, glm::value_ptr(light.color));
+    glUniform1f(p.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
+    glUniform1f(p.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
+    glUniform3fv(p.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(direction));
+
+    // A mirroring transform reverses the screen-space winding of every triangle.
+    glFrontFace(glm::determinant(glm::mat3(instance.world)) < 0.0f ? GL_CW : GL_CCW);
+    if (material.doubleSided)
+      glDisable(GL_CULL_FACE);
+    else
+      glEnable(GL_CULL_FACE);
+
+    glBindVertexArray(g.vao.id());
+    glDrawElements(GL_TRIANGLES, GLsizei(g.shaded.indices.size()), GL_UNSIGNED_INT, nullptr);
+    m_stats.triangles += g.shaded.indices.size() / 3;
+  }
+  glBindVertexArray(0);
+  glFrontFace(GL_CCW);
+
+  if (settings.arrows.show) drawArrows(settings, viewProj);
+  if (!m_stats.normalsRecomputed && keepNormalsTime) m_stats.normalsMs = lastNormalsMs;
+  m_stats.drawMs =
+      msSince(drawStart) - m_stats.uploadMs - (m_stats.normalsRecomputed ? m_stats.normalsMs : 0.0);
+}
+
+void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
+  Impl& impl = *m_impl;
+  const ArrowKey key{true, settings.arrows.length * m_scene->bounds.radius(), settings.normalMatrix};
+  if (!(impl.arrowKey == key)) {
+    const auto start = Clock::now();
+    std::vector<glm::vec3> lines;
+    for (const MeshInstance& instance : m_scene->instances) {
+      const ShadedMesh& s = shadedMesh(instance.mesh, settings.normals);
+      const std::vector<glm::vec3> part = normalArrowLines(
+          s, instance.world, normalMatrix(instance.world, settings.normalMatrix), key.length);
+      lines.insert(lines.end(), part.begin(), part.end());
+    }
+    glBindVertexArray(impl.arrowVao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, impl.arrowBuffer.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(glm::vec3)), lines.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(kPosition);
+    glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    impl.arrowVertices = GLsizei(lines.size());
+    impl.arrowKey = key;
+    m_stats.uploadMs += msSince(start);
+  }
+  ShaderProgram& p = impl.linesProgram();
+  p.use();
+  glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
+  glUniform4f(p.uniform("gColor"), settings.arrows.color.r, settings.arrows.color.g, settings.arrows.color.b,
+              1.0f);
+  glBindVertexArray(impl.arrowVao.id());
+  glDrawArrays(GL_LINES, 0, impl.arrowVertices);
+  glBindVertexArray(0);
+}
+
+}  // namespace lightlab

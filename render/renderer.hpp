@@ -1,7 +1,6 @@
 #pragma once
 // The renderer: draws a Scene under Settings with the seed's ambient + diffuse lighting into the
 // currently bound framebuffer. It uploads only what changed and picks the shader variant the scene needs.
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +47,8 @@ class Renderer {
   static std::string glRendererName();
 
  private:
+  void drawArrows(const Settings& settings, const glm::mat4& viewProj);
+
   struct Impl;
   std::unique_ptr<Impl> m_impl;
   const Scene* m_scene = nullptr;

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# LightLab's one entry point on a Debian 12 machine: installs what is missing, builds, then runs.
+#   lightlab.sh run   [MODEL]  the editor on MODEL (default: the seed's pyramid); without a display,
+#                              renders it headless to lightlab-default.png and says where
+#   lightlab.sh test           every test (unit, headless render, GUI under Xvfb) through ctest
+#   lightlab.sh build          set up and build only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(build-essential cmake ninja-build pkg-config git
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev
+  libosmesa6-dev libglfw3-dev libimgui-dev libgl1-mesa-dri
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth xdotool imagemagick x11-utils)
+
+setup() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    echo "lightlab: installing ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  fi
+}
+
+build() {
+  setup
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DLIGHTLAB_WERROR=ON >/dev/null
+  cmake --build build
+}
+
+case "${1:-run}" in
+  build) build ;;
+  run)
+    build
+    model="${2:-builtin:pyramid}"
+    if [ -n "${DISPLAY:-}" ] && xdpyinfo >/dev/null 2>&1; then
+      exec build/app/lightlab "$model"
+    fi
+    echo "lightlab: no display; rendering $model headless instead of opening the editor"
+    build/app/lightlab-render "$model" -o lightlab-default.png
+    echo "lightlab: the picture is $(pwd)/lightlab-default.png"
+    ;;
+  test)
+    build
+    ctest --test-dir build --output-on-failure -j2
+    ;;
+  *)
+    echo "usage: $0 run [MODEL] | test | build" >&2
+    exit 2
+    ;;
+esac
