@@ -8,3 +8,10 @@ foreach(src IN LISTS bench_sources)
     target_link_libraries(${name} PRIVATE lightlab_headless)
   endif()
 endforeach()
+
+# The floor program lightlab-render is timed against (see render_floor.cpp).
+add_executable(render_floor render_floor.cpp)
+target_link_libraries(render_floor PRIVATE TinyGLTF::TinyGLTF PkgConfig::OSMESA PNG::PNG glm::glm)
+target_compile_definitions(process_bench PRIVATE RENDER_FLOOR="$<TARGET_FILE:render_floor>"
+                                                 LIGHTLAB_RENDER="$<TARGET_FILE:lightlab-render>")
+add_dependencies(process_bench render_floor lightlab-render)

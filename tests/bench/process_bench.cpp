@@ -1,0 +1,109 @@
+// Whole-process cost of turning a glTF file into a PNG: lightlab-render against the bare floor program
+// (render_floor), run alternately in the same benchmark so machine noise hits both alike.
+// Reported as ratios: lightlab / floor for wall time and for peak resident memory.
+#include <benchmark/benchmark.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+struct Run {
+  double ms = 0;
+  double peakMb = 0;
+};
+
+Run runProcess(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0)
+    throw std::runtime_error("cannot start " + args[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  Run r;
+  r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  r.peakMb = double(usage.ru_maxrss) / 1024.0;
+  posix_spawn_file_actions_destroy(&actions);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error(args[0] + " failed");
+  return r;
+}
+
+std::string workDir() {
+  static const std::string dir = [] {
+    auto d = std::filesystem::temp_directory_path() / "lightlab_process_bench";
+    std::filesystem::create_directories(d);
+    return d.string();
+  }();
+  return dir;
+}
+
+// A sphere with its normals, written once by lightlab-render itself.
+std::string sphereModel(long triangles) {
+  const std::string path = workDir() + "/sphere_" + std::to_string(triangles) + ".glb";
+  if (!std::filesystem::exists(path))
+    runProcess({LIGHTLAB_RENDER, "builtin:sphere:" + std::to_string(triangles), "-o", workDir() + "/seed.png",
+                "--size", "64x64", "--export-gltf", path});
+  return path;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void BM_ProcessVsFloor(benchmark::State& state) {
+  const std::string model = sphereModel(state.range(0));
+  const std::string png = workDir() + "/out.png";
+  std::vector<double> floorMs, ourMs, floorMb, ourMb;
+  for (auto _ : state) {
+    const Run f = runProcess({RENDER_FLOOR, model, png});
+    // Same work as the floor: the file's normals, no multisampling, 1280x720, PNG level 1.
+    const Run o = runProcess({LIGHTLAB_RENDER, model, "-o", png, "--msaa", "0", "--normals", "file"});
+    floorMs.push_back(f.ms);
+    ourMs.push_back(o.ms);
+    floorMb.push_back(f.peakMb);
+    ourMb.push_back(o.peakMb);
+    state.SetIterationTime((f.ms + o.ms) / 1000.0);
+  }
+  state.counters["floor_ms"] = median(floorMs);
+  state.counters["lightlab_ms"] = median(ourMs);
+  state.counters["time_ratio"] = median(ourMs) / median(floorMs);
+  state.counters["floor_MB"] = median(floorMb);
+  state.counters["lightlab_MB"] = median(ourMb);
+  state.counters["memory_ratio"] = median(ourMb) / median(floorMb);
+}
+BENCHMARK(BM_ProcessVsFloor)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Iterations(5)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The default settings (4x MSAA): what the accuracy option costs in a one-shot render.
+void BM_ProcessDefaults(benchmark::State& state) {
+  const std::string model = sphereModel(state.range(0));
+  const std::string png = workDir() + "/out.png";
+  for (auto _ : state) state.SetIterationTime(runProcess({LIGHTLAB_RENDER, model, "-o", png}).ms / 1000.0);
+}
+BENCHMARK(BM_ProcessDefaults)->Arg(100000)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

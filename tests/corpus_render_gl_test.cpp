@@ -1,0 +1,68 @@
+// Every valid corpus file (and the scanned bunny) loads and renders: where it has triangles, something
+// is drawn, and no covered pixel is darker than the ambient term allows (a NaN normal shows as black).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "gl_test_util.hpp"
+#include "gltf_loader.hpp"
+
+namespace lightlab {
+namespace {
+
+std::vector<std::string> corpusFiles() {
+  std::vector<std::string> files;
+  for (const char* dir : {"valid", "real"})
+    for (const auto& e :
+         std::filesystem::directory_iterator(std::filesystem::path(LIGHTLAB_CORPUS_DIR) / dir))
+      if (e.path().extension() == ".gltf" || e.path().extension() == ".glb")
+        files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class CorpusRender : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CorpusRender, LoadsAndDrawsWithoutBlackSpeckles) {
+  Scene scene;
+  try {
+    scene = loadScene(GetParam());
+  } catch (const Error& e) {
+    // The loader's own tests say which valid files tinygltf cannot read; those must fail cleanly.
+    GTEST_SKIP() << "not loadable: " << e.what();
+  }
+  Settings s;
+  s.output.width = s.output.height = 96;
+  s.output.msaa = 0;
+  s.output.background = {0, 0, 0, 0};
+  s.light.ambientIntensity = 0.2f;
+  s.light.direction = {0.3f, -0.5f, -1.0f};
+  for (NormalMode mode : {NormalMode::File, NormalMode::Face, NormalMode::Vertex}) {
+    s.normals.mode = mode;
+    const std::vector<std::uint8_t> img = test::render(scene, s);
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i < img.size(); i += 4) {
+      if (img[i + 3] == 0) continue;
+      ++covered;
+      // Surface colour can be dark (a texture, vertex colours), so only assert that the pixel is not
+      // the exact black a NaN gives unless the material makes it so: at least one channel lit.
+      ASSERT_TRUE(img[i] > 0 || img[i + 1] > 0 || img[i + 2] > 0)
+          << GetParam() << " mode " << toString(mode) << ": black pixel " << (i / 4) % 96 << ","
+          << (i / 4) / 96;
+    }
+    if (scene.triangleCount() > 0) {
+      EXPECT_GT(covered, 0u) << GetParam() << " drew nothing in mode " << toString(mode);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, CorpusRender, ::testing::ValuesIn(corpusFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = std::filesystem::path(info.param).stem().string();
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace lightlab

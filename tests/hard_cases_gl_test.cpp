@@ -1,0 +1,122 @@
+// Hard input drawn end to end: degenerate and sliver triangles, huge and tiny scenes far from the origin,
+// mirrored and non-uniformly scaled instances. Every covered pixel must carry at least the ambient term
+// (a NaN or zero normal would show as a black speckle), and the model must fill the framed view.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "builtin_models.hpp"
+#include "gl_test_util.hpp"
+
+namespace lightlab {
+namespace {
+
+constexpr int kSize = 128;
+constexpr float kAmbient = 0.1f;
+
+// The sphere with 5% zero-area triangles (repeated indices and collinear triples) and slivers of aspect
+// ratio ~1e6 appended, as in the performance anchors' hard meshes.
+Mesh hardSphere() {
+  Mesh m = makeUvSphere(32, 64);
+  const std::size_t tris = m.triangleCount();
+  for (std::size_t t = 0; t < tris / 20; ++t) {
+    const std::uint32_t a = m.indices[3 * t], b = m.indices[3 * t + 1];
+    if (t % 2)
+      m.indices.insert(m.indices.end(), {a, a, b});  // repeated index
+    else {
+      const auto mid = std::uint32_t(m.positions.size());
+      m.positions.push_back(0.5f * (m.positions[a] + m.positions[b]));  // collinear: a, midpoint, b
+      m.normals.push_back(glm::normalize(m.positions.back()));
+      m.indices.insert(m.indices.end(), {a, mid, b});
+    }
+  }
+  for (std::uint32_t s = 0; s < 8; ++s) {
+    const std::uint32_t a = m.indices[3 * s * 97], b = m.indices[3 * s * 97 + 1];
+    const auto c = std::uint32_t(m.positions.size());
+    const glm::vec3 mid = 0.5f * (m.positions[a] + m.positions[b]);
+    m.positions.push_back(mid + 1e-6f * glm::length(m.positions[a] - m.positions[b]) * glm::normalize(mid));
+    m.normals.push_back(glm::normalize(mid));
+    m.indices.insert(m.indices.end(), {a, b, c});
+  }
+  return m;
+}
+
+Scene sceneOf(Mesh mesh, const glm::mat4& world) {
+  Scene s;
+  s.meshes.push_back(std::move(mesh));
+  s.instances.push_back({0, world});
+  s.bounds = computeWorldBounds(s);
+  return s;
+}
+
+// Counts covered pixels and asserts each is lit at least by the ambient term (white surface, white light).
+std::size_t expectNoSpeckles(const Scene& scene, const Settings& s, const std::string& what) {
+  const std::vector<std::uint8_t> img = test::render(scene, s);
+  const int floor = int(kAmbient * 255.0f) - 1;
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < img.size(); i += 4) {
+    if (img[i + 3] == 0) continue;
+    ++covered;
+    EXPECT_GE(img[i], floor) << what << ": speckle at pixel " << (i / 4) % kSize << "," << (i / 4) / kSize;
+    if (img[i] < floor) break;
+  }
+  return covered;
+}
+
+Settings settingsFor(NormalMode mode, Weighting w) {
+  Settings s;
+  s.output.width = s.output.height = kSize;
+  s.output.msaa = 0;
+  s.output.background = {0, 0, 0, 0};
+  s.light.ambientIntensity = kAmbient;
+  s.light.direction = {0.4f, -0.3f, -1.0f};
+  s.normals.mode = mode;
+  s.normals.weighting = w;
+  return s;
+}
+
+TEST(HardCases, DegenerateAndSliverTrianglesLeaveNoSpeckles) {
+  const Scene scene = sceneOf(hardSphere(), glm::mat4(1.0f));
+  for (NormalMode mode : {NormalMode::Face, NormalMode::Vertex})
+    for (Weighting w : {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max})
+      for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
+        Settings s = settingsFor(mode, w);
+        s.shading = shading;
+        const std::string what = std::string(toString(mode)) + "/" + toString(w) + "/" + toString(shading);
+        // The framed unit sphere covers pi/4 of the square's inscribed circle area and more.
+        EXPECT_GT(expectNoSpeckles(scene, s, what), std::size_t(0.4 * kSize * kSize)) << what;
+      }
+}
+
+TEST(HardCases, HugeTinyAndFarScenesAreFramedAndLit) {
+  const struct {
+    const char* name;
+    glm::mat4 world;
+  } cases[] = {
+      {"tiny", glm::scale(glm::mat4(1.0f), glm::vec3(1e-4f))},
+      {"huge_far",
+       glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(1e6f, -2e6f, 5e5f)), glm::vec3(1e4f))},
+      {"tiny_far", glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(1e2f, 0, 0)), glm::vec3(1e-3f))},
+      {"mirrored", glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1))},
+      {"squashed", glm::scale(glm::mat4(1.0f), glm::vec3(1, 0.05f, 1))},
+  };
+  for (const auto& c : cases) {
+    const Scene scene = sceneOf(makeUvSphere(32, 64), c.world);
+    for (NormalMode mode : {NormalMode::File, NormalMode::Vertex}) {
+      const std::string what = std::string(c.name) + "/" + toString(mode);
+      const std::size_t covered = expectNoSpeckles(scene, settingsFor(mode, Weighting::Area), what);
+      EXPECT_GT(covered,
+                std::size_t(c.name == std::string("squashed") ? 0.02 * kSize * kSize : 0.4 * kSize * kSize))
+          << what;
+    }
+  }
+}
+
+TEST(HardCases, SingularTransformDrawsNothingHarmful) {
+  // A node scaled to zero along one axis: a flat disc seen edge-on or face-on, never NaN.
+  const Scene scene = sceneOf(makeUvSphere(16, 32), glm::scale(glm::mat4(1.0f), glm::vec3(1, 1, 0)));
+  expectNoSpeckles(scene, settingsFor(NormalMode::File, Weighting::Uniform), "flattened");
+}
+
+}  // namespace
+}  // namespace lightlab
