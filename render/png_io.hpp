@@ -24,4 +24,7 @@ struct PngImage {
 /// Reads any PNG as RGBA8. Throws Error(path, reason).
 PngImage readPng(const std::string& path);
 
+/// Only the settings text of a PNG (empty if none), without keeping the pixels. Throws Error(path, reason).
+std::string readPngSettings(const std::string& path);
+
 }  // namespace lightlab
