@@ -1,0 +1,436 @@
+// The glTF loader against the shared corpus and hand-made fixtures (no GL).
+#include "gltf_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "error.hpp"
+
+namespace lightlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kCorpus = LIGHTLAB_CORPUS_DIR;
+const std::string kFixtures = std::string(LIGHTLAB_SOURCE_DIR) + "/tests/fixtures";
+
+std::string valid(const std::string& name) {
+  return kCorpus + "/valid/" + name;
+}
+std::string invalid(const std::string& name) {
+  return kCorpus + "/invalid/" + name;
+}
+std::string fixture(const std::string& name) {
+  return kFixtures + "/" + name;
+}
+
+std::vector<std::string> listFiles(const std::string& dir, const std::vector<std::string>& skip) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    // The .bin files are companions of the .gltf tests, not tests themselves.
+    if (entry.path().extension() == ".bin") continue;
+    if (std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
+    names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string testName(const testing::TestParamInfo<std::string>& info) {
+  std::string s = info.param;
+  for (char& c : s) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return s;
+}
+
+/// Loads and returns the error message, or "" if the load succeeded.
+std::string loadError(const std::string& path, const LoadOptions& options = {}) {
+  try {
+    loadScene(path, options);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return std::string();
+}
+
+bool hasWarning(const Scene& scene, const std::string& part) {
+  return std::any_of(scene.warnings.begin(), scene.warnings.end(),
+                     [&](const std::string& w) { return w.find(part) != std::string::npos; });
+}
+
+void expectVec3(const glm::vec3& a, const glm::vec3& b) {
+  EXPECT_NEAR(a.x, b.x, 1e-6f);
+  EXPECT_NEAR(a.y, b.y, 1e-6f);
+  EXPECT_NEAR(a.z, b.z, 1e-6f);
+}
+
+// Checks the invariants scene.hpp promises for every Mesh.
+void expectWellFormed(const Scene& scene) {
+  for (const Mesh& mesh : scene.meshes) {
+    EXPECT_EQ(mesh.indices.size() % 3, 0u);
+    for (std::uint32_t i : mesh.indices) ASSERT_LT(i, mesh.positions.size());
+    if (!mesh.normals.empty()) {
+      EXPECT_EQ(mesh.normals.size(), mesh.positions.size());
+    }
+    if (!mesh.texcoords.empty()) {
+      EXPECT_EQ(mesh.texcoords.size(), mesh.positions.size());
+    }
+    if (!mesh.colors.empty()) {
+      EXPECT_EQ(mesh.colors.size(), mesh.positions.size());
+    }
+    EXPECT_LT(mesh.material, int(scene.materials.size()));
+    for (const glm::vec3& p : mesh.positions) {
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    }
+  }
+  for (const MeshInstance& inst : scene.instances) {
+    ASSERT_GE(inst.mesh, 0);
+    ASSERT_LT(inst.mesh, int(scene.meshes.size()));
+  }
+  for (const Material& m : scene.materials) EXPECT_LT(m.baseColorTexture, int(scene.images.size()));
+  for (const Image& img : scene.images) {
+    EXPECT_EQ(img.rgba.size(), std::size_t(img.width) * std::size_t(img.height) * 4);
+    EXPECT_TRUE(img.srgb);
+  }
+}
+
+// --- The whole corpus -------------------------------------------------------------------------------
+
+class ValidCorpus : public testing::TestWithParam<std::string> {};
+
+TEST_P(ValidCorpus, Loads) {
+  const std::string path = valid(GetParam());
+  Scene scene;
+  ASSERT_NO_THROW(scene = loadScene(path)) << loadError(path);
+  EXPECT_EQ(scene.source, path);
+  expectWellFormed(scene);
+  if (scene.triangleCount() > 0) {
+    EXPECT_FALSE(scene.bounds.empty());
+  } else {
+    EXPECT_TRUE(hasWarning(scene, "no triangles"));
+  }
+}
+
+// mesh__valid.gltf is valid glTF that tinygltf 2.7 cannot parse; it has its own test below.
+INSTANTIATE_TEST_SUITE_P(Corpus, ValidCorpus,
+                         testing::ValuesIn(listFiles(kCorpus + "/valid", {"mesh__valid.gltf"})), testName);
+
+class InvalidCorpus : public testing::TestWithParam<std::string> {};
+
+TEST_P(InvalidCorpus, RejectedWithPathAndReason) {
+  const std::string path = invalid(GetParam());
+  const std::string message = loadError(path);
+  ASSERT_FALSE(message.empty()) << path << " was accepted";
+  const std::string prefix = path + ": ";
+  ASSERT_EQ(message.compare(0, prefix.size(), prefix), 0) << message;
+  EXPECT_GT(message.size(), prefix.size() + 5) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, InvalidCorpus, testing::ValuesIn(listFiles(kCorpus + "/invalid", {})),
+                         testName);
+
+TEST(InvalidCorpusListing, HasAll55TestFiles) {
+  EXPECT_EQ(listFiles(kCorpus + "/invalid", {}).size(), 55u);
+}
+
+// --- Specific valid files -----------------------------------------------------------------------------
+
+TEST(GltfLoader, TriangleHasOneTriangleAsInTheFile) {
+  const Scene scene = loadScene(valid("Triangle.gltf"));
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  ASSERT_EQ(scene.instances.size(), 1u);
+  const Mesh& mesh = scene.meshes[0];
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  ASSERT_EQ(mesh.positions.size(), 3u);
+  expectVec3(mesh.positions[0], {0, 0, 0});
+  expectVec3(mesh.positions[1], {1, 0, 0});
+  expectVec3(mesh.positions[2], {0, 1, 0});
+  EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_TRUE(mesh.normals.empty());
+  EXPECT_EQ(mesh.material, -1);
+  expectVec3(scene.bounds.min, {0, 0, 0});
+  expectVec3(scene.bounds.max, {1, 1, 0});
+}
+
+TEST(GltfLoader, NonIndexedGetsSequentialIndices) {
+  const Scene scene = loadScene(valid("TriangleWithoutIndices.gltf"));
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  EXPECT_EQ(scene.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+TEST(GltfLoader, SharedMeshGivesTwoInstancesOfOneMesh) {
+  const Scene scene = loadScene(valid("SimpleMeshes.gltf"));
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  ASSERT_EQ(scene.instances.size(), 2u);
+  EXPECT_EQ(scene.instances[0].mesh, 0);
+  EXPECT_EQ(scene.instances[1].mesh, 0);
+  EXPECT_EQ(scene.instances[0].world, glm::mat4(1.0f));
+  expectVec3(glm::vec3(scene.instances[1].world[3]), {1, 0, 0});
+  EXPECT_EQ(scene.meshes[0].normals.size(), scene.meshes[0].positions.size());
+}
+
+TEST(GltfLoader, BoxRootMatrixIsZUpToYUp) {
+  const Scene scene = loadScene(valid("Box.gltf"));
+  ASSERT_EQ(scene.instances.size(), 1u);
+  const glm::mat4& w = scene.instances[0].world;
+  // The file's column-major matrix [1,0,0,0, 0,0,-1,0, 0,1,0,0, 0,0,0,1].
+  const glm::mat4 expected(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, -1, 0), glm::vec4(0, 1, 0, 0),
+                           glm::vec4(0, 0, 0, 1));
+  EXPECT_EQ(w, expected);
+  EXPECT_EQ(scene.meshes[0].positions.size(), 24u);
+  EXPECT_EQ(scene.meshes[0].triangleCount(), 12u);
+}
+
+TEST(GltfLoader, SparseAccessorIsApplied) {
+  const Scene scene = loadScene(valid("SimpleSparseAccessor.gltf"));
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  const Mesh& mesh = scene.meshes[0];
+  ASSERT_EQ(mesh.positions.size(), 14u);
+  // Base: x = i % 7, y = i / 7; sparse values replace vertices 8, 10 and 12.
+  for (int i = 0; i < 14; ++i) {
+    glm::vec3 expected(float(i % 7), float(i / 7), 0.0f);
+    if (i == 8) expected.y = 2.0f;
+    if (i == 10) expected.y = 3.0f;
+    if (i == 12) expected.y = 4.0f;
+    expectVec3(mesh.positions[std::size_t(i)], expected);
+  }
+  EXPECT_FLOAT_EQ(scene.bounds.max.y, 4.0f);
+}
+
+TEST(GltfLoader, PrimitiveModes) {
+  const Scene scene = loadScene(valid("MeshPrimitiveModes.gltf"));
+  // Points, lines, line loop and line strip are skipped; the three triangle modes remain.
+  ASSERT_EQ(scene.meshes.size(), 3u);
+  ASSERT_EQ(scene.instances.size(), 3u);
+  EXPECT_EQ(scene.meshes[0].triangleCount(), 6u);  // TRIANGLES, 18 indices
+  EXPECT_EQ(scene.meshes[1].triangleCount(), 4u);  // TRIANGLE_STRIP, 6 indices
+  EXPECT_EQ(scene.meshes[2].triangleCount(), 6u);  // TRIANGLE_FAN, 8 indices
+  // Strip [2,3,1,4,6,5]: odd triangles swap their first two later vertices to keep the winding.
+  EXPECT_EQ(scene.meshes[1].indices, (std::vector<std::uint32_t>{2, 3, 1, 3, 4, 1, 1, 4, 6, 4, 5, 6}));
+  // Fan [0..6,1]: every triangle shares vertex 0, and the last one closes back to vertex 1.
+  EXPECT_EQ(std::vector<std::uint32_t>(scene.meshes[2].indices.begin(), scene.meshes[2].indices.begin() + 3),
+            (std::vector<std::uint32_t>{1, 2, 0}));
+  EXPECT_EQ(std::vector<std::uint32_t>(scene.meshes[2].indices.end() - 3, scene.meshes[2].indices.end()),
+            (std::vector<std::uint32_t>{6, 1, 0}));
+  for (const char* mode : {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"}) {
+    EXPECT_TRUE(hasWarning(scene, std::string(": ") + mode + " skipped")) << mode;
+  }
+  expectVec3(glm::vec3(scene.instances[0].world[3]), {-2, -3, 0});
+}
+
+TEST(GltfLoader, MorphTargetsAtDefaultWeights) {
+  const Scene scene = loadScene(valid("SimpleMorph.gltf"));
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  const Mesh& mesh = scene.meshes[0];
+  ASSERT_EQ(mesh.positions.size(), 3u);
+  // Vertex 2: (0.5,0.5,0) + 0.5*(-1,1,0) + 0.5*(1,1,0).
+  expectVec3(mesh.positions[0], {0, 0, 0});
+  expectVec3(mesh.positions[1], {1, 0, 0});
+  expectVec3(mesh.positions[2], {0.5f, 1.5f, 0});
+  // No top-level "scene" and one scene: scene 0 is drawn.
+  EXPECT_EQ(scene.instances.size(), 1u);
+}
+
+TEST(GltfLoader, TextureDecodedFromDataUri) {
+  const Scene scene = loadScene(valid("BoxTextured.gltf"));
+  ASSERT_EQ(scene.images.size(), 1u);
+  EXPECT_EQ(scene.images[0].width, 256);
+  EXPECT_EQ(scene.images[0].height, 256);
+  EXPECT_EQ(scene.images[0].rgba.size(), 256u * 256u * 4u);
+  EXPECT_TRUE(scene.images[0].srgb);
+  ASSERT_EQ(scene.materials.size(), 1u);
+  EXPECT_EQ(scene.materials[0].baseColorTexture, 0);
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  EXPECT_EQ(scene.meshes[0].texcoords.size(), scene.meshes[0].positions.size());
+  EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(GltfLoader, VertexColorsBecomeRgba) {
+  const Scene scene = loadScene(valid("BoxVertexColors.gltf"));
+  ASSERT_FALSE(scene.meshes.empty());
+  ASSERT_EQ(scene.meshes[0].colors.size(), scene.meshes[0].positions.size());
+  for (const glm::vec4& c : scene.meshes[0].colors) EXPECT_EQ(c.w, 1.0f);
+}
+
+TEST(GltfLoader, DefaultSceneIsHonoured) {
+  const Scene scene = loadScene(valid("MultipleScenes.gltf"));
+  // "scene": 1 draws only node 1 (mesh 1), not scene 0.
+  ASSERT_EQ(scene.instances.size(), 1u);
+  ASSERT_EQ(scene.meshes.size(), 1u);
+}
+
+TEST(GltfLoader, SkinnedMeshDrawnInBindPose) {
+  const Scene scene = loadScene(valid("RiggedSimple.gltf"));
+  EXPECT_FALSE(scene.instances.empty());
+  EXPECT_GT(scene.triangleCount(), 0u);
+}
+
+TEST(GltfLoader, GlbWithBinChunkLoads) {
+  const Scene scene = loadScene(valid("glb__valid_buffer.glb"));
+  EXPECT_TRUE(scene.meshes.empty());
+}
+
+TEST(GltfLoader, LightOnlyFileIsAnEmptySceneWithWarning) {
+  const Scene scene = loadScene(valid("KHR_lights_punctual__node__valid.gltf"));
+  EXPECT_EQ(scene.triangleCount(), 0u);
+  EXPECT_TRUE(hasWarning(scene, "no triangles"));
+}
+
+TEST(GltfLoader, MeshValidIsAClearErrorBecauseTinygltfCannotParseIt) {
+  const std::string message = loadError(valid("mesh__valid.gltf"));
+  EXPECT_NE(message.find("has no bufferView"), std::string::npos) << message;
+  EXPECT_NE(message.find("tinygltf"), std::string::npos) << message;
+}
+
+// --- Specific reasons for what tinygltf accepts --------------------------------------------------------
+
+struct ReasonCase {
+  const char* file;
+  const char* reason;
+};
+
+class InvalidReason : public testing::TestWithParam<ReasonCase> {};
+
+TEST_P(InvalidReason, NamesTheProblem) {
+  const std::string message = loadError(invalid(GetParam().file));
+  EXPECT_NE(message.find(GetParam().reason), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, InvalidReason,
+    testing::Values(
+        ReasonCase{"mesh_data__index_buffer_oob.gltf", "element 5 is 5 but there are only 4 vertices"},
+        ReasonCase{"mesh_data__index_buffer_primitive_restart.gltf", "primitive restart value 255"},
+        ReasonCase{"node__node_loop.gltf", "node loop"},
+        ReasonCase{"node__node_loop_scene.gltf", "node loop"},
+        ReasonCase{"node__infinite_transform.gltf", "1e309"},
+        ReasonCase{"buffer_view__invalid_length.gltf", "does not fit buffer 0 (4 bytes)"},
+        ReasonCase{"buffer_view__invalid_stride_too_big.gltf", "greater than its byteLength"},
+        ReasonCase{"buffer_view__invalid_stride_wrong_target.gltf", "index views must be tightly packed"},
+        ReasonCase{"buffer_view__unresolved_buffer.gltf", "bufferView 0 buffer refers to 1"},
+        ReasonCase{"mesh__accessor_unequal_count.gltf", "has 4 elements but POSITION has 3"},
+        ReasonCase{"mesh__position_accessor_invalid_format.gltf", "is VEC4 FLOAT, must be VEC3 FLOAT"},
+        ReasonCase{"mesh__unresolved_positions.gltf", "POSITION of mesh 0 primitive 0 refers to 0"},
+        ReasonCase{"node__unresolved_mesh.gltf", "node 0 mesh refers to 0"},
+        ReasonCase{"scene__unresolved_default_scene.gltf", "default scene 0 does not exist"},
+        ReasonCase{"scene__unresolved_node.gltf", "scene 0 node refers to 0"},
+        ReasonCase{"accessor__unresolved_bufferviews.gltf", "accessor 0 bufferView refers to 0"},
+        ReasonCase{"accessor_data__invalid_elements_float.gltf", "accessor 0 element 0 contains -inf"},
+        ReasonCase{"asset__1_0_version.gltf", "unsupported glTF version '1.0'"},
+        ReasonCase{"json__bom.gltf", "byte order mark"}, ReasonCase{"json__empty_file.gltf", "file is empty"},
+        ReasonCase{"glb__empty_file.glb", "file is empty"}, ReasonCase{"glb__invalid_magic.glb", "magic"},
+        ReasonCase{"glb__invalid_version.glb", "version 0"},
+        ReasonCase{"glb__length_mismatch.glb", "declares 49 bytes but the file has 48"},
+        ReasonCase{"root__invalid_collection_type.gltf", "'samplers' must be an array"},
+        ReasonCase{"mesh__empty_object.gltf", "'attributes' property is missing"},
+        ReasonCase{"mesh_data__normals_tangents_non_unit_invalid_sign.gltf", "must be +1 or -1"},
+        ReasonCase{"KHR_lights_punctual__node__unresolved_light_no_root_ext.gltf",
+                   "KHR_lights_punctual light"},
+        ReasonCase{"buffer__not_found.gltf", "not_found.bin"}),
+    [](const testing::TestParamInfo<ReasonCase>& param) {
+      std::string s = param.param.file;
+      for (char& c : s) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return s;
+    });
+
+TEST(GltfLoader, AccessorOverflowNamesTheNeed) {
+  const std::string message = loadError(invalid("accessor__alignment.gltf"));
+  EXPECT_FALSE(message.empty());
+}
+
+TEST(GltfLoader, MissingFileIsAClearError) {
+  const std::string path = fixture("does_not_exist.gltf");
+  EXPECT_EQ(loadError(path), path + ": file not found");
+}
+
+// --- Fixtures -----------------------------------------------------------------------------------------
+
+TEST(GltfLoaderFixtures, UriClimbingOutIsRefusedUnlessAllowed) {
+  const std::string path = fixture("escape/model/climb.gltf");
+  const std::string message = loadError(path);
+  EXPECT_EQ(message.compare(0, path.size(), path), 0) << message;
+  EXPECT_NE(message.find("'../triangle.bin'"), std::string::npos) << message;
+  LoadOptions options;
+  options.allowExternalUris = true;
+  Scene scene;
+  ASSERT_NO_THROW(scene = loadScene(path, options)) << loadError(path, options);
+  EXPECT_EQ(scene.triangleCount(), 1u);
+}
+
+TEST(GltfLoaderFixtures, AbsoluteUriIsRefused) {
+  const std::string message = loadError(fixture("absolute_uri.gltf"));
+  EXPECT_NE(message.find("'/etc/lightlab-absolute-uri-test.bin'"), std::string::npos) << message;
+}
+
+TEST(GltfLoaderFixtures, AbsoluteUriLoadsWhenAllowed) {
+  // The absolute path depends on the checkout, so this model is written at run time.
+  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_test";
+  fs::create_directories(dir);
+  const std::string bin = fs::absolute(fixture("triangle.bin")).lexically_normal().string();
+  const std::string path = (dir / "absolute.gltf").string();
+  std::ofstream(path) << R"({"asset":{"version":"2.0"},"nodes":[{"mesh":0}],)"
+                      << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+                      << R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],)"
+                      << R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+                      << R"("buffers":[{"byteLength":36,"uri":")" << bin << R"("}]})";
+  EXPECT_NE(loadError(path).find(bin), std::string::npos);
+  LoadOptions options;
+  options.allowExternalUris = true;
+  Scene scene;
+  ASSERT_NO_THROW(scene = loadScene(path, options)) << loadError(path, options);
+  EXPECT_EQ(scene.triangleCount(), 1u);
+  fs::remove_all(dir);
+}
+
+TEST(GltfLoaderFixtures, UndecodableTextureBecomesWhiteWithWarning) {
+  const Scene scene = loadScene(fixture("undecodable_texture.gltf"));
+  ASSERT_EQ(scene.images.size(), 1u);
+  EXPECT_EQ(scene.images[0].width, 1);
+  EXPECT_EQ(scene.images[0].height, 1);
+  EXPECT_EQ(scene.images[0].rgba, (std::vector<std::uint8_t>{255, 255, 255, 255}));
+  EXPECT_TRUE(hasWarning(scene, "image 0 'broken' could not be decoded")) << scene.warnings.size();
+  EXPECT_EQ(scene.materials[0].baseColorTexture, 0);
+  EXPECT_EQ(scene.triangleCount(), 1u);
+}
+
+TEST(GltfLoaderFixtures, HugeAccessorCountIsRejectedBeforeAllocating) {
+  const std::string message = loadError(fixture("huge_count.gltf"));
+  EXPECT_NE(message.find("4000000000 elements"), std::string::npos) << message;
+  EXPECT_NE(message.find("bufferView 0 holds 36"), std::string::npos) << message;
+}
+
+TEST(GltfLoaderFixtures, MirroredNodeHasNegativeDeterminant) {
+  const Scene scene = loadScene(fixture("mirrored_node.gltf"));
+  ASSERT_EQ(scene.instances.size(), 1u);
+  EXPECT_LT(glm::determinant(scene.instances[0].world), 0.0f);
+  expectVec3(scene.bounds.min, {-1, 0, 0});
+}
+
+TEST(GltfLoaderFixtures, DeepHierarchyIsRejected) {
+  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_deep";
+  fs::create_directories(dir);
+  const std::string path = (dir / "deep.gltf").string();
+  std::ofstream out(path);
+  out << R"({"asset":{"version":"2.0"},"nodes":[)";
+  for (int i = 0; i < 100; ++i)
+    out << (i ? "," : "") << (i < 99 ? "{\"children\":[" + std::to_string(i + 1) + "]}" : "{}");
+  out << "]}";
+  out.close();
+  EXPECT_NE(loadError(path).find("nested deeper than 64"), std::string::npos) << loadError(path);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lightlab
