@@ -35,5 +35,6 @@ endforeach()
 
 add_subdirectory(bench)
 if(LIGHTLAB_BUILD_EDITOR)
+  add_subdirectory(ui)
   add_subdirectory(gui)
 endif()

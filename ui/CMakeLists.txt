@@ -1,2 +1,15 @@
-# ImGui panels and the viewport gizmo: edit Settings, issue no GL calls of their own.
-add_library(lightlab_ui INTERFACE)
+# The editor's UI: ImGui panels, dialogs and the viewport gizmo, plus the pure logic behind them
+# (arcball, orbit camera, undo history, picking, file naming). Issues no GL calls of its own.
+add_library(lightlab_ui STATIC
+  arcball.cpp
+  dialogs.cpp
+  editor_files.cpp
+  gizmo.cpp
+  orbit_camera.cpp
+  panels.cpp
+  probe.cpp
+)
+target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightlab_ui
+  PUBLIC lightlab_render PkgConfig::IMGUI glfw
+  PRIVATE lightlab_warnings)

@@ -1,0 +1,10 @@
+# Unit tests of the editor's pure logic (no window, no GL): arcball, orbit camera, undo, naming, probe.
+add_executable(ui_logic_test
+  arcball_test.cpp
+  editor_files_test.cpp
+  orbit_camera_test.cpp
+  probe_test.cpp
+  undo_history_test.cpp
+)
+target_link_libraries(ui_logic_test PRIVATE lightlab_ui GTest::gtest_main lightlab_warnings)
+gtest_discover_tests(ui_logic_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,88 @@
+#include "editor_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "panels.hpp"
+
+namespace lightlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ScreenshotName, NamedAfterTheModelWithACounter) {
+  EXPECT_EQ(modelStem("builtin:pyramid"), "pyramid");
+  EXPECT_EQ(modelStem("builtin:sphere:1000"), "sphere");
+  EXPECT_EQ(modelStem("/models/Damaged Helmet.glb"), "Damaged_Helmet");
+  EXPECT_EQ(modelStem(""), "scene");
+  EXPECT_EQ(nextScreenshotName("pyramid", {}), "pyramid_001.png");
+  EXPECT_EQ(nextScreenshotName("pyramid", {"pyramid_001.png", "pyramid_007.png", "cube_020.png",
+                                           "pyramid_x.png", "pyramid_002.jpg"}),
+            "pyramid_008.png");
+  EXPECT_EQ(nextScreenshotName("a", {"a_999.png"}), "a_1000.png");
+}
+
+TEST(ScreenshotName, CountsTheFilesInTheFolder) {
+  const fs::path dir = fs::temp_directory_path() / "lightlab_ui_naming_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  EXPECT_EQ(nextScreenshotPath(dir, "duck").filename(), "duck_001.png");
+  std::ofstream(dir / "duck_004.png") << "x";
+  EXPECT_EQ(nextScreenshotPath(dir, "duck").filename(), "duck_005.png");
+  fs::remove_all(dir);
+}
+
+TEST(RecentFiles, MostRecentFirstWithoutDuplicatesAndPersisted) {
+  RecentFiles r(3);
+  r.add("a.glb");
+  r.add("b.glb");
+  r.add("a.glb");
+  r.add("c.glb");
+  r.add("d.glb");
+  ASSERT_EQ(r.items(), (std::vector<std::string>{"d.glb", "c.glb", "a.glb"}));
+  const fs::path file = fs::temp_directory_path() / "lightlab_ui_recent_test.txt";
+  ASSERT_TRUE(r.save(file));
+  RecentFiles back(3);
+  back.load(file);
+  EXPECT_EQ(back.items(), r.items());
+  fs::remove(file);
+  back.load(file);  // missing: empty, no throw
+  EXPECT_TRUE(back.items().empty());
+}
+
+TEST(ConfigDir, FollowsXdgConfigHome) {
+  const fs::path base = fs::temp_directory_path() / "lightlab_ui_xdg_test";
+  ::setenv("XDG_CONFIG_HOME", base.c_str(), 1);
+  const fs::path dir = editorConfigDir();
+  EXPECT_EQ(dir, base / "lightlab");
+  EXPECT_TRUE(fs::is_directory(dir));
+  fs::remove_all(base);
+  ::unsetenv("XDG_CONFIG_HOME");
+}
+
+TEST(ParseSize, AcceptsWxHWithinLimits) {
+  int w = 0, h = 0;
+  EXPECT_TRUE(parseSize("1280x720", 16384, w, h));
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 720);
+  EXPECT_FALSE(parseSize("0x720", 16384, w, h));
+  EXPECT_FALSE(parseSize("1280x", 16384, w, h));
+  EXPECT_FALSE(parseSize("99999x10", 16384, w, h));
+  EXPECT_FALSE(parseSize("-5x10", 16384, w, h));
+  EXPECT_FALSE(parseSize("12 x 10", 16384, w, h));
+}
+
+TEST(Intensity, KeyStepsAreExactAndClamped) {
+  float a = 0.1f;
+  a = stepIntensity(a, kIntensityStep, kAmbientMax);
+  EXPECT_FLOAT_EQ(a, 0.15f);
+  for (int i = 0; i < 40; ++i) a = stepIntensity(a, kIntensityStep, kAmbientMax);
+  EXPECT_FLOAT_EQ(a, kAmbientMax);
+  for (int i = 0; i < 40; ++i) a = stepIntensity(a, -kIntensityStep, kAmbientMax);
+  EXPECT_FLOAT_EQ(a, 0.0f);
+}
+
+}  // namespace
+}  // namespace lightlab

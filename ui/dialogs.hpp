@@ -1,0 +1,40 @@
+#pragma once
+// The editor's small dialogs (ImGui windows): a path prompt with recent files, and screenshot options.
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+/// A window asking for one file path. open() shows it; draw() returns true the frame the user confirms.
+class PathDialog {
+ public:
+  /// `confirm` labels the button ("Open", "Save").
+  void open(std::string title, std::string confirm, std::string path);
+  bool isOpen() const { return m_open; }
+  void close() { m_open = false; }
+  /// Draws the window if open; `recent` (may be null) is listed for picking. On confirm, `path` is set.
+  bool draw(const std::vector<std::string>* recent, std::string& path);
+
+ private:
+  bool m_open = false;
+  bool m_focus = false;
+  std::string m_title, m_confirm, m_path;
+};
+
+/// How the next screenshot is taken; F12 repeats the last ones.
+struct ScreenshotOptions {
+  bool viewportSize = true;  ///< else width x height
+  int width = 1920;
+  int height = 1080;
+  int arrows = 0;  ///< 0 as in the viewport, 1 without, 2 with
+  bool transparent = false;
+  bool autoName = true;  ///< <model>_NNN.png in `folder`, else `path`
+  std::string folder = ".";
+  std::string path = "screenshot.png";
+};
+
+/// The screenshot options window; returns true when "Take" is pressed.
+bool screenshotDialog(bool* open, ScreenshotOptions& options, int maxSize, int viewportWidth,
+                      int viewportHeight);
+
+}  // namespace lightlab

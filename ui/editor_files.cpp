@@ -1,0 +1,119 @@
+#include "editor_files.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <system_error>
+
+namespace lightlab {
+
+namespace fs = std::filesystem;
+
+std::string modelStem(const std::string& source) {
+  std::string name;
+  const std::string builtin = "builtin:";
+  if (source.compare(0, builtin.size(), builtin) == 0) {
+    name = source.substr(builtin.size());
+    name = name.substr(0, name.find(':'));
+  } else {
+    name = fs::path(source).stem().string();
+  }
+  std::string out;
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    out += (std::isalnum(u) || c == '-' || c == '_' || c == '.') ? c : '_';
+  }
+  return out.empty() ? std::string("scene") : out;
+}
+
+std::string nextScreenshotName(const std::string& stem, const std::vector<std::string>& existing) {
+  const std::string prefix = stem + "_";
+  const std::string suffix = ".png";
+  long highest = 0;
+  for (const std::string& name : existing) {
+    if (name.size() <= prefix.size() + suffix.size()) continue;
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    if (name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (digits.empty() || digits.size() > 9) continue;
+    if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
+    highest = std::max(highest, std::stol(digits));
+  }
+  std::string number = std::to_string(highest + 1);
+  if (number.size() < 3) number.insert(0, 3 - number.size(), '0');
+  return prefix + number + suffix;
+}
+
+fs::path nextScreenshotPath(const fs::path& folder, const std::string& stem) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder.empty() ? fs::path(".") : folder, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    names.push_back(it->path().filename().string());
+  }
+  return folder / nextScreenshotName(stem, names);
+}
+
+void RecentFiles::add(const std::string& path) {
+  if (path.empty()) return;
+  remove(path);
+  m_items.insert(m_items.begin(), path);
+  if (m_items.size() > m_limit) m_items.resize(m_limit);
+}
+
+void RecentFiles::remove(const std::string& path) {
+  m_items.erase(std::remove(m_items.begin(), m_items.end(), path), m_items.end());
+}
+
+void RecentFiles::load(const fs::path& file) {
+  m_items.clear();
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty()) lines.push_back(line);
+  }
+  // Re-adding oldest first keeps the order and drops duplicates.
+  for (auto it = lines.rbegin(); it != lines.rend(); ++it) add(*it);
+}
+
+bool RecentFiles::save(const fs::path& file) const {
+  std::ofstream out(file, std::ios::trunc);
+  for (const std::string& item : m_items) out << item << '\n';
+  return static_cast<bool>(out);
+}
+
+fs::path editorConfigDir() {
+  fs::path dir;
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg) {
+    dir = fs::path(xdg) / "lightlab";
+  } else if (home && *home) {
+    dir = fs::path(home) / ".config" / "lightlab";
+  } else {
+    dir = fs::path(".lightlab");
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  return dir;
+}
+
+bool parseSize(const std::string& text, int maxSize, int& width, int& height) {
+  const auto x = text.find_first_of("xX");
+  if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return false;
+  const std::string a = text.substr(0, x), b = text.substr(x + 1);
+  auto digits = [](const std::string& s) {
+    return s.size() <= 6 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (!digits(a) || !digits(b)) return false;
+  const int w = std::stoi(a), h = std::stoi(b);
+  if (w < 1 || h < 1 || w > maxSize || h > maxSize) return false;
+  width = w;
+  height = h;
+  return true;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,41 @@
+#pragma once
+// The editor's file conventions: screenshot names, the recent-files list, the per-user config folder.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lightlab {
+
+/// A short file-name-safe name for a model source: "builtin:pyramid" -> "pyramid", "a/Duck.glb" -> "Duck".
+std::string modelStem(const std::string& source);
+
+/// "<stem>_NNN.png" numbered one past the highest such name in `existing` (001 when there is none).
+std::string nextScreenshotName(const std::string& stem, const std::vector<std::string>& existing);
+
+/// nextScreenshotName over the files in `folder` (missing folder: as if empty).
+std::filesystem::path nextScreenshotPath(const std::filesystem::path& folder, const std::string& stem);
+
+/// Most recently used first, no duplicates, at most `limit` entries.
+class RecentFiles {
+ public:
+  explicit RecentFiles(std::size_t limit = 10) : m_limit(limit) {}
+  void add(const std::string& path);
+  void remove(const std::string& path);
+  const std::vector<std::string>& items() const { return m_items; }
+  /// One path per line; a missing or unreadable file gives an empty list.
+  void load(const std::filesystem::path& file);
+  /// Returns false if the file cannot be written (the editor carries on).
+  bool save(const std::filesystem::path& file) const;
+
+ private:
+  std::vector<std::string> m_items;
+  std::size_t m_limit;
+};
+
+/// $XDG_CONFIG_HOME/lightlab, else $HOME/.config/lightlab, else ./.lightlab; created if missing.
+std::filesystem::path editorConfigDir();
+
+/// Parses "WxH" (both 1..maxSize). Returns false on anything else.
+bool parseSize(const std::string& text, int maxSize, int& width, int& height);
+
+}  // namespace lightlab

@@ -1,0 +1,408 @@
+#include "panels.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "arcball.hpp"
+
+namespace lightlab {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+ImU32 toColor(const glm::vec3& c, float alpha = 1.0f) {
+  const glm::vec3 k = glm::clamp(c, 0.0f, 1.0f);
+  return ImGui::GetColorU32(ImVec4(k.r, k.g, k.b, alpha));
+}
+
+void helpMarker(const char* text) {
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+}
+
+template <typename Enum, std::size_t N>
+bool enumCombo(const char* label, Enum& value, const Enum (&values)[N], const char* const (&names)[N]) {
+  bool changed = false;
+  std::size_t current = 0;
+  for (std::size_t i = 0; i < N; ++i)
+    if (values[i] == value) current = i;
+  if (ImGui::BeginCombo(label, names[current])) {
+    for (std::size_t i = 0; i < N; ++i) {
+      const bool selected = i == current;
+      if (ImGui::Selectable(names[i], selected) && !selected) {
+        value = values[i];
+        changed = true;
+      }
+      if (selected) ImGui::SetItemDefaultFocus();
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+}  // namespace
+
+float stepIntensity(float value, float delta, float max) {
+  const float v = std::clamp(value + delta, 0.0f, max);
+  return std::round(v * 1e4f) / 1e4f;
+}
+
+bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& settings,
+                       const glm::mat3& viewRotation, float radius) {
+  const float R = radius;
+  const ImVec2 size(4.0f * R + 8.0f, 4.0f * R + 8.0f);
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  const ImVec2 c(p0.x + 0.5f * size.x, p0.y + 0.5f * size.y);
+  ImGui::InvisibleButton(id, size);
+  bool changed = false;
+  if (ImGui::IsItemActive()) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    const glm::vec2 disc((m.x - c.x) / R, -(m.y - c.y) / R);
+    const glm::vec3 sunView = arcballPoint(disc, 1.0f);
+    glm::vec3 dir;
+    if (normalizedDirection(-(glm::transpose(viewRotation) * sunView), dir)) {
+      if (ImGui::GetIO().KeyShift) dir = snapDirection(dir, 15.0f);
+      if (dir != direction) {
+        direction = dir;
+        changed = true;
+      }
+    }
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  // The far half: a ring around the disc.
+  dl->AddCircleFilled(c, 2.0f * R, IM_COL32(40, 42, 48, 255), 64);
+  dl->AddCircle(c, 2.0f * R, IM_COL32(90, 90, 100, 255), 64);
+  dl->AddText(ImVec2(c.x - 2.0f * R + 4.0f, c.y - 2.0f * R + 2.0f), IM_COL32(140, 140, 150, 255), "behind");
+  // The near half, lit by the current light as the seed's equation would light a white sphere.
+  const DirectionalLight& L = settings.light;
+  glm::vec3 toLight;
+  if (!normalizedDirection(-direction, toLight)) toLight = {0.0f, 0.0f, 1.0f};
+  const glm::mat3 viewToWorld = glm::transpose(viewRotation);
+  const int n = 22;
+  const float cell = 2.0f * R / static_cast<float>(n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const float x = -1.0f + (static_cast<float>(i) + 0.5f) * 2.0f / n;
+      const float y = 1.0f - (static_cast<float>(j) + 0.5f) * 2.0f / n;
+      const float r2 = x * x + y * y;
+      if (r2 > 1.0f) continue;
+      const glm::vec3 nWorld = viewToWorld * glm::vec3(x, y, std::sqrt(1.0f - r2));
+      const float cosT = std::max(0.0f, glm::dot(nWorld, toLight));
+      const glm::vec3 col = L.color * (L.ambientIntensity + L.diffuseIntensity * cosT);
+      const ImVec2 a(c.x - R + i * cell, c.y - R + j * cell);
+      dl->AddRectFilled(a, ImVec2(a.x + cell + 0.5f, a.y + cell + 0.5f), toColor(col));
+    }
+  }
+  dl->AddCircle(c, R, IM_COL32(150, 150, 160, 255), 48, 1.5f);
+  // The sun where it is: on the disc when in front, in the ring when behind.
+  const glm::vec3 sun = viewRotation * toLight;
+  glm::vec2 pos(sun.x, sun.y);
+  if (sun.z < 0.0f) {
+    const float horizontal = glm::length(pos);
+    const float rr = std::acos(std::clamp(sun.z, -1.0f, 1.0f)) / (0.5f * kPi);
+    pos = horizontal > 1e-6f ? pos / horizontal * rr : glm::vec2(0.0f, -2.0f);
+  }
+  const ImVec2 s(c.x + pos.x * R, c.y - pos.y * R);
+  dl->AddLine(s, c, IM_COL32(255, 210, 80, sun.z >= 0.0f ? 200 : 90), 1.5f);
+  dl->AddCircleFilled(s, 5.5f, sun.z >= 0.0f ? IM_COL32(255, 200, 40, 255) : IM_COL32(160, 120, 30, 255), 16);
+  dl->AddCircle(s, 5.5f, IM_COL32(20, 20, 20, 255), 16);
+  if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
+    ImGui::SetTooltip(
+        "Click or drag to place the sun (seen from the camera).\n"
+        "The ring is the far side. Shift snaps to 15 degrees.");
+  return changed;
+}
+
+bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRotation) {
+  bool changed = false;
+  DirectionalLight& light = settings.light;
+
+  ImGui::BeginGroup();
+  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation, 34.0f);
+  ImGui::EndGroup();
+
+  // Angles: re-derived only when the direction changed elsewhere, so azimuth survives the poles.
+  if (light.direction != st.anglesOf) {
+    const AzimuthElevation a = toAzimuthElevation(light.direction, st.azimuthDeg);
+    st.azimuthDeg = a.azimuthDeg;
+    st.elevationDeg = a.elevationDeg;
+    st.anglesOf = light.direction;
+  }
+  ImGui::PushItemWidth(-90.0f);
+  bool anglesChanged = ImGui::DragFloat("Azimuth", &st.azimuthDeg, 0.5f, -180.0f, 180.0f, "%.1f deg",
+                                        ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("Where the light comes from, around the vertical axis: 0 = from +Z (the front), 90 = from +X.");
+  anglesChanged |= ImGui::DragFloat("Elevation", &st.elevationDeg, 0.5f, -90.0f, 90.0f, "%.1f deg",
+                                    ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("Height of the light above the horizon: 90 = straight down, -90 = from below.");
+  if (anglesChanged) {
+    glm::vec3 dir = fromAzimuthElevation({st.azimuthDeg, st.elevationDeg});
+    if (ImGui::GetIO().KeyShift) dir = snapDirection(dir, 15.0f);
+    light.direction = dir;
+    st.anglesOf = dir;
+    changed = true;
+  }
+  ImGui::PopItemWidth();
+
+  // Raw X, Y, Z of the travel direction, typed freely and applied (normalized) when left.
+  if (!st.xyzWasActive && (!st.xyzRefused || light.direction != st.xyzOf)) {
+    for (int i = 0; i < 3; ++i) st.xyz[i] = light.direction[i];
+    st.xyzOf = light.direction;
+    if (st.xyzRefused) st.message.clear();
+    st.xyzRefused = false;
+  }
+  const float w =
+      (ImGui::GetContentRegionAvail().x - 90.0f - 2.0f * ImGui::GetStyle().ItemInnerSpacing.x) / 3.0f;
+  bool anyActive = false;
+  const char* ids[3] = {"##dx", "##dy", "##dz"};
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::SetNextItemWidth(std::max(w, 30.0f));
+    ImGui::InputFloat(ids[i], &st.xyz[i], 0.0f, 0.0f, "%.4f");
+    anyActive |= ImGui::IsItemActive();
+  }
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  ImGui::TextUnformatted("Direction");
+  helpMarker(
+      "The way the light travels (world X, Y, Z). Normalized when you leave the fields; "
+      "a zero vector has no direction and is refused.");
+  if (st.xyzWasActive && !anyActive) {
+    glm::vec3 dir;
+    if (normalizedDirection(glm::vec3(st.xyz[0], st.xyz[1], st.xyz[2]), dir)) {
+      st.message.clear();
+      st.xyzRefused = false;
+      if (dir != light.direction) {
+        light.direction = dir;
+        changed = true;
+      }
+    } else {
+      st.message = "(0, 0, 0) has no direction: not applied.";
+      st.xyzRefused = true;
+      st.xyzOf = light.direction;
+    }
+  }
+  st.xyzWasActive = anyActive;
+  if (!st.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", st.message.c_str());
+
+  ImGui::Checkbox("Light follows camera", &st.followCamera);
+  helpMarker(
+      "On: the light keeps its direction relative to the camera while you orbit (a headlamp "
+      "when it points along the view). Off: it stays fixed in the world. Key: L");
+
+  ImGui::PushItemWidth(-90.0f);
+  changed |= ImGui::ColorEdit3("Colour", &light.color.x, ImGuiColorEditFlags_Float);
+  changed |= ImGui::SliderFloat("Ambient", &light.ambientIntensity, 0.0f, kAmbientMax, "%.3f",
+                                ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("Ambient intensity (keys A / S: +/- 0.05). Ctrl+click to type a value.");
+  changed |= ImGui::SliderFloat("Diffuse", &light.diffuseIntensity, 0.0f, kDiffuseMax, "%.3f",
+                                ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("Diffuse intensity (keys Z / X: +/- 0.05). Ctrl+click to type a value.");
+  ImGui::PopItemWidth();
+  return changed;
+}
+
+bool normalsPanel(Settings& settings) {
+  bool changed = false;
+  NormalSettings& n = settings.normals;
+  ImGui::PushItemWidth(-90.0f);
+  static const NormalMode modes[] = {NormalMode::File, NormalMode::Face, NormalMode::Vertex};
+  static const char* const modeNames[] = {"file", "face (flat)", "vertex (smooth)"};
+  changed |= enumCombo("Normals", n.mode, modes, modeNames);
+  helpMarker(
+      "file: the model's NORMAL attribute (vertex normals when it has none). face: one normal per "
+      "triangle. vertex: smoothed from the faces around each vertex. Key: N toggles face/vertex.");
+  ImGui::BeginDisabled(n.mode == NormalMode::Face);
+  static const Weighting weights[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
+  static const char* const weightNames[] = {"uniform (seed)", "area", "angle", "Max (1999)"};
+  changed |= enumCombo("Weighting", n.weighting, weights, weightNames);
+  helpMarker("How face normals are averaged at a vertex. uniform is the seed's CalcNormals.");
+  changed |= ImGui::Checkbox("Weld", &n.weld);
+  helpMarker("Merge vertices at the same position (UV seams) before smoothing.");
+  changed |= ImGui::SliderFloat("Crease", &n.creaseDeg, 0.0f, 180.0f,
+                                n.creaseDeg >= 180.0f ? "off" : "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("Edges whose faces meet at more than this angle stay sharp. 180 = off.");
+  ImGui::EndDisabled();
+
+  ImGui::Separator();
+  ArrowSettings& a = settings.arrows;
+  changed |= ImGui::Checkbox("Normal arrows", &a.show);
+  helpMarker("Show the normals as lines (per vertex, or per triangle for face normals). Key: W");
+  ImGui::BeginDisabled(!a.show);
+  changed |= ImGui::SliderFloat("Length", &a.length, 0.005f, 1.0f, "%.3f",
+                                ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("As a fraction of the scene's bounding radius.");
+  changed |= ImGui::ColorEdit3("Arrow colour", &a.color.x);
+  ImGui::EndDisabled();
+  ImGui::PopItemWidth();
+  return changed;
+}
+
+bool shadingPanel(Settings& settings) {
+  bool changed = false;
+  ImGui::TextUnformatted("Shading");
+  ImGui::SameLine(90.0f);
+  if (ImGui::RadioButton("per fragment", settings.shading == Shading::Fragment)) {
+    changed |= settings.shading != Shading::Fragment;
+    settings.shading = Shading::Fragment;
+  }
+  ImGui::SameLine();
+  if (ImGui::RadioButton("per vertex", settings.shading == Shading::Vertex)) {
+    changed |= settings.shading != Shading::Vertex;
+    settings.shading = Shading::Vertex;
+  }
+  helpMarker(
+      "Per fragment: the normal is interpolated and renormalized per pixel (the seed, Phong "
+      "shading). Per vertex: the lighting is computed at the vertices and interpolated (Gouraud). Key: G");
+  ImGui::PushItemWidth(-90.0f);
+  static const NormalMatrixMode nms[] = {NormalMatrixMode::InverseTranspose, NormalMatrixMode::World};
+  static const char* const nmNames[] = {"inverse transpose", "world matrix (seed)"};
+  changed |= enumCombo("Normal matrix", settings.normalMatrix, nms, nmNames);
+  helpMarker(
+      "How normals reach world space. The seed uses the world matrix itself, which is wrong under "
+      "non-uniform scale; the inverse transpose is right.");
+  static const ViewMode views[] = {ViewMode::Combined, ViewMode::Ambient, ViewMode::Diffuse, ViewMode::Cosine,
+                                   ViewMode::Normals};
+  static const char* const viewNames[] = {"1 combined", "2 ambient term", "3 diffuse term", "4 max(0, N.L)",
+                                          "5 normals as colours"};
+  changed |= enumCombo("View", settings.view, views, viewNames);
+  helpMarker(
+      "What the pixels show: the seed's sum, one of its two terms, the raw cosine as grey, or the "
+      "normal as a colour. Keys 1-5, V cycles.");
+  glm::vec4& bg = settings.output.background;
+  changed |= ImGui::ColorEdit3("Background", &bg.x);
+  ImGui::PopItemWidth();
+  return changed;
+}
+
+void cosineLawDrawing(float angleDeg, float cosTheta, float width) {
+  const float h = width * 0.55f;
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(width, h));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + h), IM_COL32(28, 30, 36, 255), 4.0f);
+  const ImVec2 o(p0.x + width * 0.42f, p0.y + h * 0.82f);
+  const float len = h * 0.65f;
+  // The surface, and the normal straight up.
+  dl->AddLine(ImVec2(p0.x + 8.0f, o.y), ImVec2(p0.x + width - 8.0f, o.y), IM_COL32(170, 170, 170, 255), 2.0f);
+  dl->AddLine(o, ImVec2(o.x, o.y - len), IM_COL32(110, 200, 255, 255), 2.0f);
+  dl->AddText(ImVec2(o.x + 3.0f, o.y - len - 2.0f), IM_COL32(110, 200, 255, 255), "N");
+  // The direction toward the light at the angle, on the right.
+  const float a = std::clamp(angleDeg, 0.0f, 180.0f) * kPi / 180.0f;
+  const ImVec2 l(o.x + std::sin(a) * len, o.y - std::cos(a) * len);
+  dl->AddLine(o, l, IM_COL32(255, 200, 40, 255), 2.0f);
+  dl->AddCircleFilled(l, 4.0f, IM_COL32(255, 200, 40, 255));
+  dl->AddText(ImVec2(l.x + 4.0f, l.y - 6.0f), IM_COL32(255, 200, 40, 255), "L");
+  // The angle θ as an arc.
+  const int steps = 16;
+  for (int i = 0; i < steps; ++i) {
+    const float t0 = a * i / steps, t1 = a * (i + 1) / steps, r = len * 0.3f;
+    dl->AddLine(ImVec2(o.x + std::sin(t0) * r, o.y - std::cos(t0) * r),
+                ImVec2(o.x + std::sin(t1) * r, o.y - std::cos(t1) * r), IM_COL32(230, 230, 230, 255), 1.5f);
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f deg", angleDeg);
+  dl->AddText(ImVec2(o.x + 6.0f, o.y - len * 0.3f - 14.0f), IM_COL32(230, 230, 230, 255), buf);
+  // cos θ: the light's projection on N, and a bar of the diffuse factor.
+  if (angleDeg < 90.0f) {
+    const ImVec2 foot(o.x, l.y);
+    dl->AddLine(l, foot, IM_COL32(255, 200, 40, 110), 1.0f);
+    dl->AddLine(ImVec2(o.x - 3.0f, o.y), ImVec2(o.x - 3.0f, foot.y), IM_COL32(255, 255, 255, 220), 3.0f);
+  }
+  const float barX = p0.x + width - 26.0f, barTop = o.y - len;
+  dl->AddRect(ImVec2(barX, barTop), ImVec2(barX + 12.0f, o.y), IM_COL32(120, 120, 120, 255));
+  dl->AddRectFilled(ImVec2(barX, o.y - len * std::clamp(cosTheta, 0.0f, 1.0f)), ImVec2(barX + 12.0f, o.y),
+                    IM_COL32(240, 240, 240, 255));
+  std::snprintf(buf, sizeof buf, "cos %.3f", cosTheta);
+  dl->AddText(ImVec2(p0.x + 8.0f, p0.y + 4.0f), IM_COL32(230, 230, 230, 255), buf);
+  if (angleDeg >= 90.0f)
+    dl->AddText(ImVec2(p0.x + 8.0f, p0.y + 20.0f), IM_COL32(255, 130, 110, 255),
+                "facing away: max(0, .) = 0");
+}
+
+void probeContents(const ProbeSample& s, const Settings& settings) {
+  if (!s.valid) {
+    ImGui::TextDisabled("Hover the model to probe a pixel.");
+    return;
+  }
+  ImGui::Text("N  %+.3f %+.3f %+.3f", s.normal.x, s.normal.y, s.normal.z);
+  ImGui::Text("L  %+.3f %+.3f %+.3f  (toward the light)", s.toLight.x, s.toLight.y, s.toLight.z);
+  ImGui::Text("angle %.2f deg   cos = %.4f%s", s.angleDeg, s.cosTheta,
+              settings.shading == Shading::Vertex ? " (interpolated)" : "");
+  auto swatch = [](const char* label, const glm::vec3& c) {
+    ImGui::ColorButton(label, ImVec4(std::min(c.r, 1.0f), std::min(c.g, 1.0f), std::min(c.b, 1.0f), 1.0f),
+                       ImGuiColorEditFlags_NoTooltip, ImVec2(14.0f, 14.0f));
+    ImGui::SameLine();
+    ImGui::Text("%-8s %.3f %.3f %.3f", label, c.r, c.g, c.b);
+  };
+  swatch("surface", s.surface);
+  swatch("ambient", s.ambient);
+  swatch("diffuse", s.diffuse);
+  swatch("= pixel", s.result);
+  ImGui::TextDisabled("pixel = surface x colour x (ambient + diffuse x cos)");
+  cosineLawDrawing(s.angleDeg, s.cosTheta, std::max(160.0f, ImGui::GetContentRegionAvail().x));
+}
+
+void helpWindow(bool* open) {
+  if (!*open) return;
+  ImGui::SetNextWindowSize(ImVec2(420.0f, 470.0f), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Help", open)) {
+    ImGui::End();
+    return;
+  }
+  static const char* const rows[][2] = {
+      {"Left drag", "orbit the camera"},
+      {"Right / middle drag", "pan"},
+      {"Wheel", "zoom"},
+      {"Double-click model", "orbit around that point"},
+      {"Drag the sun", "turn the light (arcball); past the rim = behind"},
+      {"Ctrl + left drag", "turn the light from anywhere"},
+      {"Shift while turning", "snap to 15 degrees"},
+      {"Arrow keys", "light azimuth / elevation by 15 degrees"},
+      {"F", "frame the model"},
+      {"A / S", "ambient +/- 0.05"},
+      {"Z / X", "diffuse +/- 0.05"},
+      {"N", "face / vertex normals"},
+      {"G", "shading per fragment / per vertex"},
+      {"W", "normal arrows on / off"},
+      {"1 .. 5, V", "view mode: combined, ambient, diffuse, cosine, normals"},
+      {"L", "light follows camera"},
+      {"P", "pixel probe"},
+      {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo (also Ctrl+Y)"},
+      {"Ctrl+O", "open a model"},
+      {"Ctrl+S / Ctrl+Shift+S", "save the light setup / save as"},
+      {"Ctrl+L", "load a light setup"},
+      {"Ctrl+E", "export glTF"},
+      {"F12 / Ctrl+F12", "screenshot with the last options / choose options"},
+      {"H or F1", "this help"},
+  };
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    ImGui::TableSetupColumn("Key", ImGuiTableColumnFlags_WidthFixed, 150.0f);
+    ImGui::TableSetupColumn("Does");
+    for (const auto& r : rows) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r[0]);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r[1]);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Separator();
+  ImGui::TextWrapped(
+      "Drop a .gltf/.glb on the window to open it, or a .json / LightLab .png to load its "
+      "light setup. Keys act when the mouse is not typing in a field.");
+  ImGui::End();
+}
+
+}  // namespace lightlab

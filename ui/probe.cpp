@@ -1,0 +1,200 @@
+#include "probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "arcball.hpp"
+
+namespace lightlab {
+
+Ray pixelRay(const glm::mat4& view, const glm::mat4& proj, glm::vec2 pixel, glm::vec2 viewportSize) {
+  const glm::mat4 inv = glm::inverse(proj * view);
+  const float x = 2.0f * pixel.x / std::max(viewportSize.x, 1.0f) - 1.0f;
+  const float y = 1.0f - 2.0f * pixel.y / std::max(viewportSize.y, 1.0f);
+  glm::vec4 a = inv * glm::vec4(x, y, -1.0f, 1.0f);
+  glm::vec4 b = inv * glm::vec4(x, y, 1.0f, 1.0f);
+  Ray r;
+  if (a.w == 0.0f || b.w == 0.0f) return r;
+  const glm::vec3 pa = glm::vec3(a) / a.w, pb = glm::vec3(b) / b.w;
+  r.origin = pa;
+  glm::vec3 d;
+  if (normalizedDirection(pb - pa, d)) r.direction = d;
+  return r;
+}
+
+bool projectToPixel(const glm::mat4& view, const glm::mat4& proj, const glm::vec3& world,
+                    glm::vec2 viewportSize, glm::vec2& pixel) {
+  const glm::vec4 c = proj * view * glm::vec4(world, 1.0f);
+  if (!(c.w > 0.0f)) return false;
+  const glm::vec3 ndc = glm::vec3(c) / c.w;
+  pixel = {(ndc.x * 0.5f + 0.5f) * viewportSize.x, (0.5f - ndc.y * 0.5f) * viewportSize.y};
+  return std::isfinite(pixel.x) && std::isfinite(pixel.y);
+}
+
+namespace {
+
+bool rayBox(const Ray& r, const Bounds& b, float maxT) {
+  if (b.empty()) return false;
+  float t0 = 0.0f, t1 = maxT;
+  for (int i = 0; i < 3; ++i) {
+    const float inv = 1.0f / r.direction[i];
+    float tn = (b.min[i] - r.origin[i]) * inv, tf = (b.max[i] - r.origin[i]) * inv;
+    if (tn > tf) std::swap(tn, tf);
+    // NaN (0 * inf) fails both comparisons and leaves the interval unchanged, as wanted.
+    if (tn > t0) t0 = tn;
+    if (tf < t1) t1 = tf;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSource& shaded) {
+  SurfaceHit best;
+  float bestT = std::numeric_limits<float>::max();
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    const MeshInstance& inst = scene.instances[i];
+    if (inst.mesh < 0 || static_cast<std::size_t>(inst.mesh) >= scene.meshes.size()) continue;
+    // Intersect in object space: one matrix per instance instead of one per vertex.
+    const glm::mat4 inv = glm::inverse(inst.world);
+    const glm::vec3 o = glm::vec3(inv * glm::vec4(ray.origin, 1.0f));
+    const glm::vec3 d = glm::vec3(inv * glm::vec4(ray.direction, 0.0f));
+    if (!std::isfinite(o.x + o.y + o.z + d.x + d.y + d.z)) continue;
+    Bounds box;
+    for (const glm::vec3& p : scene.meshes[inst.mesh].positions) box.extend(p);
+    // Parameter t is shared by the object- and world-space rays (affine map, unnormalized d).
+    if (!rayBox(Ray{o, d}, box, bestT)) continue;
+    const ShadedMesh& sm = shaded(inst.mesh);
+    const bool doubleSided =
+        scene.meshes[inst.mesh].material >= 0 &&
+        static_cast<std::size_t>(scene.meshes[inst.mesh].material) < scene.materials.size() &&
+        scene.materials[scene.meshes[inst.mesh].material].doubleSided;
+    const float mirror = glm::determinant(glm::mat3(inst.world)) < 0.0f ? -1.0f : 1.0f;
+    const std::size_t tris = sm.indices.size() / 3;
+    for (std::size_t t = 0; t < tris; ++t) {
+      const std::uint32_t i0 = sm.indices[3 * t], i1 = sm.indices[3 * t + 1], i2 = sm.indices[3 * t + 2];
+      if (i0 >= sm.vertices.size() || i1 >= sm.vertices.size() || i2 >= sm.vertices.size()) continue;
+      const glm::vec3 p0 = sm.vertices[i0].m_pos, e1 = sm.vertices[i1].m_pos - p0,
+                      e2 = sm.vertices[i2].m_pos - p0;
+      // Möller–Trumbore.
+      const glm::vec3 pv = glm::cross(d, e2);
+      const float det = glm::dot(e1, pv);
+      if (det == 0.0f || !std::isfinite(det)) continue;
+      const float invDet = 1.0f / det;
+      const glm::vec3 tv = o - p0;
+      const float u = glm::dot(tv, pv) * invDet;
+      if (u < 0.0f || u > 1.0f) continue;
+      const glm::vec3 qv = glm::cross(tv, e1);
+      const float v = glm::dot(d, qv) * invDet;
+      if (v < 0.0f || u + v > 1.0f) continue;
+      const float dist = glm::dot(e2, qv) * invDet;
+      if (!(dist > 0.0f) || dist >= bestT) continue;
+      // det > 0: the ray meets the counter-clockwise (front) side in object space.
+      const bool back = (det * mirror) < 0.0f;
+      if (back && !doubleSided) continue;
+      bestT = dist;
+      best.hit = true;
+      best.distance = dist;
+      best.instance = static_cast<int>(i);
+      best.triangle = static_cast<int>(t);
+      best.barycentric = {1.0f - u - v, u, v};
+      best.position = ray.origin + dist * ray.direction;
+      best.backFace = back;
+    }
+  }
+  return best;
+}
+
+glm::mat3 probeNormalMatrix(const glm::mat4& world, NormalMatrixMode mode) {
+  const glm::mat3 m(world);
+  if (mode == NormalMatrixMode::World) return m;
+  const float det = glm::determinant(m);
+  if (det == 0.0f || !std::isfinite(det)) return m;
+  return glm::transpose(glm::inverse(m));
+}
+
+namespace {
+
+glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback) {
+  glm::vec3 out;
+  return normalizedDirection(v, out) ? out : fallback;
+}
+
+glm::vec4 sampleImage(const Image& img, glm::vec2 uv) {
+  if (img.width <= 0 || img.height <= 0 ||
+      img.rgba.size() < static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4)
+    return glm::vec4(1.0f);
+  auto wrap = [](float f, int n) {
+    if (!std::isfinite(f)) return 0;
+    const float w = f - std::floor(f);
+    return std::clamp(static_cast<int>(w * static_cast<float>(n)), 0, n - 1);
+  };
+  const int x = wrap(uv.x, img.width), y = wrap(uv.y, img.height);
+  const std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4];
+  return glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
+}
+
+}  // namespace
+
+ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const ShadedMesh& shaded,
+                         const Settings& settings) {
+  ProbeSample s;
+  if (!hit.hit || hit.instance < 0 || static_cast<std::size_t>(hit.instance) >= scene.instances.size())
+    return s;
+  const std::size_t t = static_cast<std::size_t>(hit.triangle);
+  if (3 * t + 2 >= shaded.indices.size()) return s;
+  const MeshInstance& inst = scene.instances[hit.instance];
+  const Mesh& mesh = scene.meshes[inst.mesh];
+  const std::uint32_t idx[3] = {shaded.indices[3 * t], shaded.indices[3 * t + 1], shaded.indices[3 * t + 2]};
+  for (std::uint32_t i : idx)
+    if (i >= shaded.vertices.size()) return s;
+  const glm::vec3 w = hit.barycentric;
+  const glm::mat3 nm = probeNormalMatrix(inst.world, settings.normalMatrix);
+  const float flip = hit.backFace ? -1.0f : 1.0f;
+
+  glm::vec3 light;
+  const DirectionalLight& L = settings.light;
+  s.toLight = unitOr(-L.direction, glm::vec3(0.0f, 0.0f, 1.0f));
+  auto cosine = [&](const glm::vec3& n) { return std::max(0.0f, glm::dot(n, s.toLight)); };
+
+  glm::vec3 n[3];
+  for (int k = 0; k < 3; ++k) n[k] = unitOr(flip * (nm * shaded.vertices[idx[k]].m_normal), kFallbackNormal);
+  s.normal =
+      unitOr(w.x * nm * shaded.vertices[idx[0]].m_normal + w.y * nm * shaded.vertices[idx[1]].m_normal +
+                 w.z * nm * shaded.vertices[idx[2]].m_normal,
+             kFallbackNormal) *
+      flip;
+  if (settings.shading == Shading::Vertex) {
+    // Gouraud: the cosine is evaluated at the corners and interpolated, as the vertex shader does.
+    s.cosTheta = w.x * cosine(n[0]) + w.y * cosine(n[1]) + w.z * cosine(n[2]);
+  } else {
+    s.cosTheta = cosine(s.normal);
+  }
+  s.angleDeg = std::acos(std::clamp(glm::dot(s.normal, s.toLight), -1.0f, 1.0f)) * 180.0f / 3.14159265358979f;
+
+  glm::vec4 surface(1.0f);
+  if (mesh.material >= 0 && static_cast<std::size_t>(mesh.material) < scene.materials.size()) {
+    const Material& m = scene.materials[mesh.material];
+    surface *= m.baseColorFactor;
+    if (m.baseColorTexture >= 0 && static_cast<std::size_t>(m.baseColorTexture) < scene.images.size()) {
+      const glm::vec2 uv = w.x * shaded.vertices[idx[0]].m_tex + w.y * shaded.vertices[idx[1]].m_tex +
+                           w.z * shaded.vertices[idx[2]].m_tex;
+      surface *= sampleImage(scene.images[m.baseColorTexture], uv);
+    }
+  }
+  if (shaded.colors.size() == shaded.vertices.size()) {
+    surface *= w.x * shaded.colors[idx[0]] + w.y * shaded.colors[idx[1]] + w.z * shaded.colors[idx[2]];
+  }
+  s.surface = glm::vec3(surface);
+  light = L.color;
+  s.ambient = s.surface * light * L.ambientIntensity;
+  s.diffuse = s.surface * light * L.diffuseIntensity * s.cosTheta;
+  s.result = glm::clamp(s.ambient + s.diffuse, 0.0f, 1.0f);
+  s.position = hit.position;
+  s.valid = true;
+  return s;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,64 @@
+#pragma once
+// CPU picking and the pixel probe: which triangle is under the mouse, and how the seed's lighting
+// splits that pixel's colour into ambient and diffuse parts. No GL, so it runs in unit tests.
+#include <functional>
+#include <glm/glm.hpp>
+
+#include "normals.hpp"
+#include "scene.hpp"
+#include "settings.hpp"
+
+namespace lightlab {
+
+struct Ray {
+  glm::vec3 origin{0.0f};
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  ///< unit
+};
+
+/// The world-space ray through `pixel` (top-left origin, pixel centres at +0.5) of a viewport.
+Ray pixelRay(const glm::mat4& view, const glm::mat4& proj, glm::vec2 pixel, glm::vec2 viewportSize);
+
+/// Projects a world point to viewport pixels (top-left origin); false if behind the camera.
+bool projectToPixel(const glm::mat4& view, const glm::mat4& proj, const glm::vec3& world,
+                    glm::vec2 viewportSize, glm::vec2& pixel);
+
+/// The nearest visible triangle along a ray.
+struct SurfaceHit {
+  bool hit = false;
+  float distance = 0.0f;  ///< along the ray, world units
+  int instance = -1;
+  int triangle = -1;            ///< index into the shaded mesh's triangles
+  glm::vec3 barycentric{0.0f};  ///< weights of the triangle's three vertices
+  glm::vec3 position{0.0f};     ///< world
+  bool backFace = false;
+};
+
+/// The vertex streams the renderer draws for scene mesh `mesh` (its normals under the current settings).
+using ShadedMeshSource = std::function<const ShadedMesh&(int mesh)>;
+
+/// Casts `ray` against every instance. Back faces of single-sided materials are skipped, as the
+/// renderer culls them.
+SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSource& shaded);
+
+/// The normal matrix as the renderer builds it (the inverse transpose, or the world matrix itself).
+glm::mat3 probeNormalMatrix(const glm::mat4& world, NormalMatrixMode mode);
+
+/// What the probe shows for one pixel: the quantities of the seed's equation there.
+struct ProbeSample {
+  bool valid = false;
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  ///< world, unit: what the lighting uses
+  glm::vec3 toLight{0.0f};             ///< -direction, unit
+  float angleDeg = 0.0f;               ///< between normal and toLight
+  float cosTheta = 0.0f;    ///< max(0, N·L) as the pixel uses it (interpolated for vertex shading)
+  glm::vec3 surface{1.0f};  ///< texture × factor × vertex colour
+  glm::vec3 ambient{0.0f};  ///< surface × colour × ambient
+  glm::vec3 diffuse{0.0f};  ///< surface × colour × diffuse × cos θ
+  glm::vec3 result{0.0f};   ///< clamp(ambient + diffuse)
+};
+
+/// Evaluates the lighting at `hit` as the shaders do for `settings` (fragment or vertex shading).
+ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const ShadedMesh& shaded,
+                         const Settings& settings);
+
+}  // namespace lightlab
