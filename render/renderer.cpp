@@ -1,5 +1,7 @@
 #include "renderer.hpp"
 
+#include <stb/stb_image_resize.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -162,12 +164,29 @@ struct Renderer::Impl {
     glBindVertexArray(0);
   }
 
+  // Mipmaps are made on the CPU with stb_image_resize: llvmpipe's glGenerateMipmap compiles a blit
+  // shader first, which costs a one-shot render about 100 ms; a 1024x1024 pyramid of levels costs ~5 ms.
   void uploadTexture(GpuTexture& t, const Image& image, bool srgb) {
     glBindTexture(GL_TEXTURE_2D, t.texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height, 0, GL_RGBA,
-                 GL_UNSIGNED_BYTE, image.rgba.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
+    const GLenum format = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+    glTexImage2D(GL_TEXTURE_2D, 0, format, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.rgba.data());
+    std::vector<std::uint8_t> level = image.rgba, next;
+    int w = image.width, h = image.height, mip = 0;
+    while (w > 1 || h > 1) {
+      const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+      next.resize(std::size_t(nw) * nh * 4);
+      if (srgb)
+        stbir_resize_uint8_srgb(level.data(), w, h, 0, next.data(), nw, nh, 0, 4, 3, 0);
+      else
+        stbir_resize_uint8(level.data(), w, h, 0, next.data(), nw, nh, 0, 4);
+      glTexImage2D(GL_TEXTURE_2D, ++mip, format, nw, nh, 0, GL_RGBA, GL_UNSIGNED_BYTE, next.data());
+      level.swap(next);
+      w = nw;
+      h = nh;
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mip);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);

@@ -51,7 +51,7 @@ struct CameraSettings {
 struct OutputSettings {
   int width = 1280;
   int height = 720;
-  int msaa = 4;  ///< samples; 0 or 1 = off
+  int msaa = 0;  ///< samples; 0 or 1 = off (the seed has none; 4x costs ~15 ms a 720p frame on llvmpipe)
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  ///< alpha 0 = transparent
   bool srgb = false;  ///< decode sRGB textures and encode the output (the seed has no gamma)
   int pngCompression = 1;  ///< zlib level 0-9: 1 is fast and only a little larger
