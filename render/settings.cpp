@@ -420,7 +420,7 @@ void validateSettings(const Settings& s, const std::string& source) {
   static constexpr int kMsaa[] = {0, 1, 2, 4, 8, 16};
   if (std::find(std::begin(kMsaa), std::end(kMsaa), o.msaa) == std::end(kMsaa))
     fail("output.msaa must be 0, 1, 2, 4, 8 or 16 (got " + std::to_string(o.msaa) + ")");
-  if (!finite(o.background) || !nonNegative(o.background) || o.background.a > 1.0f)
+  if (!finite(o.background) || !nonNegative(o.background) || o.background.w > 1.0f)
     fail("output.background must be finite, not negative, with alpha at most 1");
   if (o.pngCompression < 0 || o.pngCompression > 9)
     fail("output.pngCompression must be 0-9 (got " + std::to_string(o.pngCompression) + ")");

@@ -178,7 +178,7 @@ TEST(Settings, ValidateRejectsNonFinite) {
   s.light.diffuseIntensity = std::numeric_limits<float>::quiet_NaN();
   EXPECT_THROW(validateSettings(s, "x"), Error);
   s = Settings{};
-  s.output.background.r = std::numeric_limits<float>::infinity();
+  s.output.background.x = std::numeric_limits<float>::infinity();
   EXPECT_THROW(validateSettings(s, "x"), Error);
 }
 
