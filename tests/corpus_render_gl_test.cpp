@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "error.hpp"
 #include "gl_test_util.hpp"
 #include "gltf_loader.hpp"
 
@@ -24,12 +25,22 @@ std::vector<std::string> corpusFiles() {
 class CorpusRender : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CorpusRender, LoadsAndDrawsWithoutBlackSpeckles) {
+  // Validator-clean, but tinygltf 2.7 refuses an index accessor without a bufferView before we see it;
+  // the corpus README asks for a clean error there.
+  if (std::filesystem::path(GetParam()).filename() == "mesh__valid.gltf") {
+    try {
+      loadScene(GetParam());
+      FAIL() << "expected tinygltf to refuse it";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(GetParam() + ": ", 0), 0u) << e.what();
+    }
+    return;
+  }
   Scene scene;
   try {
     scene = loadScene(GetParam());
   } catch (const Error& e) {
-    // The loader's own tests say which valid files tinygltf cannot read; those must fail cleanly.
-    GTEST_SKIP() << "not loadable: " << e.what();
+    FAIL() << e.what();
   }
   Settings s;
   s.output.width = s.output.height = 96;

@@ -83,8 +83,9 @@ TEST(HardCases, DegenerateAndSliverTrianglesLeaveNoSpeckles) {
         Settings s = settingsFor(mode, w);
         s.shading = shading;
         const std::string what = std::string(toString(mode)) + "/" + toString(w) + "/" + toString(shading);
-        // The framed unit sphere covers pi/4 of the square's inscribed circle area and more.
-        EXPECT_GT(expectNoSpeckles(scene, s, what), std::size_t(0.4 * kSize * kSize)) << what;
+        // Framing fits the bounding box's sphere (radius sqrt 3 for the unit sphere) in the view, so the
+        // sphere covers pi / 12 = 26% of a square image, a little less with its faceted silhouette.
+        EXPECT_GT(expectNoSpeckles(scene, s, what), std::size_t(0.22 * kSize * kSize)) << what;
       }
 }
 
@@ -105,9 +106,9 @@ TEST(HardCases, HugeTinyAndFarScenesAreFramedAndLit) {
     for (NormalMode mode : {NormalMode::File, NormalMode::Vertex}) {
       const std::string what = std::string(c.name) + "/" + toString(mode);
       const std::size_t covered = expectNoSpeckles(scene, settingsFor(mode, Weighting::Area), what);
-      EXPECT_GT(covered,
-                std::size_t(c.name == std::string("squashed") ? 0.02 * kSize * kSize : 0.4 * kSize * kSize))
-          << what;
+      // Squashed to 1/20 in Y, the sphere is an ellipse of area pi * 0.05 in a framed view 2 sqrt 2 wide: 2%.
+      const double share = c.name == std::string("squashed") ? 0.015 : 0.22;
+      EXPECT_GT(covered, std::size_t(share * kSize * kSize)) << what;
     }
   }
 }
