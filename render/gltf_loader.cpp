@@ -34,7 +34,7 @@ constexpr int kMaxImageSide = 16384;
 // tinygltf takes sizes as unsigned int; stay well below that and below what a desktop can hold.
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 31;
 // An accessor without a bufferView is all zeros, so nothing in the file bounds its count.
-constexpr std::uint64_t kMaxImplicitElements = std::uint64_t(1) << 24;
+constexpr std::uint64_t kMaxImplicitBytes = std::uint64_t(1) << 26;
 constexpr double kUnitTolerance = 1e-3;
 
 constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
@@ -232,7 +232,7 @@ float readComponent(const unsigned char* p, int componentType, bool normalized) 
 struct CallbackContext {
   std::string baseDir;  // absolute folder of the model, no trailing slash unless it is "/"
   bool allowExternalUris = false;
-  std::vector<std::string> refusedUris;
+  std::vector<std::string> refusedUris;  // the reasons, naming each URI
   std::vector<std::string> warnings;
   const tinygltf::Model* model = nullptr;
 };
@@ -293,8 +293,11 @@ std::string fsExpandFilePath(const std::string& joined, void* user) {
     external = !normal.empty() && *normal.begin() == "..";
   }
   if (external && !ctx->allowExternalUris) {
-    if (std::find(ctx->refusedUris.begin(), ctx->refusedUris.end(), uri) == ctx->refusedUris.end()) {
-      ctx->refusedUris.push_back(uri);
+    if (ctx->refusedUris.empty()) {
+      ctx->refusedUris.push_back(
+          "URI '" + uri + "' " +
+          (uriPath.is_absolute() ? "is an absolute path" : "leaves the model's folder") +
+          "; external files are refused unless allowExternalUris is set");
     }
     return std::string();
   }
@@ -681,9 +684,10 @@ class Converter {
              " is not a multiple of its component size " + std::to_string(cs));
       }
       if (acc.bufferView == -1) {
-        if (acc.count > kMaxImplicitElements) {
-          fail(label + " has no bufferView and declares " + std::to_string(acc.count) + " elements (limit " +
-               std::to_string(kMaxImplicitElements) + ")");
+        if (!fitsIn(0, acc.count, elem, kMaxImplicitBytes)) {
+          fail(label + " has no bufferView and declares " + std::to_string(acc.count) + " elements of " +
+               std::to_string(elem) + " bytes (the limit for implicit zeros is " +
+               std::to_string(kMaxImplicitBytes) + " bytes)");
         }
       } else {
         checkIndex(acc.bufferView, m_model.bufferViews.size(), label + " bufferView", false);
@@ -1107,7 +1111,7 @@ class Converter {
   void checkAccessorFloats() {
     for (std::size_t i = 0; i < m_model.accessors.size(); ++i) {
       const auto& acc = m_model.accessors[i];
-      if (acc.componentType != kFloat) continue;
+      if (acc.componentType != kFloat || (acc.bufferView == -1 && !acc.sparse.isSparse)) continue;
       if (m_usedAsNormal[i] && !m_usedOtherwise[i]) continue;
       const std::vector<float> values = readFloats(i);
       const int nc = componentCount(acc.type);
@@ -1411,8 +1415,7 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options) {
                          : loader.LoadASCIIFromString(&model, &err, &warn, json.data(),
                                                       static_cast<unsigned int>(json.size()), ctx.baseDir);
   if (!ctx.refusedUris.empty()) {
-    throw Error(path, "URI '" + ctx.refusedUris.front() +
-                          "' is absolute or leaves the model's folder (allowExternalUris is off)");
+    throw Error(path, ctx.refusedUris.front());
   }
   // tinygltf 2.7 sometimes returns true with an error set (e.g. primitives without attributes).
   if (!ok || !err.empty()) {

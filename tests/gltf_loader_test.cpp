@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -411,6 +412,20 @@ TEST(GltfLoaderFixtures, HugeAccessorCountIsRejectedBeforeAllocating) {
   EXPECT_NE(message.find("bufferView 0 holds 36"), std::string::npos) << message;
 }
 
+TEST(GltfLoaderFixtures, HugeImplicitAccessorIsRejected) {
+  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_implicit";
+  fs::create_directories(dir);
+  const std::string path = (dir / "implicit.gltf").string();
+  // No bufferView means all zeros, so only the loader's own limit stands between this and 13 TB.
+  std::ofstream(path) << R"({"asset":{"version":"2.0"},"nodes":[{"mesh":0}],)"
+                      << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+                      << R"("accessors":[{"componentType":5126,"count":1099511627776,"type":"VEC3"}]})";
+  const std::string message = loadError(path);
+  EXPECT_NE(message.find("has no bufferView and declares 1099511627776 elements"), std::string::npos)
+      << message;
+  fs::remove_all(dir);
+}
+
 TEST(GltfLoaderFixtures, MirroredNodeHasNegativeDeterminant) {
   const Scene scene = loadScene(fixture("mirrored_node.gltf"));
   ASSERT_EQ(scene.instances.size(), 1u);
@@ -429,6 +444,108 @@ TEST(GltfLoaderFixtures, DeepHierarchyIsRejected) {
   out << "]}";
   out.close();
   EXPECT_NE(loadError(path).find("nested deeper than 64"), std::string::npos) << loadError(path);
+  fs::remove_all(dir);
+}
+
+TEST(GltfLoaderFixtures, BadNormalsAreKeptWithWarnings) {
+  const Scene scene = loadScene(fixture("bad_normals.gltf"));
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  ASSERT_EQ(scene.meshes[0].normals.size(), 3u);
+  expectVec3(scene.meshes[0].normals[1], {0, 0, 0});
+  EXPECT_TRUE(hasWarning(scene, "1 of 3 NORMALs have zero or non-finite length"));
+  EXPECT_TRUE(hasWarning(scene, "1 of 3 NORMALs are not unit length"));
+}
+
+TEST(GltfLoaderFixtures, MissingTextureFileBecomesWhiteWithWarning) {
+  const Scene scene = loadScene(fixture("missing_texture.gltf"));
+  ASSERT_EQ(scene.images.size(), 1u);
+  EXPECT_EQ(scene.images[0].rgba, (std::vector<std::uint8_t>{255, 255, 255, 255}));
+  EXPECT_TRUE(hasWarning(scene, "missing_texture.png"));
+  ASSERT_EQ(scene.materials.size(), 1u);
+  EXPECT_EQ(scene.materials[0].baseColorFactor, glm::vec4(1, 0.5f, 0.25f, 1));
+  EXPECT_TRUE(scene.materials[0].doubleSided);
+  EXPECT_EQ(scene.meshes[0].material, 0);
+}
+
+// --- The corpus defects that tinygltf hides behind "'uri' is missing" -----------------------------------
+
+/// Writes a copy of a corpus file whose uri-less buffers get zero-filled data URIs, so the loader reaches
+/// the defect the validator test is about.
+std::string withZeroBuffers(const std::string& name, const fs::path& dir) {
+  std::ifstream in(invalid(name));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  for (auto& buffer : doc["buffers"]) {
+    const std::size_t n = buffer["byteLength"].get<std::size_t>();
+    std::string b64(4 * ((n + 2) / 3), 'A');
+    if (n % 3 == 1) b64.replace(b64.size() - 2, 2, "==");
+    if (n % 3 == 2) b64.back() = '=';
+    buffer["uri"] = "data:application/octet-stream;base64," + b64;
+  }
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << doc.dump();
+  return path;
+}
+
+class HiddenDefect : public testing::TestWithParam<ReasonCase> {};
+
+TEST_P(HiddenDefect, IsFoundOnceTheBufferExists) {
+  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_hidden";
+  const std::string message = loadError(withZeroBuffers(GetParam().file, dir));
+  EXPECT_NE(message.find(GetParam().reason), std::string::npos) << message;
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, HiddenDefect,
+    testing::Values(
+        ReasonCase{"accessor__alignment.gltf", "byteOffset 1 is not a multiple of its component size 4"},
+        ReasonCase{"accessor__small_stride.gltf", "element is 16 bytes but bufferView 0 has byteStride 4"},
+        ReasonCase{"accessor__invalid_sparse_count_and_stride.gltf", "sparse count 2 must be in 1..1"},
+        ReasonCase{"mesh__indices_bytestride.gltf", "has byteStride 12; index views must be tightly packed"}),
+    [](const testing::TestParamInfo<ReasonCase>& param) {
+      std::string s = param.param.file;
+      for (char& c : s) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return s;
+    });
+
+// --- Robustness ---------------------------------------------------------------------------------------
+
+// Single-byte corruptions and truncations of every valid file must load or throw Error, nothing else.
+TEST(GltfLoaderRobustness, CorruptedValidFilesNeverCrash) {
+  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_fuzz";
+  fs::create_directories(dir);
+  std::uint32_t seed = 12345;
+  const auto next = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return seed >> 8;
+  };
+  const char kDigits[] = "0123456789-.e9";
+  std::size_t loads = 0;
+  for (const std::string& name : listFiles(kCorpus + "/valid", {})) {
+    std::ifstream in(valid(name), std::ios::binary);
+    const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string path = (dir / name).string();
+    for (int round = 0; round < 40; ++round) {
+      std::string bytes = original;
+      if (round % 8 == 7) {
+        bytes.resize(next() % bytes.size());
+      } else {
+        const std::size_t at = next() % bytes.size();
+        // Digits hit counts, offsets and indices far more often than random bytes do.
+        bytes[at] = round % 2 ? kDigits[next() % (sizeof kDigits - 1)] : char(next() & 0xFF);
+      }
+      std::ofstream(path, std::ios::binary) << bytes;
+      try {
+        loadScene(path);
+      } catch (const Error&) {
+      }
+      ++loads;
+    }
+  }
+  EXPECT_GT(loads, 0u);
   fs::remove_all(dir);
 }
 
