@@ -59,7 +59,7 @@ CLI::Option* addVector(CLI::App& app, const std::string& name, glm::vec<N, float
               throw CLI::ValidationError(name, "expected " + std::to_string(N) + " comma-separated numbers");
           },
           help)
-      ->type_name(N == 4 ? "R,G,B[,A]" : "X,Y,Z");
+      ->type_name(N == 4 ? "R,G,B[,A]" : (name.find("color") != std::string::npos ? "R,G,B" : "X,Y,Z"));
 }
 
 template <typename Enum>
@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "lightlab-render: renders a glTF model (or builtin:NAME) under the seed's directional light to a PNG."};
   app.set_version_flag("--version", std::string("lightlab-render ") + LIGHTLAB_VERSION);
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("lightlab-render: error: ") + e.what() + "\nRun with --help for more information.\n";
+  });
 
   std::string model = "builtin:pyramid";
   std::string output;

@@ -2,6 +2,7 @@
 // (render_floor), run alternately in the same benchmark so machine noise hits both alike.
 // Reported as ratios: lightlab / floor for wall time and for peak resident memory.
 #include <benchmark/benchmark.h>
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
