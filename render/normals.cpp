@@ -1,1 +1,727 @@
 #include "normals.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#if defined(__GNUC__)
+#define LIGHTLAB_FORCE_INLINE inline __attribute__((always_inline))
+#else
+#define LIGHTLAB_FORCE_INLINE inline
+#endif
+
+namespace lightlab {
+namespace {
+
+// A triangle is degenerate when the sine of its largest angle is at most 1e-4 (sin^2 <= 1e-8). The
+// float cross product of edges meeting at angle t has a relative error of about eps/sin(t), so every
+// face kept has a normal good to ~6e-4 rad; faces dropped are thinner than ~1e-4 of their length.
+constexpr float kDegenerateSin2 = 1e-8f;
+// A vertex whose summed contributions are shorter than 1e-5 of their total magnitude has cancelling
+// contributions (or rounding noise only) and gets the fallback normal. Uniform weighting compares
+// with one unit contribution, as its contributions are unit vectors.
+constexpr float kCancelRel2 = 1e-10f;
+// Below this many triangles per thread, starting a thread costs more than it saves.
+constexpr std::size_t kMinTrianglesPerThread = 100000;
+constexpr std::size_t kAutoThreadThreshold = 200000;
+
+constexpr float kPi = 3.14159265358979f;
+constexpr float kHalfPi = 1.57079632679490f;
+
+// Edges, squared lengths and the cross product of one triangle. When corner 0 is sharp the cross
+// product is taken at the corner opposite the longest edge instead: that corner has the largest angle
+// and so the largest sine, which keeps the float cross product accurate for needles whatever their
+// vertex order, and makes the degeneracy test a test of the triangle, not of its first corner.
+struct TriangleGeometry {
+  glm::vec3 e0, e1, e2;  // p1 - p0, p2 - p1, p0 - p2
+  float l0, l1, l2;      // their squared lengths
+  glm::vec3 n;           // twice the area times the unit normal
+  float n2;
+  bool valid;
+};
+
+inline float dot3(const glm::vec3& a, const glm::vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline glm::vec3 cross3(const glm::vec3& a, const glm::vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Off the hot path: the cross product at the largest angle and the degeneracy test; n2 < 0 means
+// degenerate. Small enough to come back in registers.
+struct CarefulCross {
+  glm::vec3 n;
+  float n2;
+};
+
+__attribute__((noinline)) CarefulCross carefulCross(const glm::vec3& p0, const glm::vec3& p1,
+                                                    const glm::vec3& p2) {
+  const glm::vec3 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
+  const float l0 = dot3(e0, e0), l1 = dot3(e1, e1), l2 = dot3(e2, e2);
+  glm::vec3 n = cross3(e2, e0);
+  float la = l2, lb = l0;
+  if (l0 >= l1 && l0 >= l2) {
+    n = cross3(e1, e2);
+    la = l1;
+    lb = l2;
+  } else if (l2 > l1) {
+    n = cross3(e0, e1);
+    la = l0;
+    lb = l1;
+  }
+  const float n2 = dot3(n, n);
+  // Written so that NaN or infinite positions count as degenerate too.
+  const bool valid = n2 > kDegenerateSin2 * la * lb && n2 <= std::numeric_limits<float>::max();
+  return {n, valid ? n2 : -1.0f};
+}
+
+// kAllEdges: also e1 and l1 (angle and Max weights need them).
+template <bool kAllEdges>
+LIGHTLAB_FORCE_INLINE TriangleGeometry triangleGeometry(const glm::vec3& p0, const glm::vec3& p1,
+                                                        const glm::vec3& p2) {
+  TriangleGeometry t;
+  // Subtracting first keeps the result independent of the distance from the origin (and exact by
+  // Sterbenz's lemma when the vertices are within a factor of two of each other per coordinate).
+  t.e0 = p1 - p0;
+  t.e2 = p0 - p2;
+  t.l0 = dot3(t.e0, t.e0);
+  t.l2 = dot3(t.e2, t.e2);
+  if (kAllEdges) {
+    t.e1 = p2 - p1;
+    t.l1 = dot3(t.e1, t.e1);
+  }
+  t.n = cross3(t.e2, t.e0);
+  t.n2 = dot3(t.n, t.n);
+  t.valid = true;
+  // Fast path: corner 0's angle has sin^2 > 1e-4, so its cross product is good to ~1e-5 relative.
+  // The comparison is false for NaN, which takes the careful path and is rejected there.
+  if (__builtin_expect(!(t.n2 > 1e-4f * t.l0 * t.l2 && t.n2 <= std::numeric_limits<float>::max()), 0)) {
+    const CarefulCross c = carefulCross(p0, p1, p2);
+    t.n = c.n;
+    t.n2 = c.n2;
+    t.valid = c.n2 >= 0.0f;
+  }
+  return t;
+}
+
+inline float l1Norm(const glm::vec3& v) {
+  return std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z);
+}
+
+// atan2(y, x) for y >= 0 without a library call: one division, Abramowitz & Stegun 4.4.49 on [0, 1]
+// (|error| <= 2e-8 rad in exact arithmetic) and octant reflection. Evaluated in float, measured
+// against double atan2 over [0, pi]: at most 2.9e-7 rad absolute (the rounding of pi - a), 1.7e-7
+// relative, so the angle weights are as good as acosf's.
+LIGHTLAB_FORCE_INLINE float atan2Positive(float y, float x) {
+  const float ax = std::fabs(x);
+  const float lo = std::min(ax, y);
+  const float hi = std::max(ax, y);
+  const float t = hi > 0.0f ? lo / hi : 0.0f;
+  const float z = t * t;
+  float p = 0.0028662257f;
+  p = p * z - 0.0161657367f;
+  p = p * z + 0.0429096138f;
+  p = p * z - 0.0752896400f;
+  p = p * z + 0.1065626393f;
+  p = p * z - 0.1420889944f;
+  p = p * z + 0.1999355085f;
+  p = p * z - 0.3333314528f;
+  float a = t + t * z * p;
+  if (y > ax) a = kHalfPi - a;
+  if (x < 0.0f) a = kPi - a;
+  return a;
+}
+
+#if defined(__SSE2__)
+// The three corner angles at once: atan2(y, x[i]) for y > 0, the same polynomial as atan2Positive
+// in four lanes (the fourth unused).
+LIGHTLAB_FORCE_INLINE void cornerAngles(float y, float x0, float x1, float x2, float out[4]) {
+  const __m128 x = _mm_set_ps(1.0f, x2, x1, x0);
+  const __m128 vy = _mm_set1_ps(y);
+  const __m128 ax = _mm_andnot_ps(_mm_set1_ps(-0.0f), x);
+  const __m128 t = _mm_div_ps(_mm_min_ps(ax, vy), _mm_max_ps(ax, vy));
+  const __m128 z = _mm_mul_ps(t, t);
+  __m128 p = _mm_set1_ps(0.0028662257f);
+  p = _mm_sub_ps(_mm_mul_ps(p, z), _mm_set1_ps(0.0161657367f));
+  p = _mm_add_ps(_mm_mul_ps(p, z), _mm_set1_ps(0.0429096138f));
+  p = _mm_sub_ps(_mm_mul_ps(p, z), _mm_set1_ps(0.0752896400f));
+  p = _mm_add_ps(_mm_mul_ps(p, z), _mm_set1_ps(0.1065626393f));
+  p = _mm_sub_ps(_mm_mul_ps(p, z), _mm_set1_ps(0.1420889944f));
+  p = _mm_add_ps(_mm_mul_ps(p, z), _mm_set1_ps(0.1999355085f));
+  p = _mm_sub_ps(_mm_mul_ps(p, z), _mm_set1_ps(0.3333314528f));
+  __m128 a = _mm_add_ps(t, _mm_mul_ps(_mm_mul_ps(t, z), p));
+  const __m128 swap = _mm_cmpgt_ps(vy, ax);
+  a = _mm_or_ps(_mm_and_ps(swap, _mm_sub_ps(_mm_set1_ps(kHalfPi), a)), _mm_andnot_ps(swap, a));
+  const __m128 neg = _mm_cmplt_ps(x, _mm_setzero_ps());
+  a = _mm_or_ps(_mm_and_ps(neg, _mm_sub_ps(_mm_set1_ps(kPi), a)), _mm_andnot_ps(neg, a));
+  _mm_storeu_ps(out, a);
+}
+#else
+LIGHTLAB_FORCE_INLINE void cornerAngles(float y, float x0, float x1, float x2, float out[4]) {
+  out[0] = atan2Positive(y, x0);
+  out[1] = atan2Positive(y, x1);
+  out[2] = atan2Positive(y, x2);
+}
+#endif
+
+// The weighted contribution of a valid triangle to each of its corners, and the magnitude of each
+// (an upper bound within sqrt(3), used only for the relative cancellation test).
+template <Weighting W>
+LIGHTLAB_FORCE_INLINE void cornerContributions(const TriangleGeometry& t, glm::vec3 c[3], float m[3]) {
+  if constexpr (W == Weighting::Uniform) {
+    const glm::vec3 u = t.n * (1.0f / std::sqrt(t.n2));
+    c[0] = c[1] = c[2] = u;
+    m[0] = m[1] = m[2] = 1.0f;
+  } else if constexpr (W == Weighting::Area) {
+    const float a = l1Norm(t.n);
+    c[0] = c[1] = c[2] = t.n;
+    m[0] = m[1] = m[2] = a;
+  } else if constexpr (W == Weighting::Angle) {
+    const float len = std::sqrt(t.n2);
+    const glm::vec3 u = t.n * (1.0f / len);
+    // The corner angle is atan2(|a x b|, a . b); |a x b| is the same at all three corners.
+    float a[4];
+    cornerAngles(len, -dot3(t.e0, t.e2), -dot3(t.e0, t.e1), -dot3(t.e1, t.e2), a);
+    const float a0 = a[0], a1 = a[1], a2 = a[2];
+    c[0] = u * a0;
+    c[1] = u * a1;
+    c[2] = u * a2;
+    m[0] = a0;
+    m[1] = a1;
+    m[2] = a2;
+  } else {
+    // Max: n / (|a|^2 |b|^2) with a, b the corner's edges; one reciprocal serves all three corners.
+    const float prod = t.l0 * t.l1 * t.l2;
+    float w0, w1, w2;
+    if (prod >= std::numeric_limits<float>::min() && prod <= std::numeric_limits<float>::max()) {
+      const float r = 1.0f / prod;
+      w0 = t.l1 * r;
+      w1 = t.l2 * r;
+      w2 = t.l0 * r;
+    } else {
+      // Very small or very large meshes: the triple product leaves float range, the pairs do not.
+      w0 = static_cast<float>(1.0 / (double(t.l0) * t.l2));
+      w1 = static_cast<float>(1.0 / (double(t.l0) * t.l1));
+      w2 = static_cast<float>(1.0 / (double(t.l1) * t.l2));
+    }
+    const float a = l1Norm(t.n);
+    c[0] = t.n * w0;
+    c[1] = t.n * w1;
+    c[2] = t.n * w2;
+    m[0] = a * w0;
+    m[1] = a * w1;
+    m[2] = a * w2;
+  }
+}
+
+// A contribution to a vertex owned by another thread, applied after the face pass.
+struct Spill {
+  std::uint32_t v;
+  glm::vec4 c;
+};
+
+// Sums are (x, y, z, magnitude) so one 16-byte add per corner does both.
+struct Accumulator {
+  glm::vec4* sum;
+  std::uint32_t lo = 0, hi = 0;  // the vertex range this thread owns
+  std::vector<Spill>* spill = nullptr;
+};
+
+LIGHTLAB_FORCE_INLINE void add4(glm::vec4& a, const glm::vec4& b) {
+#if defined(__SSE2__)
+  _mm_storeu_ps(&a.x, _mm_add_ps(_mm_loadu_ps(&a.x), _mm_loadu_ps(&b.x)));
+#else
+  a += b;
+#endif
+}
+
+template <bool kRemap, bool kSplit>
+LIGHTLAB_FORCE_INLINE void addCorner(std::uint32_t v, const glm::vec4& c, const std::uint32_t* remap,
+                                     glm::vec4* sum, std::uint32_t lo, std::uint32_t span, Accumulator& acc) {
+  const std::uint32_t r = kRemap ? remap[v] : v;
+  if (kSplit && r - lo >= span) {
+    acc.spill->push_back({r, c});
+    return;
+  }
+  add4(sum[r], c);
+}
+
+template <Weighting W, bool kRemap, bool kSplit>
+void accumulateFaces(const glm::vec3* pos, const std::uint32_t* idx, const std::uint32_t* remap,
+                     std::size_t f0, std::size_t f1, Accumulator& acc) {
+  glm::vec4* sum = acc.sum;
+  const std::uint32_t lo = acc.lo, span = acc.hi - acc.lo;
+  constexpr bool kAllEdges = W == Weighting::Angle || W == Weighting::Max;
+  for (std::size_t f = f0; f < f1; ++f) {
+    const std::uint32_t v0 = idx[3 * f], v1 = idx[3 * f + 1], v2 = idx[3 * f + 2];
+    const TriangleGeometry t = triangleGeometry<kAllEdges>(pos[v0], pos[v1], pos[v2]);
+    if (!t.valid) continue;
+    glm::vec3 c[3];
+    float m[3];
+    cornerContributions<W>(t, c, m);
+    if constexpr (W == Weighting::Uniform || W == Weighting::Area) {
+      const glm::vec4 c4(c[0], m[0]);
+      addCorner<kRemap, kSplit>(v0, c4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v1, c4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v2, c4, remap, sum, lo, span, acc);
+    } else {
+      addCorner<kRemap, kSplit>(v0, glm::vec4(c[0], m[0]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v1, glm::vec4(c[1], m[1]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v2, glm::vec4(c[2], m[2]), remap, sum, lo, span, acc);
+    }
+  }
+}
+
+using AccumulateFn = void (*)(const glm::vec3*, const std::uint32_t*, const std::uint32_t*, std::size_t,
+                              std::size_t, Accumulator&);
+
+template <Weighting W>
+AccumulateFn pickAccumulate(bool remap, bool split) {
+  if (remap) return split ? accumulateFaces<W, true, true> : accumulateFaces<W, true, false>;
+  return split ? accumulateFaces<W, false, true> : accumulateFaces<W, false, false>;
+}
+
+AccumulateFn pickAccumulate(Weighting w, bool remap, bool split) {
+  switch (w) {
+    case Weighting::Uniform:
+      return pickAccumulate<Weighting::Uniform>(remap, split);
+    case Weighting::Area:
+      return pickAccumulate<Weighting::Area>(remap, split);
+    case Weighting::Angle:
+      return pickAccumulate<Weighting::Angle>(remap, split);
+    case Weighting::Max:
+      break;
+  }
+  return pickAccumulate<Weighting::Max>(remap, split);
+}
+
+// m is the summed magnitude of the contributions (the count for uniform weighting, whose contributions
+// are unit, so there m = 1 stands for "at least one").
+inline glm::vec3 finalizeNormal(const glm::vec3& s, float m) {
+  const float len2 = dot3(s, s);
+  const float mm = m * m;
+  if (len2 > kCancelRel2 * mm && mm >= std::numeric_limits<float>::min() &&
+      len2 >= std::numeric_limits<float>::min() && len2 <= std::numeric_limits<float>::max()) {
+    return s * (1.0f / std::sqrt(len2));
+  }
+  // Tiny or huge meshes: dividing by the magnitude first keeps the test free of underflow.
+  if (!(m > 0.0f)) return kFallbackNormal;
+  const glm::vec3 u = s * (1.0f / m);
+  const float ulen2 = dot3(u, u);
+  if (!(ulen2 > kCancelRel2) || !(ulen2 <= std::numeric_limits<float>::max())) return kFallbackNormal;
+  return u * (1.0f / std::sqrt(ulen2));
+}
+
+// Spin-then-yield barrier: the phases are milliseconds long, so a condition variable's wake-up
+// latency would be the larger cost.
+class SpinBarrier {
+ public:
+  explicit SpinBarrier(unsigned n) : m_count(n) {}
+  void arriveAndWait() {
+    const unsigned gen = m_generation.load(std::memory_order_acquire);
+    if (m_waiting.fetch_add(1, std::memory_order_acq_rel) + 1 == m_count) {
+      m_waiting.store(0, std::memory_order_relaxed);
+      m_generation.fetch_add(1, std::memory_order_acq_rel);
+      return;
+    }
+    while (m_generation.load(std::memory_order_acquire) == gen) std::this_thread::yield();
+  }
+
+ private:
+  const unsigned m_count;
+  std::atomic<unsigned> m_waiting{0};
+  std::atomic<unsigned> m_generation{0};
+};
+
+unsigned chooseThreads(std::size_t triangles, unsigned requested) {
+  unsigned t = requested;
+  if (t == 0) {
+    if (triangles < kAutoThreadThreshold) return 1;
+    t = std::max(1u, std::thread::hardware_concurrency());
+    t = std::min<std::size_t>(t, std::max<std::size_t>(1, triangles / kMinTrianglesPerThread));
+  }
+  // Never more threads than chunks of a reasonable size, and never absurd counts.
+  t = static_cast<unsigned>(std::min<std::size_t>(t, std::max<std::size_t>(1, triangles / 4096)));
+  return std::min(t, 64u);
+}
+
+// Vertex ranges owned by each thread, derived from the vertices the triangle chunks touch. Returns
+// false if the index order has too little locality for the split to pay (most corners would spill).
+bool splitVertexRanges(const std::uint32_t* idx, const std::uint32_t* remap, std::size_t triangles,
+                       std::uint32_t vertexCount, unsigned threads, std::vector<std::uint32_t>& bounds) {
+  auto vert = [&](std::size_t corner) { return remap ? remap[idx[corner]] : idx[corner]; };
+  bounds.assign(threads + 1, 0);
+  bounds[threads] = vertexCount;
+  for (unsigned t = 1; t < threads; ++t) {
+    const std::size_t end = triangles * t / threads;
+    const std::size_t begin = end > 32 ? end - 32 : 0;
+    std::uint32_t hi = 0;
+    for (std::size_t c = 3 * begin; c < 3 * end; ++c) hi = std::max(hi, vert(c));
+    bounds[t] = std::min(vertexCount, std::max(bounds[t - 1], hi + 1));
+  }
+  std::size_t outside = 0, sampled = 0;
+  for (unsigned t = 0; t < threads; ++t) {
+    const std::size_t f0 = triangles * t / threads, f1 = triangles * (t + 1) / threads;
+    const std::size_t step = std::max<std::size_t>(1, (f1 - f0) / 256);
+    for (std::size_t f = f0; f < f1; f += step) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = vert(3 * f + k);
+        outside += v < bounds[t] || v >= bounds[t + 1];
+        ++sampled;
+      }
+    }
+  }
+  return outside * 20 <= sampled;  // at most 5% of corners spill
+}
+
+// Vertex normals, optionally accumulated over welded groups (remap[v] = the group's representative,
+// remap[r] == r); every vertex gets its representative's normal.
+std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
+                                     const std::vector<std::uint32_t>& indices, const std::uint32_t* remap,
+                                     Weighting weighting, unsigned requestedThreads) {
+  const std::size_t vertexCount = positions.size();
+  const std::size_t triangles = indices.size() / 3;
+  std::vector<glm::vec3> out(vertexCount);
+  if (vertexCount == 0) return out;
+  const auto V = static_cast<std::uint32_t>(vertexCount);
+  // Not value-initialised: each thread zeroes the range it owns, so the first touch is its own.
+  std::unique_ptr<glm::vec4[]> acc(new glm::vec4[vertexCount]);
+
+  unsigned threads = chooseThreads(triangles, requestedThreads);
+  std::vector<std::uint32_t> bounds;
+  if (threads > 1 && !splitVertexRanges(indices.data(), remap, triangles, V, threads, bounds)) threads = 1;
+  if (threads == 1) bounds = {0, V};
+
+  const AccumulateFn accumulate = pickAccumulate(weighting, remap != nullptr, threads > 1);
+  std::vector<std::vector<Spill>> spills(threads);
+  SpinBarrier barrier(threads);
+
+  auto work = [&](unsigned t) {
+    const std::uint32_t lo = bounds[t], hi = bounds[t + 1];
+    std::memset(static_cast<void*>(acc.get() + lo), 0, sizeof(glm::vec4) * (hi - lo));
+    Accumulator a{acc.get(), lo, hi, &spills[t]};
+    if (threads > 1) spills[t].reserve(4096);
+    accumulate(positions.data(), indices.data(), remap, triangles * t / threads,
+               triangles * (t + 1) / threads, a);
+    if (threads > 1) {
+      barrier.arriveAndWait();
+      // In thread order, so the result does not depend on scheduling.
+      for (unsigned s = 0; s < threads; ++s) {
+        if (s == t) continue;
+        for (const Spill& sp : spills[s]) {
+          if (sp.v >= lo && sp.v < hi) add4(acc[sp.v], sp.c);
+        }
+      }
+      // A welded vertex may read a representative in another thread's range.
+      if (remap) barrier.arriveAndWait();
+    }
+    for (std::uint32_t v = lo; v < hi; ++v) {
+      const glm::vec4& s = acc[remap ? remap[v] : v];
+      out[v] = finalizeNormal(glm::vec3(s), s.w);
+    }
+  };
+
+  if (threads == 1) {
+    work(0);
+    return out;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(threads - 1);
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& th : pool) th.join();
+  return out;
+}
+
+inline std::uint32_t canonicalBits(float f) {
+  // +0 and -0 weld; every other value compares by its bit pattern.
+  std::uint32_t b;
+  std::memcpy(&b, &f, sizeof b);
+  return b == 0x80000000u ? 0u : b;
+}
+
+inline std::uint32_t hashPosition(const glm::vec3& p) {
+  std::uint32_t h = canonicalBits(p.x) * 0x9E3779B1u;
+  h ^= canonicalBits(p.y) * 0x85EBCA77u;
+  h = (h << 13) | (h >> 19);
+  h ^= canonicalBits(p.z) * 0xC2B2AE3Du;
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  return h;
+}
+
+inline bool samePosition(const glm::vec3& a, const glm::vec3& b) {
+  return canonicalBits(a.x) == canonicalBits(b.x) && canonicalBits(a.y) == canonicalBits(b.y) &&
+         canonicalBits(a.z) == canonicalBits(b.z);
+}
+
+// Normals per corner with a crease angle: each corner sums the contributions of the faces around its
+// (welded) vertex whose normal is within the crease angle of its own face's.
+template <Weighting W>
+void creasedCornerNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                          const std::vector<std::uint32_t>& rep, float cosCrease,
+                          std::vector<glm::vec3>& cornerNormal) {
+  const std::size_t triangles = indices.size() / 3;
+  const std::size_t corners = 3 * triangles;
+  std::vector<glm::vec3> unit(triangles, glm::vec3(0.0f));
+  std::vector<glm::vec3> contrib(corners, glm::vec3(0.0f));
+  std::vector<float> contribMag(corners, 0.0f);
+  std::vector<unsigned char> valid(triangles, 0);
+  for (std::size_t f = 0; f < triangles; ++f) {
+    const TriangleGeometry t = triangleGeometry<true>(
+        positions[indices[3 * f]], positions[indices[3 * f + 1]], positions[indices[3 * f + 2]]);
+    if (!t.valid) continue;
+    valid[f] = 1;
+    unit[f] = t.n * (1.0f / std::sqrt(t.n2));
+    cornerContributions<W>(t, &contrib[3 * f], &contribMag[3 * f]);
+  }
+  // Corners around each representative vertex, in corner order (CSR).
+  std::vector<std::uint32_t> start(positions.size() + 1, 0);
+  for (std::size_t c = 0; c < corners; ++c) ++start[rep[indices[c]] + 1];
+  for (std::size_t v = 0; v < positions.size(); ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  std::vector<std::uint32_t> around(corners);
+  for (std::size_t c = 0; c < corners; ++c) around[fill[rep[indices[c]]]++] = static_cast<std::uint32_t>(c);
+
+  cornerNormal.resize(corners);
+  for (std::size_t c = 0; c < corners; ++c) {
+    const std::size_t f = c / 3;
+    const std::uint32_t r = rep[indices[c]];
+    glm::vec3 s(0.0f);
+    float m = 0.0f;
+    for (std::uint32_t k = start[r]; k < start[r + 1]; ++k) {
+      const std::uint32_t c2 = around[k];
+      const std::size_t g = c2 / 3;
+      // A degenerate face has no direction of its own: its corners take the full smooth normal.
+      if (valid[f] && g != f && dot3(unit[f], unit[g]) < cosCrease) continue;
+      s += contrib[c2];
+      m += contribMag[c2];
+    }
+    cornerNormal[c] = finalizeNormal(s, m);
+  }
+}
+
+glm::vec2 texcoordOf(const Mesh& mesh, std::uint32_t v) {
+  return mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[v];
+}
+
+void copyIndexedStreams(const Mesh& mesh, const std::vector<glm::vec3>& normals, ShadedMesh& out) {
+  out.vertices.resize(mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    out.vertices[v] = {mesh.positions[v], texcoordOf(mesh, static_cast<std::uint32_t>(v)), normals[v]};
+  }
+  out.colors = mesh.colors;
+  out.indices = mesh.indices;
+}
+
+}  // namespace
+
+std::vector<glm::vec3> faceNormals(const std::vector<glm::vec3>& positions,
+                                   const std::vector<std::uint32_t>& indices) {
+  const std::size_t triangles = indices.size() / 3;
+  std::vector<glm::vec3> out(triangles);
+  for (std::size_t f = 0; f < triangles; ++f) {
+    const TriangleGeometry t = triangleGeometry<true>(
+        positions[indices[3 * f]], positions[indices[3 * f + 1]], positions[indices[3 * f + 2]]);
+    out[f] = t.valid ? t.n * (1.0f / std::sqrt(t.n2)) : kFallbackNormal;
+  }
+  return out;
+}
+
+std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions,
+                                     const std::vector<std::uint32_t>& indices, Weighting weighting,
+                                     unsigned threads) {
+  return smoothNormals(positions, indices, nullptr, weighting, threads);
+}
+
+std::vector<std::uint32_t> weldMap(const std::vector<glm::vec3>& positions) {
+  const std::size_t n = positions.size();
+  std::vector<std::uint32_t> map(n);
+  if (n == 0) return map;
+  std::size_t cap = 16;
+  while (cap < 2 * n) cap *= 2;
+  const std::size_t mask = cap - 1;
+  // Slots hold (hash, index + 1) so most probes settle without touching the positions.
+  struct Slot {
+    std::uint32_t hash;
+    std::uint32_t index1;
+  };
+  std::unique_ptr<Slot[]> table(new Slot[cap]());
+  // Hashes are computed a few vertices ahead so each slot's cache line is prefetched before use.
+  constexpr std::size_t kAhead = 16;
+  std::uint32_t ring[kAhead];
+  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) {
+    ring[i] = hashPosition(positions[i]);
+    __builtin_prefetch(&table[ring[i] & mask]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t h = ring[i % kAhead];
+    if (i + kAhead < n) {
+      const std::uint32_t ha = hashPosition(positions[i + kAhead]);
+      ring[(i + kAhead) % kAhead] = ha;
+      __builtin_prefetch(&table[ha & mask]);
+    }
+    std::size_t s = h & mask;
+    for (;;) {
+      Slot& slot = table[s];
+      if (slot.index1 == 0) {
+        slot = {h, static_cast<std::uint32_t>(i + 1)};
+        map[i] = static_cast<std::uint32_t>(i);
+        break;
+      }
+      if (slot.hash == h && samePosition(positions[slot.index1 - 1], positions[i])) {
+        map[i] = slot.index1 - 1;
+        break;
+      }
+      s = (s + 1) & mask;
+    }
+  }
+  return map;
+}
+
+ShadedMesh buildShadedMesh(const Mesh& mesh, const NormalSettings& settings) {
+  ShadedMesh out;
+  NormalMode mode = settings.mode;
+  if (mode == NormalMode::File && mesh.normals.size() != mesh.positions.size()) mode = NormalMode::Vertex;
+  out.mode = mode;
+
+  if (mode == NormalMode::File) {
+    std::vector<glm::vec3> normals(mesh.normals.size());
+    bool repair = false;
+    for (std::size_t v = 0; v < normals.size(); ++v) {
+      const glm::vec3 n = mesh.normals[v];
+      const float len2 = dot3(n, n);
+      if (len2 > 0.0f && len2 <= std::numeric_limits<float>::max()) {
+        normals[v] = n * (1.0f / std::sqrt(len2));
+      } else {
+        repair = true;
+        normals[v] = glm::vec3(0.0f);
+      }
+    }
+    if (repair) {
+      const std::vector<glm::vec3> computed = vertexNormals(mesh.positions, mesh.indices, settings.weighting);
+      for (std::size_t v = 0; v < normals.size(); ++v) {
+        if (normals[v] == glm::vec3(0.0f)) normals[v] = computed[v];
+      }
+    }
+    copyIndexedStreams(mesh, normals, out);
+    return out;
+  }
+
+  if (mode == NormalMode::Face) {
+    const std::vector<glm::vec3> fn = faceNormals(mesh.positions, mesh.indices);
+    const std::size_t corners = mesh.indices.size();
+    out.vertices.resize(corners);
+    out.indices.resize(corners);
+    if (!mesh.colors.empty()) out.colors.resize(corners);
+    for (std::size_t c = 0; c < corners; ++c) {
+      const std::uint32_t v = mesh.indices[c];
+      out.vertices[c] = {mesh.positions[v], texcoordOf(mesh, v), fn[c / 3]};
+      if (!mesh.colors.empty()) out.colors[c] = mesh.colors[v];
+      out.indices[c] = static_cast<std::uint32_t>(c);
+    }
+    return out;
+  }
+
+  std::vector<std::uint32_t> rep;
+  if (settings.weld) rep = weldMap(mesh.positions);
+  if (!(settings.creaseDeg < 180.0f)) {
+    const std::vector<glm::vec3> normals = smoothNormals(
+        mesh.positions, mesh.indices, settings.weld ? rep.data() : nullptr, settings.weighting, 0);
+    copyIndexedStreams(mesh, normals, out);
+    return out;
+  }
+
+  if (rep.empty()) {
+    rep.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < rep.size(); ++v) rep[v] = static_cast<std::uint32_t>(v);
+  }
+  const float cosCrease = std::cos(std::max(0.0f, settings.creaseDeg) * (kPi / 180.0f));
+  std::vector<glm::vec3> cornerNormal;
+  switch (settings.weighting) {
+    case Weighting::Uniform:
+      creasedCornerNormals<Weighting::Uniform>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      break;
+    case Weighting::Area:
+      creasedCornerNormals<Weighting::Area>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      break;
+    case Weighting::Angle:
+      creasedCornerNormals<Weighting::Angle>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      break;
+    case Weighting::Max:
+      creasedCornerNormals<Weighting::Max>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      break;
+  }
+  // One output vertex per distinct (input vertex, normal) pair, in order of first use; corners that
+  // share a vertex and summed the same faces have bit-identical normals.
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> head(mesh.positions.size(), kNone);
+  std::vector<std::uint32_t> next;
+  std::vector<std::uint32_t> source;
+  const std::size_t corners = mesh.indices.size();
+  out.indices.resize(corners);
+  out.vertices.reserve(mesh.positions.size());
+  for (std::size_t c = 0; c < corners; ++c) {
+    const std::uint32_t v = mesh.indices[c];
+    const glm::vec3& n = cornerNormal[c];
+    std::uint32_t found = kNone;
+    for (std::uint32_t o = head[v]; o != kNone; o = next[o]) {
+      if (std::memcmp(&out.vertices[o].m_normal, &n, sizeof n) == 0) {
+        found = o;
+        break;
+      }
+    }
+    if (found == kNone) {
+      found = static_cast<std::uint32_t>(out.vertices.size());
+      out.vertices.push_back({mesh.positions[v], texcoordOf(mesh, v), n});
+      source.push_back(v);
+      next.push_back(head[v]);
+      head[v] = found;
+    }
+    out.indices[c] = found;
+  }
+  if (!mesh.colors.empty()) {
+    out.colors.resize(source.size());
+    for (std::size_t o = 0; o < source.size(); ++o) out.colors[o] = mesh.colors[source[o]];
+  }
+  return out;
+}
+
+std::vector<glm::vec3> normalArrowLines(const ShadedMesh& shaded, const glm::mat4& world,
+                                        const glm::mat3& normalMatrix, float length) {
+  std::vector<glm::vec3> lines;
+  auto arrow = [&](const glm::vec3& p, const glm::vec3& n) {
+    const glm::vec3 base = glm::vec3(world * glm::vec4(p, 1.0f));
+    glm::vec3 d = normalMatrix * n;
+    const float len2 = dot3(d, d);
+    d = (len2 > 0.0f && len2 <= std::numeric_limits<float>::max()) ? d * (1.0f / std::sqrt(len2))
+                                                                   : kFallbackNormal;
+    lines.push_back(base);
+    lines.push_back(base + d * length);
+  };
+  if (shaded.mode == NormalMode::Face) {
+    const std::size_t triangles = shaded.indices.size() / 3;
+    lines.reserve(2 * triangles);
+    for (std::size_t f = 0; f < triangles; ++f) {
+      const Vertex& a = shaded.vertices[shaded.indices[3 * f]];
+      const Vertex& b = shaded.vertices[shaded.indices[3 * f + 1]];
+      const Vertex& c = shaded.vertices[shaded.indices[3 * f + 2]];
+      arrow((a.m_pos + b.m_pos + c.m_pos) * (1.0f / 3.0f), a.m_normal);
+    }
+  } else {
+    lines.reserve(2 * shaded.vertices.size());
+    for (const Vertex& v : shaded.vertices) arrow(v.m_pos, v.m_normal);
+  }
+  return lines;
+}
+
+}  // namespace lightlab

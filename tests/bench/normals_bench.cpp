@@ -1,0 +1,237 @@
+// Vertex normals against the seed's CalcNormals, measured in the same binary so the ratio is what counts
+// (the machine is a shared 2-core VM). items_per_second counts triangles.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "builtin_models.hpp"
+#include "normals.hpp"
+
+namespace {
+
+using lightlab::Mesh;
+using lightlab::Weighting;
+
+// 2 * segments * (rings - 1) triangles.
+const Mesh& sphere(int triangles) {
+  static std::map<int, Mesh> cache;
+  auto it = cache.find(triangles);
+  if (it != cache.end()) return it->second;
+  Mesh m = triangles >= 1000000 ? lightlab::makeUvSphere(501, 1000) : lightlab::makeUvSphere(201, 250);
+  return cache.emplace(triangles, std::move(m)).first->second;
+}
+
+// The sphere with 5% zero-area triangles (repeated indices; crack fillers at an edge midpoint) and 8
+// slivers of aspect ratio ~1e6, as in the performance anchors.
+Mesh hardMesh(const Mesh& base) {
+  Mesh m = base;
+  const std::size_t triangles = base.triangleCount();
+  const std::size_t extra = triangles / 20;
+  for (std::size_t k = 0; k < extra; ++k) {
+    const std::size_t f = (k * 7919) % triangles;
+    const std::uint32_t a = base.indices[3 * f], b = base.indices[3 * f + 1];
+    if (k % 2 == 0) {
+      m.indices.insert(m.indices.end(), {a, a, b});
+    } else {
+      const auto mid = static_cast<std::uint32_t>(m.positions.size());
+      m.positions.push_back(0.5f * (base.positions[a] + base.positions[b]));
+      m.normals.push_back(base.normals[a]);
+      m.indices.insert(m.indices.end(), {a, mid, b});
+    }
+  }
+  for (int s = 0; s < 8; ++s) {
+    const std::size_t f = (s * 104729 + 17) % triangles;
+    const std::uint32_t a = base.indices[3 * f], b = base.indices[3 * f + 1];
+    const glm::vec3 pa = base.positions[a], pb = base.positions[b];
+    const glm::vec3 off = glm::normalize(glm::cross(pb - pa, base.normals[a])) * glm::length(pb - pa) * 1e-6f;
+    const auto apex = static_cast<std::uint32_t>(m.positions.size());
+    m.positions.push_back(0.5f * (pa + pb) + off);
+    m.normals.push_back(base.normals[a]);
+    m.indices.insert(m.indices.end(), {a, b, apex});
+  }
+  return m;
+}
+
+// The seed's CalcNormals, kept in its structure: interleaved vertices, unit face normals added to each
+// corner, then an unguarded normalize.
+void seedCalcNormals(const unsigned int* pIndices, unsigned int IndexCount, lightlab::Vertex* pVertices,
+                     unsigned int VertexCount) {
+  for (unsigned int i = 0; i < IndexCount; i += 3) {
+    unsigned int Index0 = pIndices[i];
+    unsigned int Index1 = pIndices[i + 1];
+    unsigned int Index2 = pIndices[i + 2];
+    glm::vec3 v1 = pVertices[Index1].m_pos - pVertices[Index0].m_pos;
+    glm::vec3 v2 = pVertices[Index2].m_pos - pVertices[Index0].m_pos;
+    glm::vec3 Normal = glm::cross(v1, v2);
+    const float Length = std::sqrt(Normal.x * Normal.x + Normal.y * Normal.y + Normal.z * Normal.z);
+    Normal.x /= Length;
+    Normal.y /= Length;
+    Normal.z /= Length;
+    pVertices[Index0].m_normal += Normal;
+    pVertices[Index1].m_normal += Normal;
+    pVertices[Index2].m_normal += Normal;
+  }
+  for (unsigned int i = 0; i < VertexCount; i++) {
+    glm::vec3& n = pVertices[i].m_normal;
+    const float Length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+    n.x /= Length;
+    n.y /= Length;
+    n.z /= Length;
+  }
+}
+
+std::vector<lightlab::Vertex> seedVertices(const Mesh& m) {
+  std::vector<lightlab::Vertex> v(m.positions.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = {m.positions[i], glm::vec2(0.0f), glm::vec3(0.0f)};
+  return v;
+}
+
+double nanPercent(const std::vector<glm::vec3>& n) {
+  std::size_t bad = 0;
+  for (const glm::vec3& v : n) bad += !(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z));
+  return 100.0 * double(bad) / double(n.size());
+}
+
+void runSeed(benchmark::State& state, const Mesh& m) {
+  std::vector<lightlab::Vertex> verts = seedVertices(m);
+  for (auto _ : state) {
+    // The seed's Vertex constructor zeroes the normal; a recompute starts from there.
+    for (lightlab::Vertex& v : verts) v.m_normal = glm::vec3(0.0f);
+    seedCalcNormals(m.indices.data(), static_cast<unsigned>(m.indices.size()), verts.data(),
+                    static_cast<unsigned>(verts.size()));
+    benchmark::DoNotOptimize(verts.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
+  std::vector<glm::vec3> n(verts.size());
+  for (std::size_t i = 0; i < n.size(); ++i) n[i] = verts[i].m_normal;
+  state.counters["nan_vertex_pct"] = nanPercent(n);
+}
+
+void BM_SeedCalcNormals(benchmark::State& state, int triangles) {
+  runSeed(state, sphere(triangles));
+}
+
+void BM_SeedCalcNormalsHard(benchmark::State& state, int triangles) {
+  runSeed(state, hardMesh(sphere(triangles)));
+}
+
+void BM_VertexNormals(benchmark::State& state, Weighting w, bool weld, int triangles, unsigned threads) {
+  const Mesh& m = sphere(triangles);
+  if (!weld) {
+    for (auto _ : state) {
+      std::vector<glm::vec3> n = lightlab::vertexNormals(m.positions, m.indices, w, threads);
+      benchmark::DoNotOptimize(n.data());
+    }
+  } else {
+    // Welding is reached through buildShadedMesh, which also fills the vertex streams.
+    lightlab::NormalSettings s;
+    s.mode = lightlab::NormalMode::Vertex;
+    s.weighting = w;
+    s.weld = true;
+    for (auto _ : state) {
+      lightlab::ShadedMesh sm = lightlab::buildShadedMesh(m, s);
+      benchmark::DoNotOptimize(sm.vertices.data());
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
+}
+
+void BM_VertexNormalsHard(benchmark::State& state, Weighting w, int triangles) {
+  const Mesh m = hardMesh(sphere(triangles));
+  std::vector<glm::vec3> n;
+  for (auto _ : state) {
+    n = lightlab::vertexNormals(m.positions, m.indices, w, 1);
+    benchmark::DoNotOptimize(n.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
+  state.counters["nan_vertex_pct"] = nanPercent(n);
+}
+
+void BM_BuildShadedMesh(benchmark::State& state, Weighting w, int triangles) {
+  const Mesh& m = sphere(triangles);
+  lightlab::NormalSettings s;
+  s.mode = lightlab::NormalMode::Vertex;
+  s.weighting = w;
+  for (auto _ : state) {
+    lightlab::ShadedMesh sm = lightlab::buildShadedMesh(m, s);
+    benchmark::DoNotOptimize(sm.vertices.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
+}
+
+void BM_WeldMap(benchmark::State& state, int triangles) {
+  const Mesh& m = sphere(triangles);
+  for (auto _ : state) {
+    std::vector<std::uint32_t> map = lightlab::weldMap(m.positions);
+    benchmark::DoNotOptimize(map.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
+}
+
+void BM_FaceNormals(benchmark::State& state, int triangles) {
+  const Mesh& m = sphere(triangles);
+  for (auto _ : state) {
+    std::vector<glm::vec3> n = lightlab::faceNormals(m.positions, m.indices);
+    benchmark::DoNotOptimize(n.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
+}
+
+const std::pair<const char*, Weighting> kWeightings[] = {{"uniform", Weighting::Uniform},
+                                                         {"area", Weighting::Area},
+                                                         {"angle", Weighting::Angle},
+                                                         {"max", Weighting::Max}};
+
+void registerAll() {
+  using benchmark::RegisterBenchmark;
+  for (int n : {100000, 1000000}) {
+    const std::string sn = std::to_string(n);
+    RegisterBenchmark(("BM_SeedCalcNormals/" + sn).c_str(), BM_SeedCalcNormals, n)
+        ->Unit(benchmark::kMillisecond);
+    for (const auto& [name, w] : kWeightings) {
+      for (bool weld : {false, true}) {
+        const std::string full =
+            std::string("BM_VertexNormals/") + name + (weld ? "/weld/" : "/noweld/") + sn;
+        // Single-threaded, as the seed's loop.
+        RegisterBenchmark(full.c_str(), BM_VertexNormals, w, weld, n, weld ? 0u : 1u)
+            ->Unit(benchmark::kMillisecond);
+      }
+    }
+  }
+  for (const auto& [name, w] : kWeightings) {
+    for (unsigned t : {1u, 2u}) {
+      RegisterBenchmark(
+          (std::string("BM_VertexNormalsThreads/") + name + "/1M/threads:" + std::to_string(t)).c_str(),
+          BM_VertexNormals, w, false, 1000000, t)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+  RegisterBenchmark("BM_SeedCalcNormalsHard/100000", BM_SeedCalcNormalsHard, 100000)
+      ->Unit(benchmark::kMillisecond);
+  for (const auto& [name, w] : kWeightings) {
+    RegisterBenchmark((std::string("BM_VertexNormalsHard/") + name + "/100000").c_str(), BM_VertexNormalsHard,
+                      w, 100000)
+        ->Unit(benchmark::kMillisecond);
+  }
+  RegisterBenchmark("BM_WeldMap/1000000", BM_WeldMap, 1000000)->Unit(benchmark::kMillisecond);
+  RegisterBenchmark("BM_FaceNormals/1000000", BM_FaceNormals, 1000000)->Unit(benchmark::kMillisecond);
+  RegisterBenchmark("BM_BuildShadedMesh/area/noweld/1000000", BM_BuildShadedMesh, Weighting::Area, 1000000)
+      ->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
