@@ -183,6 +183,35 @@ TEST(PngIo, CorruptDataIsAnError) {
   expectReadError(path);
 }
 
+// Damaged files either decode or throw Error: never crash, hang or throw anything else. Run under
+// the sanitizer build this is a small fuzz pass over the header, text and IDAT paths.
+TEST(PngIo, MutatedFilesFailCleanly) {
+  const std::string good = outPath("tomutate.png");
+  writePng(good, 16, 9, testPixels(16, 9), "{\"version\": 1}", 6);
+  const auto bytes = readBytes(good);
+  std::uint32_t state = 99;
+  const std::string path = outPath("mutated.png");
+  for (int round = 0; round < 300; ++round) {
+    auto copy = bytes;
+    const int flips = 1 + round % 4;
+    for (int k = 0; k < flips; ++k) {
+      state = state * 1664525u + 1013904223u;
+      const std::size_t at = 8 + (state >> 8) % (copy.size() - 8);  // keep the signature
+      copy[at] = char(state >> 24);
+    }
+    writeBytes(path, copy.data(), copy.size());
+    try {
+      const PngImage img = readPng(path);
+      EXPECT_EQ(img.rgba.size(), std::size_t(img.width) * std::size_t(img.height) * 4);
+    } catch (const Error&) {
+    }
+    try {
+      readPngSettings(path);
+    } catch (const Error&) {
+    }
+  }
+}
+
 TEST(PngIo, NonPngIsAnError) {
   const std::string path = outPath("not_a_png.png");
   const std::string text = "this is not a PNG file at all";

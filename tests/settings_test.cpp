@@ -167,6 +167,14 @@ TEST(Settings, CameraGeometryOnlyCheckedWhenManual) {
   expectError(R"({"camera": {"automatic": false, "up": [0, 0, 0]}})", "camera.up");
 }
 
+TEST(Settings, EveryTruncationIsAnError) {
+  const std::string json = settingsToJson(nonDefault());
+  // Stops before dropping only the final newline, which leaves the JSON complete.
+  for (std::size_t n = 0; n + 1 < json.size(); ++n) {
+    EXPECT_THROW(settingsFromJson(json.substr(0, n), "cut"), Error) << n;
+  }
+}
+
 TEST(Settings, ValidateRejectsNonFinite) {
   Settings s;
   s.light.direction = {std::numeric_limits<float>::quiet_NaN(), 0.0f, 1.0f};
