@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -69,6 +70,13 @@ struct InputEvent {
 };
 
 enum class DragMode { None, Orbit, Pan, Light };
+
+// SIGINT/SIGTERM end the loop normally, so imgui.ini and the recent files are still written.
+volatile std::sig_atomic_t g_stopRequested = 0;
+extern "C" void requestStop(int) {
+  g_stopRequested = 1;
+  glfwPostEmptyEvent();
+}
 
 bool isModelPath(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
@@ -340,7 +348,9 @@ void Editor::onFramebufferSize(GLFWwindow* w, int, int) {
 // ---- the loop ---------------------------------------------------------------------------------
 
 void Editor::run() {
-  while (!glfwWindowShouldClose(m_window) && !m_quit) {
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  while (!glfwWindowShouldClose(m_window) && !m_quit && !g_stopRequested) {
     if (m_framesToDraw > 0) {
       glfwPollEvents();
     } else if (ImGui::GetIO().WantTextInput) {
@@ -475,7 +485,11 @@ void Editor::processInput() {
           m_orbit.zoom(float(e.y), minOrbitDistance(radius), maxOrbitDistance(radius));
         break;
       case InputEvent::Key:
-        if (e.action != GLFW_RELEASE && !io.WantCaptureKeyboard) handleKey(e);
+        if (e.action != GLFW_RELEASE && !io.WantCaptureKeyboard) {
+          handleKey(e);
+          // Each key press is its own undo step, even when several arrive within one frame.
+          if (m_drag == DragMode::None && !ImGui::IsAnyItemActive()) m_history.commit(editState());
+        }
         break;
     }
   }
@@ -711,8 +725,9 @@ void Editor::buildUi() {
   helpWindow(&m_showHelp);
   if (m_showProbe) {
     ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300.0f, 0.0f), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Pixel probe", &m_showProbe)) probeContents(m_probe, m_settings);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(300.0f, 0.0f), ImVec2(300.0f, 1e6f));
+    if (ImGui::Begin("Pixel probe", &m_showProbe, ImGuiWindowFlags_AlwaysAutoResize))
+      probeContents(m_probe, m_settings);
     ImGui::End();
   }
   messageOverlay();

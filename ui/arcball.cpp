@@ -43,6 +43,9 @@ AzimuthElevation toAzimuthElevation(const glm::vec3& direction, float keepAzimut
   a.elevationDeg = std::asin(std::clamp(from.y, -1.0f, 1.0f)) / kDeg;
   const float horizontal = std::sqrt(from.x * from.x + from.z * from.z);
   a.azimuthDeg = horizontal < 1e-6f ? keepAzimuthDeg : std::atan2(from.x, from.z) / kDeg;
+  // No "-0.0" in the panel.
+  a.azimuthDeg += 0.0f;
+  a.elevationDeg += 0.0f;
   return a;
 }
 
