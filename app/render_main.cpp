@@ -241,7 +241,9 @@ int main(int argc, char** argv) {
     start = Clock::now();
     HeadlessContext context;
     ms["context"] = msSince(start);
-    Renderer renderer;
+    RendererOptions options;
+    options.keepCpuStreams = settings.arrows.show;  // arrows are built from the CPU streams in this frame
+    Renderer renderer(options);
     renderer.setScene(&scene);
     OffscreenTarget target(settings.output.width, settings.output.height, settings.output.msaa);
     target.bind();

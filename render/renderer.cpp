@@ -62,7 +62,9 @@ struct Variant {
 struct GpuMesh {
   bool built = false;
   NormalSettings key;
-  ShadedMesh shaded;
+  ShadedMesh shaded;  ///< the CPU copy; emptied after upload unless RendererOptions::keepCpuStreams
+  GLsizei indexCount = 0;
+  bool hasColors = false;
   gl::VertexArray vao;
   gl::Buffer vertices, colors, indices;
 };
@@ -196,7 +198,7 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer() : m_impl(std::make_unique<Impl>()) {}
+Renderer::Renderer(RendererOptions options) : m_impl(std::make_unique<Impl>()), m_options(options) {}
 Renderer::~Renderer() = default;
 
 void Renderer::setScene(const Scene* scene) {
@@ -214,21 +216,30 @@ std::string Renderer::glRendererName() {
   return name ? name : "unknown";
 }
 
-const ShadedMesh& Renderer::shadedMesh(int mesh, const NormalSettings& settings) {
+void Renderer::ensureUploaded(int mesh, const NormalSettings& settings) {
   GpuMesh& g = m_impl->meshes.at(std::size_t(mesh));
   const NormalSettings key = effectiveNormalSettings(m_scene->meshes[std::size_t(mesh)], settings);
-  if (!g.built || g.key != key) {
-    auto start = Clock::now();
-    g.shaded = buildShadedMesh(m_scene->meshes[std::size_t(mesh)], key);
-    m_stats.normalsMs += msSince(start);
-    m_stats.normalsRecomputed = true;
-    start = Clock::now();
-    m_impl->upload(g);
-    m_stats.uploadMs += msSince(start);
-    g.built = true;
-    g.key = key;
-    m_impl->arrowKey.valid = false;
-  }
+  if (g.built && g.key == key) return;
+  auto start = Clock::now();
+  g.shaded = buildShadedMesh(m_scene->meshes[std::size_t(mesh)], key);
+  m_stats.normalsMs += msSince(start);
+  m_stats.normalsRecomputed = true;
+  start = Clock::now();
+  m_impl->upload(g);
+  m_stats.uploadMs += msSince(start);
+  g.built = true;
+  g.key = key;
+  g.indexCount = GLsizei(g.shaded.indices.size());
+  g.hasColors = !g.shaded.colors.empty();
+  if (!m_options.keepCpuStreams) g.shaded = ShadedMesh{};
+  m_impl->arrowKey.valid = false;
+}
+
+const ShadedMesh& Renderer::shadedMesh(int mesh, const NormalSettings& settings) {
+  ensureUploaded(mesh, settings);
+  GpuMesh& g = m_impl->meshes[std::size_t(mesh)];
+  if (g.shaded.indices.empty() && g.indexCount > 0)  // released after upload: rebuild the CPU copy only
+    g.shaded = buildShadedMesh(m_scene->meshes[std::size_t(mesh)], g.key);
   return g.shaded;
 }
 
@@ -260,7 +271,7 @@ void Renderer::draw(const Settings& settings, int width, int height) {
   for (const MeshInstance& instance : m_scene->instances) {
     const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
     if (mesh.indices.empty()) continue;
-    shadedMesh(instance.mesh, settings.normals);
+    ensureUploaded(instance.mesh, settings.normals);
     const GpuMesh& g = m_impl->meshes[std::size_t(instance.mesh)];
     static const Material kDefaultMaterial;
     const Material& material = mesh.material >= 0 && std::size_t(mesh.material) < m_scene->materials.size()
@@ -272,7 +283,7 @@ void Renderer::draw(const Settings& settings, int width, int height) {
                 std::size_t(material.baseColorTexture) < m_scene->images.size() &&
                 (settings.view == ViewMode::Combined || settings.view == ViewMode::Ambient ||
                  settings.view == ViewMode::Diffuse);
-    v.color = !g.shaded.colors.empty();
+    v.color = g.hasColors;
     v.doubleSided = material.doubleSided;
     v.srgb = settings.output.srgb;
     v.view = settings.view;
@@ -309,8 +320,8 @@ void Renderer::draw(const Settings& settings, int width, int height) {
       glEnable(GL_CULL_FACE);
 
     glBindVertexArray(g.vao.id());
-    glDrawElements(GL_TRIANGLES, GLsizei(g.shaded.indices.size()), GL_UNSIGNED_INT, nullptr);
-    m_stats.triangles += g.shaded.indices.size() / 3;
+    glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+    m_stats.triangles += std::size_t(g.indexCount) / 3;
   }
   glBindVertexArray(0);
   glFrontFace(GL_CCW);

@@ -22,10 +22,16 @@ struct RenderStats {
   bool normalsRecomputed = false;
 };
 
+struct RendererOptions {
+  /// Keep each mesh's vertex streams on the CPU after upload (for arrows, probes, re-reads). A one-shot
+  /// render turns this off: at 1M triangles the copy is 28 MB of a ~200 MB peak.
+  bool keepCpuStreams = true;
+};
+
 /// Draws one scene; needs a current GL 3.3+ core context for its whole life.
 class Renderer {
  public:
-  Renderer();
+  explicit Renderer(RendererOptions options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -42,6 +48,8 @@ class Renderer {
   const CameraMatrices& camera() const { return m_camera; }
   /// The shaded mesh currently used for scene mesh `mesh` (built on demand).
   const ShadedMesh& shadedMesh(int mesh, const NormalSettings& settings);
+  /// Builds and uploads scene mesh `mesh`'s streams if `settings` changed them since the last upload.
+  void ensureUploaded(int mesh, const NormalSettings& settings);
 
   /// GL_RENDERER of the current context.
   static std::string glRendererName();
@@ -51,6 +59,7 @@ class Renderer {
 
   struct Impl;
   std::unique_ptr<Impl> m_impl;
+  RendererOptions m_options;
   const Scene* m_scene = nullptr;
   RenderStats m_stats;
   CameraMatrices m_camera;
