@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <new>
 
 #include "error.hpp"
 
@@ -172,24 +173,29 @@ PngImage readImpl(const std::string& path, bool wantPixels) {
     std::fclose(f);
     throw Error(path, "not a PNG file");
   }
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, onError, onWarning);
+  PngImage image;
+  std::vector<png_bytep> rows;
+  std::vector<std::uint8_t> scratch;
+  ReadJob job;
+  job.io.file = f;
+  job.wantPixels = wantPixels;
+  job.image = &image;
+  job.rows = &rows;
+  job.scratch = &scratch;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &job.io, onError, onWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
     std::fclose(f);
     throw Error(path, "out of memory");
   }
-  PngImage image;
-  std::vector<png_bytep> rows;
-  std::vector<std::uint8_t> scratch;
-  ReadJob job;
-  job.io.file = f;
-  png_set_error_fn(png, &job.io, onError, onWarning);
-  job.wantPixels = wantPixels;
-  job.image = &image;
-  job.rows = &rows;
-  job.scratch = &scratch;
-  const bool ok = readBody(png, info, job);
+  bool ok = false;
+  try {
+    ok = readBody(png, info, job);
+  } catch (const std::bad_alloc&) {  // from the pixel vectors, never from inside libpng
+    std::snprintf(job.io.error, sizeof job.io.error, "out of memory for a %dx%d image", image.width,
+                  image.height);
+  }
   png_destroy_read_struct(&png, &info, nullptr);
   std::fclose(f);
   if (!ok) throw Error(path, job.io.error[0] ? job.io.error : "cannot decode PNG");
