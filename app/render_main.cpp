@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       "lightlab-render: renders a glTF model (or builtin:NAME) under the seed's directional light to a PNG."};
   app.set_version_flag("--version", std::string("lightlab-render ") + LIGHTLAB_VERSION);
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return std::string("lightlab-render: error: ") + e.what() + "\nRun with --help for more information.\n";
+    return std::string("lightlab-render: error: ") + e.what() + " (see --help)\n";
   });
 
   std::string model = "builtin:pyramid";

@@ -11,7 +11,7 @@ packages=(build-essential cmake ninja-build pkg-config git
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev
   libosmesa6-dev libglfw3-dev libimgui-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth xdotool imagemagick x11-utils)
+  xvfb xauth xdotool imagemagick x11-utils python3)
 
 setup() {
   local missing=()

@@ -33,6 +33,11 @@ foreach(src IN LISTS unit_tests)
   endif()
 endforeach()
 
+# lightlab-render as a user runs it (exit codes, error lines, reproducing a shot from its PNG).
+add_test(NAME cli.lightlab_render
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:lightlab-render> ${LIGHTLAB_CORPUS_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+
 add_subdirectory(bench)
 if(LIGHTLAB_BUILD_EDITOR)
   add_subdirectory(ui)

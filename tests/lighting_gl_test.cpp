@@ -130,6 +130,34 @@ TEST(Lighting, ViewModesShowOneTermEach) {
   expectCentre(test::render(scene, s), glm::ivec3(128, 128, 255));
 }
 
+// --srgb: the texture is decoded from sRGB before lighting, and the lit linear colour is encoded for output.
+TEST(Lighting, SrgbDecodesTexturesAndEncodesTheOutput) {
+  Scene scene = facingQuad();
+  Mesh& m = scene.meshes[0];
+  m.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  Image texel;  // one uniform texel: the same value whatever the filtering
+  texel.width = texel.height = 1;
+  texel.rgba = {188, 128, 64, 255};
+  texel.srgb = true;
+  scene.images.push_back(texel);
+  scene.materials[0].baseColorTexture = 0;
+  const DirectionalLight light = makeLight({kS45, 0, -kS45}, 0.1f, 0.8f);
+  Settings s = headOnCamera(light);
+
+  auto decode = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
+  auto encode = [](float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; };
+  const float factor = 0.1f + 0.8f * kS45;
+  glm::ivec3 want;
+  for (int c = 0; c < 3; ++c)
+    want[c] = int(std::round(encode(std::min(1.0f, decode(texel.rgba[c] / 255.0f) * factor)) * 255.0f));
+  s.output.srgb = true;
+  expectCentre(test::render(scene, s), want);
+
+  // Without --srgb the seed's arithmetic applies to the raw texel values.
+  s.output.srgb = false;
+  expectCentre(test::render(scene, s), expected(light, {0, 0, 1}, glm::vec3(188, 128, 64) / 255.0f));
+}
+
 // A quad in the object-space plane x + z = 0 (normal (1,0,1)/sqrt2), stretched 3x along world X. Its
 // true world normal is S^-T n = (1/3, 0, 1) normalized; the seed's shortcut uses S n = (3, 0, 1).
 TEST(NormalMatrix, InverseTransposeIsRightUnderNonUniformScaleAndWorldShowsTheSeedsError) {

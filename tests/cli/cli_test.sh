@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# lightlab-render as a user runs it: exit codes, one-line errors, reproducing a shot from its PNG, --stats.
+# usage: cli_test.sh LIGHTLAB_RENDER CORPUS_DIR WORK_DIR
+set -u
+render=$1 corpus=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+check() {  # check DESCRIPTION COMMAND...: the command must succeed
+  local what=$1; shift
+  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; failures=$((failures + 1)); fi
+}
+# expect_error CODE FILE-IN-MESSAGE ARGS...: exits with CODE and prints exactly one line, naming FILE
+expect_error() {
+  local code=$1 name=$2; shift 2
+  "$render" "$@" >out.txt 2>err.txt
+  local rc=$?
+  local lines; lines=$(wc -l <err.txt)
+  if [ "$rc" -eq "$code" ] && [ "$lines" -eq 1 ] && grep -q "^lightlab-render: error: .*$name" err.txt; then
+    echo "ok   exit $code, one line naming '$name': $(cat err.txt)"
+  else
+    echo "FAIL $* -> exit $rc, $lines stderr lines: $(cat err.txt)"
+    failures=$((failures + 1))
+  fi
+}
+
+check "default scene renders" "$render" -o default.png
+check "the PNG exists and is a PNG" bash -c 'head -c 8 default.png | od -An -tx1 | grep -q "89 50 4e 47"'
+check "the PNG holds the settings" grep -q "lightlab:settings" default.png
+check "re-rendering from the PNG's settings" "$render" --settings default.png -o again.png
+check "gives the same file byte for byte" cmp default.png again.png
+check "a changed option overrides the settings file" "$render" --settings default.png --ambient 0.5 -o brighter.png
+check "and changes the picture" bash -c '! cmp -s default.png brighter.png'
+
+"$render" builtin:sphere --stats -o stats.png >stats.json
+check "--stats prints the timings as JSON" python3 -c '
+import json, sys
+d = json.load(open("stats.json"))
+for k in ("load_ms", "normals_ms", "upload_ms", "render_ms", "readback_ms", "png_ms"):
+    assert isinstance(d[k], (int, float)) and d[k] >= 0, k
+assert d["triangles"] > 1000 and d["renderer"], d'
+
+check "--export-gltf writes a model" "$render" builtin:torus --normals face --export-gltf torus.gltf -o t.png
+check "that loads again" "$render" torus.gltf -o t2.png
+check "--help documents every option" bash -c "'$render' --help | grep -q -- --normal-matrix"
+check "--version" bash -c "'$render' --version | grep -q lightlab-render"
+
+expect_error 1 "missing.gltf" missing.gltf -o x.png
+expect_error 1 "node__node_loop.gltf" "$corpus/invalid/node__node_loop.gltf" -o x.png
+expect_error 1 "glb__empty_file.glb" "$corpus/invalid/glb__empty_file.glb" -o x.png
+echo '{"light": {"direction": [0, 0, 0]}}' >zero.json
+expect_error 1 "zero.json" --settings zero.json -o x.png
+echo '{"light": ' >broken.json
+expect_error 1 "broken.json" --settings broken.json -o x.png
+expect_error 2 "light direction" --light-dir 0,0,0 -o x.png
+expect_error 2 "--bogus" --bogus
+expect_error 2 "--normals" --normals wobbly
+expect_error 2 "--size" --size 12 -o x.png
+check "no PNG is left behind by a failed run" test ! -e x.png
+
+echo "$failures failed"
+[ "$failures" -eq 0 ]
