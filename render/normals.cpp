@@ -177,7 +177,9 @@ LIGHTLAB_FORCE_INLINE void cornerAngles(float y, float x0, float x1, float x2, f
 template <Weighting W>
 LIGHTLAB_FORCE_INLINE void cornerContributions(const TriangleGeometry& t, glm::vec3 c[3], float m[3]) {
   if constexpr (W == Weighting::Uniform) {
-    const glm::vec3 u = t.n * (1.0f / std::sqrt(t.n2));
+    const float len = std::sqrt(t.n2);
+    // Divided, not multiplied by 1 / len: the same rounding as the packed path in accumulateFaces.
+    const glm::vec3 u(t.n.x / len, t.n.y / len, t.n.z / len);
     c[0] = c[1] = c[2] = u;
     m[0] = m[1] = m[2] = 1.0f;
   } else if constexpr (W == Weighting::Area) {
@@ -235,20 +237,39 @@ struct Accumulator {
   std::vector<Spill>* spill = nullptr;
 };
 
-LIGHTLAB_FORCE_INLINE void add4(glm::vec4& a, const glm::vec4& b) {
 #if defined(__SSE2__)
-  _mm_storeu_ps(&a.x, _mm_add_ps(_mm_loadu_ps(&a.x), _mm_loadu_ps(&b.x)));
-#else
-  a += b;
-#endif
+// Built in registers: assembling the vector through memory would stall store forwarding.
+using Packed = __m128;
+LIGHTLAB_FORCE_INLINE Packed pack(const glm::vec3& c, float m) {
+  return _mm_setr_ps(c.x, c.y, c.z, m);
 }
+LIGHTLAB_FORCE_INLINE void add4(glm::vec4& a, Packed b) {
+  _mm_storeu_ps(&a.x, _mm_add_ps(_mm_loadu_ps(&a.x), b));
+}
+LIGHTLAB_FORCE_INLINE glm::vec4 unpack(Packed p) {
+  glm::vec4 v;
+  _mm_storeu_ps(&v.x, p);
+  return v;
+}
+#else
+using Packed = glm::vec4;
+LIGHTLAB_FORCE_INLINE Packed pack(const glm::vec3& c, float m) {
+  return glm::vec4(c, m);
+}
+LIGHTLAB_FORCE_INLINE void add4(glm::vec4& a, const Packed& b) {
+  a += b;
+}
+LIGHTLAB_FORCE_INLINE glm::vec4 unpack(const Packed& p) {
+  return p;
+}
+#endif
 
 template <bool kRemap, bool kSplit>
-LIGHTLAB_FORCE_INLINE void addCorner(std::uint32_t v, const glm::vec4& c, const std::uint32_t* remap,
-                                     glm::vec4* sum, std::uint32_t lo, std::uint32_t span, Accumulator& acc) {
+LIGHTLAB_FORCE_INLINE void addCorner(std::uint32_t v, Packed c, const std::uint32_t* remap, glm::vec4* sum,
+                                     std::uint32_t lo, std::uint32_t span, Accumulator& acc) {
   const std::uint32_t r = kRemap ? remap[v] : v;
   if (kSplit && r - lo >= span) {
-    acc.spill->push_back({r, c});
+    acc.spill->push_back({r, unpack(c)});
     return;
   }
   add4(sum[r], c);
@@ -264,18 +285,29 @@ void accumulateFaces(const glm::vec3* pos, const std::uint32_t* idx, const std::
     const std::uint32_t v0 = idx[3 * f], v1 = idx[3 * f + 1], v2 = idx[3 * f + 2];
     const TriangleGeometry t = triangleGeometry<kAllEdges>(pos[v0], pos[v1], pos[v2]);
     if (!t.valid) continue;
+#if defined(__SSE2__)
+    if constexpr (W == Weighting::Uniform) {
+      // (n, |n|) / |n| gives the unit normal and the unit count in one division.
+      const float len = std::sqrt(t.n2);
+      const Packed c4 = _mm_div_ps(_mm_setr_ps(t.n.x, t.n.y, t.n.z, len), _mm_set1_ps(len));
+      addCorner<kRemap, kSplit>(v0, c4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v1, c4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v2, c4, remap, sum, lo, span, acc);
+      continue;
+    }
+#endif
     glm::vec3 c[3];
     float m[3];
     cornerContributions<W>(t, c, m);
     if constexpr (W == Weighting::Uniform || W == Weighting::Area) {
-      const glm::vec4 c4(c[0], m[0]);
+      const Packed c4 = pack(c[0], m[0]);
       addCorner<kRemap, kSplit>(v0, c4, remap, sum, lo, span, acc);
       addCorner<kRemap, kSplit>(v1, c4, remap, sum, lo, span, acc);
       addCorner<kRemap, kSplit>(v2, c4, remap, sum, lo, span, acc);
     } else {
-      addCorner<kRemap, kSplit>(v0, glm::vec4(c[0], m[0]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v1, glm::vec4(c[1], m[1]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v2, glm::vec4(c[2], m[2]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v0, pack(c[0], m[0]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v1, pack(c[1], m[1]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v2, pack(c[2], m[2]), remap, sum, lo, span, acc);
     }
   }
 }
@@ -319,6 +351,27 @@ inline glm::vec3 finalizeNormal(const glm::vec3& s, float m) {
   if (!(ulen2 > kCancelRel2) || !(ulen2 <= std::numeric_limits<float>::max())) return kFallbackNormal;
   return u * (1.0f / std::sqrt(ulen2));
 }
+
+// Working memory kept per thread between calls. A fresh multi-megabyte block costs a page fault per
+// 4 KiB on first touch (about as much as the normals themselves at 1M triangles); a recompute after
+// a settings change reuses the block instead. It grows to the largest mesh seen and is never shrunk.
+class Scratch {
+ public:
+  void* get(std::size_t bytes) {
+    if (bytes > m_size) {
+      m_data.reset(new unsigned char[bytes]);
+      m_size = bytes;
+    }
+    return m_data.get();
+  }
+
+ private:
+  std::unique_ptr<unsigned char[]> m_data;
+  std::size_t m_size = 0;
+};
+
+thread_local Scratch t_accumulatorScratch;
+thread_local Scratch t_weldScratch;
 
 // Spin-then-yield barrier: the phases are milliseconds long, so a condition variable's wake-up
 // latency would be the larger cost.
@@ -389,11 +442,11 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
                                      Weighting weighting, unsigned requestedThreads) {
   const std::size_t vertexCount = positions.size();
   const std::size_t triangles = indices.size() / 3;
-  std::vector<glm::vec3> out(vertexCount);
+  std::vector<glm::vec3> out;
   if (vertexCount == 0) return out;
   const auto V = static_cast<std::uint32_t>(vertexCount);
   // Not value-initialised: each thread zeroes the range it owns, so the first touch is its own.
-  std::unique_ptr<glm::vec4[]> acc(new glm::vec4[vertexCount]);
+  glm::vec4* const acc = static_cast<glm::vec4*>(t_accumulatorScratch.get(sizeof(glm::vec4) * vertexCount));
 
   unsigned threads = chooseThreads(triangles, requestedThreads);
   std::vector<std::uint32_t> bounds;
@@ -406,8 +459,8 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
 
   auto work = [&](unsigned t) {
     const std::uint32_t lo = bounds[t], hi = bounds[t + 1];
-    std::memset(static_cast<void*>(acc.get() + lo), 0, sizeof(glm::vec4) * (hi - lo));
-    Accumulator a{acc.get(), lo, hi, &spills[t]};
+    std::memset(static_cast<void*>(acc + lo), 0, sizeof(glm::vec4) * (hi - lo));
+    Accumulator a{acc, lo, hi, &spills[t]};
     if (threads > 1) spills[t].reserve(4096);
     accumulate(positions.data(), indices.data(), remap, triangles * t / threads,
                triangles * (t + 1) / threads, a);
@@ -417,7 +470,7 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
       for (unsigned s = 0; s < threads; ++s) {
         if (s == t) continue;
         for (const Spill& sp : spills[s]) {
-          if (sp.v >= lo && sp.v < hi) add4(acc[sp.v], sp.c);
+          if (sp.v >= lo && sp.v < hi) acc[sp.v] += sp.c;
         }
       }
       // A welded vertex may read a representative in another thread's range.
@@ -430,12 +483,16 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
   };
 
   if (threads == 1) {
+    out.resize(vertexCount);
     work(0);
     return out;
   }
   std::vector<std::thread> pool;
   pool.reserve(threads - 1);
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  // Zeroing (and page-faulting) the result is serial; it overlaps the other threads' face passes.
+  // They touch it only after the barrier.
+  out.resize(vertexCount);
   work(0);
   for (std::thread& th : pool) th.join();
   return out;
@@ -543,6 +600,13 @@ std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions,
   return smoothNormals(positions, indices, nullptr, weighting, threads);
 }
 
+std::vector<glm::vec3> weldedVertexNormals(const std::vector<glm::vec3>& positions,
+                                           const std::vector<std::uint32_t>& indices, Weighting weighting,
+                                           unsigned threads) {
+  const std::vector<std::uint32_t> rep = weldMap(positions);
+  return smoothNormals(positions, indices, rep.data(), weighting, threads);
+}
+
 std::vector<std::uint32_t> weldMap(const std::vector<glm::vec3>& positions) {
   const std::size_t n = positions.size();
   std::vector<std::uint32_t> map(n);
@@ -555,7 +619,8 @@ std::vector<std::uint32_t> weldMap(const std::vector<glm::vec3>& positions) {
     std::uint32_t hash;
     std::uint32_t index1;
   };
-  std::unique_ptr<Slot[]> table(new Slot[cap]());
+  Slot* const table = static_cast<Slot*>(t_weldScratch.get(sizeof(Slot) * cap));
+  std::memset(static_cast<void*>(table), 0, sizeof(Slot) * cap);
   // Hashes are computed a few vertices ahead so each slot's cache line is prefetched before use.
   constexpr std::size_t kAhead = 16;
   std::uint32_t ring[kAhead];

@@ -484,6 +484,9 @@ TEST(Weld, SeamSplitSphereWeldsBack) {
     for (std::uint32_t v = 0; v < V; ++v) worst = std::max(worst, angleRad(unwelded[v], reference[v]));
     EXPECT_GT(worst * kRadToDeg, 1.0) << name(w);
 
+    const std::vector<glm::vec3> welded = weldedVertexNormals(split.positions, split.indices, w);
+    for (std::uint32_t v = 0; v < 2 * V; ++v) EXPECT_LT(angleRad(welded[v], reference[v % V]), 1e-6);
+
     NormalSettings s;
     s.mode = NormalMode::Vertex;
     s.weighting = w;

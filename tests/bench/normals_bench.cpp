@@ -128,14 +128,9 @@ void BM_VertexNormals(benchmark::State& state, Weighting w, bool weld, int trian
       benchmark::DoNotOptimize(n.data());
     }
   } else {
-    // Welding is reached through buildShadedMesh, which also fills the vertex streams.
-    lightlab::NormalSettings s;
-    s.mode = lightlab::NormalMode::Vertex;
-    s.weighting = w;
-    s.weld = true;
     for (auto _ : state) {
-      lightlab::ShadedMesh sm = lightlab::buildShadedMesh(m, s);
-      benchmark::DoNotOptimize(sm.vertices.data());
+      std::vector<glm::vec3> n = lightlab::weldedVertexNormals(m.positions, m.indices, w, threads);
+      benchmark::DoNotOptimize(n.data());
     }
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
@@ -198,8 +193,7 @@ void registerAll() {
         const std::string full =
             std::string("BM_VertexNormals/") + name + (weld ? "/weld/" : "/noweld/") + sn;
         // Single-threaded, as the seed's loop.
-        RegisterBenchmark(full.c_str(), BM_VertexNormals, w, weld, n, weld ? 0u : 1u)
-            ->Unit(benchmark::kMillisecond);
+        RegisterBenchmark(full.c_str(), BM_VertexNormals, w, weld, n, 1u)->Unit(benchmark::kMillisecond);
       }
     }
   }
