@@ -77,11 +77,12 @@ bool writeBody(png_structp png, png_infop info, WriteJob& job) {
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, job.level);
   png_set_compression_buffer_size(png, kCompressionBuffer);
-  // Measured on 1280x720 render-like frames (tests/bench/png_bench.cpp): at level 1 the adaptive
-  // filter search triples the time and barely shrinks the file (a flat background deflates best
-  // unfiltered); NONE is the fastest and within ~10% of the best size. Levels 2+ are asked for size,
-  // so they keep libpng's adaptive choice.
-  if (job.level <= 1) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  // At level 1 the adaptive filter search takes ~2.5x the time of the whole encode. Measured on the
+  // golden renders and tests/bench/png_bench.cpp: UP alone is as fast as no filter and within ~3%
+  // of adaptive's size (NONE is up to 2.4x larger on the normals view, SUB ~7%). Level 0 stores,
+  // so filtering is wasted; levels 2+ are asked for size and keep libpng's adaptive choice.
+  if (job.level == 0) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  if (job.level == 1) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   if (job.text) {
     png_text t{};
     t.compression = PNG_TEXT_COMPRESSION_NONE;  // plain tEXt: readable by exiftool, identify, strings
