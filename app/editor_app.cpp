@@ -161,6 +161,8 @@ class Editor {
   glm::vec2 m_mouse{-1.0f}, m_lastPress{-100.0f};
   double m_lastPressTime = -1.0;
   std::vector<InputEvent> m_events;
+  std::vector<int> m_pressedSinceFrame;
+  std::vector<InputEvent> m_deferredReleases;
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
 
@@ -262,7 +264,8 @@ bool Editor::init() {
   if (!loadModel(m_options.model) && !m_scene) {
     const std::string failed = m_message;
     loadModel("builtin:pyramid");
-    setMessage(failed + " (showing the built-in pyramid)", true);
+    m_message = failed + " (showing the built-in pyramid)";  // already on stderr
+    m_messageError = true;
   }
   if (!m_options.settingsFile.empty()) {
     if (loadSettings(m_options.settingsFile)) m_settingsPath = m_options.settingsFile;
@@ -307,7 +310,21 @@ void Editor::onScroll(GLFWwindow* w, double dx, double dy) {
 }
 
 void Editor::onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
-  ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  Editor* e = self(w);
+  // ImGui 1.86 samples key state once per frame, so a tap that goes down and up between two frames
+  // (fast typists, xdotool) would never reach it: hold such a release until after the next NewFrame.
+  auto& pressed = e->m_pressedSinceFrame;
+  if (action == GLFW_RELEASE && std::find(pressed.begin(), pressed.end(), key) != pressed.end()) {
+    InputEvent release{InputEvent::Key};
+    release.key = key;
+    release.scancode = scancode;
+    release.action = action;
+    release.mods = mods;
+    e->m_deferredReleases.push_back(release);
+  } else {
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  }
+  if (action == GLFW_PRESS) pressed.push_back(key);
   InputEvent ev{InputEvent::Key};
   ev.key = key;
   ev.scancode = scancode;
@@ -377,6 +394,11 @@ void Editor::frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
+  m_pressedSinceFrame.clear();
+  for (const InputEvent& r : m_deferredReleases)
+    ImGui_ImplGlfw_KeyCallback(m_window, r.key, r.scancode, r.action, r.mods);
+  if (!m_deferredReleases.empty()) m_framesToDraw = std::max(m_framesToDraw, 2);
+  m_deferredReleases.clear();
 
   const std::vector<std::string> drops = std::move(m_drops);
   m_drops.clear();
@@ -725,7 +747,7 @@ void Editor::buildUi() {
   helpWindow(&m_showHelp);
   if (m_showProbe) {
     ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(300.0f, 0.0f), ImVec2(300.0f, 1e6f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(360.0f, 0.0f), ImVec2(360.0f, 1e6f));
     if (ImGui::Begin("Pixel probe", &m_showProbe, ImGuiWindowFlags_AlwaysAutoResize))
       probeContents(m_probe, m_settings);
     ImGui::End();

@@ -89,19 +89,42 @@ bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& set
   glm::vec3 toLight;
   if (!normalizedDirection(-direction, toLight)) toLight = {0.0f, 0.0f, 1.0f};
   const glm::mat3 viewToWorld = glm::transpose(viewRotation);
-  const int n = 22;
-  const float cell = 2.0f * R / static_cast<float>(n);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const float x = -1.0f + (static_cast<float>(i) + 0.5f) * 2.0f / n;
-      const float y = 1.0f - (static_cast<float>(j) + 0.5f) * 2.0f / n;
-      const float r2 = x * x + y * y;
-      if (r2 > 1.0f) continue;
-      const glm::vec3 nWorld = viewToWorld * glm::vec3(x, y, std::sqrt(1.0f - r2));
-      const float cosT = std::max(0.0f, glm::dot(nWorld, toLight));
-      const glm::vec3 col = L.color * (L.ambientIntensity + L.diffuseIntensity * cosT);
-      const ImVec2 a(c.x - R + i * cell, c.y - R + j * cell);
-      dl->AddRectFilled(a, ImVec2(a.x + cell + 0.5f, a.y + cell + 0.5f), toColor(col));
+  // A polar mesh with a colour per vertex: smooth shading and a round outline at any size.
+  constexpr int kRings = 12, kSegments = 48;
+  auto shade = [&](float x, float y) {
+    const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
+    const float cosT = std::max(0.0f, glm::dot(viewToWorld * glm::vec3(x, y, z), toLight));
+    return toColor(L.color * (L.ambientIntensity + L.diffuseIntensity * cosT));
+  };
+  const ImVec2 uv = ImGui::GetFontTexUvWhitePixel();
+  const int vertexCount = 1 + kRings * kSegments;
+  dl->PrimReserve(3 * kSegments * (2 * kRings - 1), vertexCount);
+  const auto base = static_cast<ImDrawIdx>(dl->_VtxCurrentIdx);
+  dl->PrimWriteVtx(c, uv, shade(0.0f, 0.0f));
+  for (int i = 1; i <= kRings; ++i) {
+    const float r = std::sin(0.5f * kPi * static_cast<float>(i) / kRings);  // denser toward the rim
+    for (int j = 0; j < kSegments; ++j) {
+      const float phi = 2.0f * kPi * static_cast<float>(j) / kSegments;
+      const float x = r * std::cos(phi), y = r * std::sin(phi);
+      dl->PrimWriteVtx(ImVec2(c.x + x * R, c.y - y * R), uv, shade(x, y));
+    }
+  }
+  auto vtx = [&](int ring, int seg) {
+    return static_cast<ImDrawIdx>(base + (ring == 0 ? 0 : 1 + (ring - 1) * kSegments + (seg % kSegments)));
+  };
+  for (int j = 0; j < kSegments; ++j) {
+    dl->PrimWriteIdx(vtx(0, 0));
+    dl->PrimWriteIdx(vtx(1, j));
+    dl->PrimWriteIdx(vtx(1, j + 1));
+  }
+  for (int i = 1; i < kRings; ++i) {
+    for (int j = 0; j < kSegments; ++j) {
+      dl->PrimWriteIdx(vtx(i, j));
+      dl->PrimWriteIdx(vtx(i + 1, j));
+      dl->PrimWriteIdx(vtx(i + 1, j + 1));
+      dl->PrimWriteIdx(vtx(i, j));
+      dl->PrimWriteIdx(vtx(i + 1, j + 1));
+      dl->PrimWriteIdx(vtx(i, j + 1));
     }
   }
   dl->AddCircle(c, R, IM_COL32(150, 150, 160, 255), 48, 1.5f);
@@ -129,7 +152,7 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
   DirectionalLight& light = settings.light;
 
   ImGui::BeginGroup();
-  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation, 34.0f);
+  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation, 40.0f);
   ImGui::EndGroup();
 
   // Angles: re-derived only when the direction changed elsewhere, so azimuth survives the poles.
@@ -335,8 +358,8 @@ void probeContents(const ProbeSample& s, const Settings& settings) {
     ImGui::TextDisabled("Hover the model to probe a pixel.");
     return;
   }
-  ImGui::Text("N  %+.3f %+.3f %+.3f", s.normal.x, s.normal.y, s.normal.z);
-  ImGui::Text("L  %+.3f %+.3f %+.3f  (toward the light)", s.toLight.x, s.toLight.y, s.toLight.z);
+  ImGui::Text("N  %+.3f %+.3f %+.3f  (surface normal)", s.normal.x + 0.0f, s.normal.y + 0.0f, s.normal.z + 0.0f);
+  ImGui::Text("L  %+.3f %+.3f %+.3f  (to the light)", s.toLight.x + 0.0f, s.toLight.y + 0.0f, s.toLight.z + 0.0f);
   ImGui::Text("angle %.2f deg   cos = %.4f%s", s.angleDeg, s.cosTheta,
               settings.shading == Shading::Vertex ? " (interpolated)" : "");
   auto swatch = [](const char* label, const glm::vec3& c) {
@@ -349,13 +372,16 @@ void probeContents(const ProbeSample& s, const Settings& settings) {
   swatch("ambient", s.ambient);
   swatch("diffuse", s.diffuse);
   swatch("= pixel", s.result);
-  ImGui::TextDisabled("pixel = surface x colour x (ambient + diffuse x cos)");
+  ImGui::TextDisabled("pixel = surface x colour x (ambient + diffuse cos)");
   cosineLawDrawing(s.angleDeg, s.cosTheta, std::max(160.0f, ImGui::GetContentRegionAvail().x));
 }
 
 void helpWindow(bool* open) {
   if (!*open) return;
-  ImGui::SetNextWindowSize(ImVec2(420.0f, 470.0f), ImGuiCond_FirstUseEver);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.35f, vp->Pos.y + vp->Size.y * 0.5f),
+                          ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(560.0f, 560.0f), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Help", open)) {
     ImGui::End();
     return;
@@ -387,7 +413,7 @@ void helpWindow(bool* open) {
       {"H or F1", "this help"},
   };
   if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-    ImGui::TableSetupColumn("Key", ImGuiTableColumnFlags_WidthFixed, 150.0f);
+    ImGui::TableSetupColumn("Key", ImGuiTableColumnFlags_WidthFixed, 170.0f);
     ImGui::TableSetupColumn("Does");
     for (const auto& r : rows) {
       ImGui::TableNextRow();

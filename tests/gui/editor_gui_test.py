@@ -296,7 +296,50 @@ def main():
             time.sleep(0.1)
         check(os.path.exists(os.path.join(shots, "pyramid_002.png")), "a second F12 counts up to pyramid_002.png")
 
-        grab("7_final.png")
+        # --- the light follows the camera when asked, and stays in the world otherwise.
+        empty = (450, 720)  # below the pyramid, above the message line
+        def orbit(dx):
+            xdo("mousemove", empty[0], empty[1])
+            time.sleep(0.2)
+            xdo("mousedown", 1)
+            for i in range(1, 11):
+                xdo("mousemove", empty[0] + dx * i // 10, empty[1])
+                time.sleep(0.03)
+            xdo("mouseup", 1)
+            settle()
+        fixed_before = saved()["light"]["direction"]
+        orbit(120)
+        fixed_after = saved()
+        check(max(abs(a - b) for a, b in zip(fixed_before, fixed_after["light"]["direction"])) < 1e-5,
+              "orbiting leaves a world-fixed light alone")
+        check(fixed_after["camera"]["eye"][0] < -0.5, "dragging right orbited the camera (eye x = %.2f)"
+              % fixed_after["camera"]["eye"][0])
+        xdo("key", "l")
+        settle()
+        orbit(-240)
+        followed = saved()["light"]["direction"]
+        check(max(abs(a - b) for a, b in zip(fixed_before, followed)) > 0.2,
+              "with L on, orbiting carries the light along (%s -> %s)" % (fixed_before, followed))
+        xdo("key", "l")
+        settle()
+
+        # --- a model that fails to load keeps the current scene and says why.
+        xdo("key", "ctrl+o")
+        settle()
+        xdo("key", "ctrl+a")
+        xdo("type", "--delay", "20", os.path.join(out_dir, "missing.glb"))
+        xdo("key", "Return")
+        settle()
+        grab("7_failed_open.png")
+        editor_log.flush()
+        check(editor.poll() is None, "the editor keeps running after a failed open")
+        check("missing.glb" in open(os.path.join(out_dir, "editor.log")).read(),
+              "the failed open is reported on stderr")
+        xdo("mousemove", 300, 700)
+        settle()
+        check(saved()["light"]["ambientIntensity"] > 0.29, "the scene and setup survive the failed open")
+
+        grab("8_final.png")
         # --- quit cleanly: the layout persists.
         xdo("key", "ctrl+q")
         try:
