@@ -142,7 +142,7 @@ TEST_P(Golden, MatchesBaseline) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, Golden, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<GoldenCase>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<GoldenCase>& param) { return param.param.name; });
 
 }  // namespace
 }  // namespace lightlab

@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
         LightCase{"ColouredLight", makeLight({0.3f, -0.2f, -1}, 0.1f, 0.7f, {1.0f, 0.5f, 0.25f})},
         LightCase{"Saturates", makeLight({0, 0, -1}, 0.5f, 0.8f)},
         LightCase{"UnnormalizedDirection", makeLight({0, 0, -5}, 0.1f, 0.6f)}),
-    [](const ::testing::TestParamInfo<LightCase>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<LightCase>& param) { return param.param.name; });
 
 TEST(Lighting, BaseColorFactorMultipliesTheSurface) {
   const DirectionalLight light = makeLight({kS45, 0, -kS45}, 0.2f, 0.7f);
