@@ -604,10 +604,30 @@ TEST(Threads, OneAndTwoThreadsAgree) {
         differ += !(one[v] == many[v]);
         worst = std::max(worst, angleRad(one[v], many[v]));
       }
+      std::printf("%s threads %u: %zu of %zu vertices differ, by at most %.3g rad\n", name(w), t, differ,
+                  one.size(), worst);
       EXPECT_LE(worst, 1e-6) << name(w) << " threads " << t;
       EXPECT_LE(differ, one.size() / 100) << name(w) << " threads " << t;
     }
   }
+}
+
+TEST(Threads, ScatteredTriangleOrderStillAgrees) {
+  // Triangles in a scrambled order defeat the vertex-range split (it then runs on one thread); the
+  // result must agree either way.
+  Mesh m = makeUvSphere(301, 500);
+  const std::size_t triangles = m.triangleCount();
+  std::vector<std::uint32_t> scrambled(m.indices.size());
+  for (std::size_t f = 0; f < triangles; ++f) {
+    const std::size_t g = (f * 7919) % triangles;  // 7919 is prime and does not divide 300000
+    for (int k = 0; k < 3; ++k) scrambled[3 * f + k] = m.indices[3 * g + k];
+  }
+  m.indices = scrambled;
+  const std::vector<glm::vec3> one = vertexNormals(m.positions, m.indices, Weighting::Area, 1);
+  const std::vector<glm::vec3> two = vertexNormals(m.positions, m.indices, Weighting::Area, 2);
+  double worst = 0;
+  for (std::size_t v = 0; v < one.size(); ++v) worst = std::max(worst, angleRad(one[v], two[v]));
+  EXPECT_LE(worst, 1e-6);
 }
 
 // ---------------------------------------------------------------------------------------------------
