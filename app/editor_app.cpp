@@ -186,6 +186,7 @@ class Editor {
   const Scene* m_probeScene = nullptr;
 
   double m_frameMs = 0.0, m_normalsMs = 0.0;
+  int m_maxShotSize = 4096;
   std::string m_glRenderer;
 };
 
@@ -259,6 +260,7 @@ bool Editor::init() {
   m_recent.load(m_recentPath);
   m_renderer = std::make_unique<Renderer>();
   m_glRenderer = Renderer::glRendererName();
+  m_maxShotSize = OffscreenTarget::maxSize();
   m_shot.folder = m_options.screenshotDir;
 
   if (!loadModel(m_options.model) && !m_scene) {
@@ -846,7 +848,7 @@ void Editor::sidebar() {
     ImGui::SetCursorPosY(ImGui::GetWindowHeight() - lineH);
   ImGui::Separator();
   const std::size_t tris = m_scene ? m_scene->triangleCount() : 0;
-  ImGui::TextDisabled("frame %.1f ms  |  %zu triangles  |  normals %.2f ms", m_frameMs, tris, m_normalsMs);
+  ImGui::TextDisabled("frame %.1f ms | %zu tris | normals %.2f ms", m_frameMs, tris, m_normalsMs);
   ImGui::TextDisabled("%s", m_glRenderer.c_str());
   ImGui::End();
 }
@@ -861,12 +863,7 @@ void Editor::dialogs() {
     if (saveSettings(path)) m_settingsPath = path;
   }
   if (m_exportDialog.draw(nullptr, path)) exportModel(path);
-  int maxSize = 4096;
-  try {
-    maxSize = OffscreenTarget::maxSize();
-  } catch (const std::exception&) {
-  }
-  if (screenshotDialog(&m_showScreenshot, m_shot, maxSize, int(m_viewportW), int(m_viewportH)))
+  if (screenshotDialog(&m_showScreenshot, m_shot, m_maxShotSize, int(m_viewportW), int(m_viewportH)))
     m_shotRequested = true;
 }
 

@@ -85,6 +85,28 @@ TEST(OrbitCamera, SettingsRoundTrip) {
   EXPECT_NEAR(t.y, 0.0f, 1e-4f);
 }
 
+TEST(OrbitCamera, SurvivesTheSavedSetupsJson) {
+  // What Ctrl+S writes and --settings reads back: the light and the orbit come back as they were.
+  OrbitCamera o;
+  o.target = {0.1f, 0.2f, 0.3f};
+  o.distance = 4.5f;
+  o.yawDeg = -120.0f;
+  o.pitchDeg = 35.0f;
+  Settings s;
+  s.camera = o.toSettings();
+  s.light.direction = glm::normalize(glm::vec3(-0.4f, -0.25f, -0.87f));
+  s.light.ambientIntensity = 0.3f;
+  s.normals.mode = NormalMode::Face;
+  const Settings back = settingsFromJson(settingsToJson(s), "test.json");
+  EXPECT_EQ(back.normals.mode, NormalMode::Face);
+  EXPECT_FLOAT_EQ(back.light.ambientIntensity, 0.3f);
+  EXPECT_NEAR(glm::length(back.light.direction - s.light.direction), 0.0f, 1e-6f);
+  const OrbitCamera r = OrbitCamera::fromSettings(back.camera);
+  EXPECT_NEAR(r.yawDeg, -120.0f, 1e-3f);
+  EXPECT_NEAR(r.pitchDeg, 35.0f, 1e-3f);
+  EXPECT_NEAR(r.distance, 4.5f, 1e-4f);
+}
+
 TEST(OrbitCamera, RetargetKeepsTheEye) {
   OrbitCamera o;
   o.distance = 5.0f;
