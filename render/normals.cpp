@@ -172,55 +172,43 @@ LIGHTLAB_FORCE_INLINE void cornerAngles(float y, float x0, float x1, float x2, f
 }
 #endif
 
-// The weighted contribution of a valid triangle to each of its corners, and the magnitude of each
-// (an upper bound within sqrt(3), used only for the relative cancellation test).
+// The weighted contribution of a valid triangle to its corner k is base * scale[k]: base holds a
+// direction (unit or not) and its magnitude (an upper bound within sqrt(3), used only for the
+// relative cancellation test), so corners differ only by a scalar.
 template <Weighting W>
-LIGHTLAB_FORCE_INLINE void cornerContributions(const TriangleGeometry& t, glm::vec3 c[3], float m[3]) {
+LIGHTLAB_FORCE_INLINE void faceWeights(const TriangleGeometry& t, glm::vec4& base, float scale[3]) {
   if constexpr (W == Weighting::Uniform) {
     const float len = std::sqrt(t.n2);
     // Divided, not multiplied by 1 / len: the same rounding as the packed path in accumulateFaces.
-    const glm::vec3 u(t.n.x / len, t.n.y / len, t.n.z / len);
-    c[0] = c[1] = c[2] = u;
-    m[0] = m[1] = m[2] = 1.0f;
+    base = glm::vec4(t.n.x / len, t.n.y / len, t.n.z / len, 1.0f);
+    scale[0] = scale[1] = scale[2] = 1.0f;
   } else if constexpr (W == Weighting::Area) {
-    const float a = l1Norm(t.n);
-    c[0] = c[1] = c[2] = t.n;
-    m[0] = m[1] = m[2] = a;
+    base = glm::vec4(t.n, l1Norm(t.n));
+    scale[0] = scale[1] = scale[2] = 1.0f;
   } else if constexpr (W == Weighting::Angle) {
     const float len = std::sqrt(t.n2);
-    const glm::vec3 u = t.n * (1.0f / len);
+    base = glm::vec4(t.n * (1.0f / len), 1.0f);
     // The corner angle is atan2(|a x b|, a . b); |a x b| is the same at all three corners.
     float a[4];
     cornerAngles(len, -dot3(t.e0, t.e2), -dot3(t.e0, t.e1), -dot3(t.e1, t.e2), a);
-    const float a0 = a[0], a1 = a[1], a2 = a[2];
-    c[0] = u * a0;
-    c[1] = u * a1;
-    c[2] = u * a2;
-    m[0] = a0;
-    m[1] = a1;
-    m[2] = a2;
+    scale[0] = a[0];
+    scale[1] = a[1];
+    scale[2] = a[2];
   } else {
     // Max: n / (|a|^2 |b|^2) with a, b the corner's edges; one reciprocal serves all three corners.
     const float prod = t.l0 * t.l1 * t.l2;
-    float w0, w1, w2;
     if (prod >= std::numeric_limits<float>::min() && prod <= std::numeric_limits<float>::max()) {
       const float r = 1.0f / prod;
-      w0 = t.l1 * r;
-      w1 = t.l2 * r;
-      w2 = t.l0 * r;
+      scale[0] = t.l1 * r;
+      scale[1] = t.l2 * r;
+      scale[2] = t.l0 * r;
     } else {
       // Very small or very large meshes: the triple product leaves float range, the pairs do not.
-      w0 = static_cast<float>(1.0 / (double(t.l0) * t.l2));
-      w1 = static_cast<float>(1.0 / (double(t.l0) * t.l1));
-      w2 = static_cast<float>(1.0 / (double(t.l1) * t.l2));
+      scale[0] = static_cast<float>(1.0 / (double(t.l0) * t.l2));
+      scale[1] = static_cast<float>(1.0 / (double(t.l0) * t.l1));
+      scale[2] = static_cast<float>(1.0 / (double(t.l1) * t.l2));
     }
-    const float a = l1Norm(t.n);
-    c[0] = t.n * w0;
-    c[1] = t.n * w1;
-    c[2] = t.n * w2;
-    m[0] = a * w0;
-    m[1] = a * w1;
-    m[2] = a * w2;
+    base = glm::vec4(t.n, l1Norm(t.n));
   }
 }
 
@@ -242,6 +230,9 @@ struct Accumulator {
 using Packed = __m128;
 LIGHTLAB_FORCE_INLINE Packed pack(const glm::vec3& c, float m) {
   return _mm_setr_ps(c.x, c.y, c.z, m);
+}
+LIGHTLAB_FORCE_INLINE Packed scaled(Packed p, float s) {
+  return _mm_mul_ps(p, _mm_set1_ps(s));
 }
 LIGHTLAB_FORCE_INLINE void add4(glm::vec4& a, Packed b) {
   _mm_storeu_ps(&a.x, _mm_add_ps(_mm_loadu_ps(&a.x), b));
@@ -296,18 +287,18 @@ void accumulateFaces(const glm::vec3* pos, const std::uint32_t* idx, const std::
       continue;
     }
 #endif
-    glm::vec3 c[3];
-    float m[3];
-    cornerContributions<W>(t, c, m);
+    glm::vec4 base;
+    float scale[3];
+    faceWeights<W>(t, base, scale);
+    const Packed b4 = pack(glm::vec3(base), base.w);
     if constexpr (W == Weighting::Uniform || W == Weighting::Area) {
-      const Packed c4 = pack(c[0], m[0]);
-      addCorner<kRemap, kSplit>(v0, c4, remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v1, c4, remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v2, c4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v0, b4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v1, b4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v2, b4, remap, sum, lo, span, acc);
     } else {
-      addCorner<kRemap, kSplit>(v0, pack(c[0], m[0]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v1, pack(c[1], m[1]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v2, pack(c[2], m[2]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v0, scaled(b4, scale[0]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v1, scaled(b4, scale[1]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v2, scaled(b4, scale[2]), remap, sum, lo, span, acc);
     }
   }
 }
@@ -539,7 +530,13 @@ void creasedCornerNormals(const std::vector<glm::vec3>& positions, const std::ve
     if (!t.valid) continue;
     valid[f] = 1;
     unit[f] = t.n * (1.0f / std::sqrt(t.n2));
-    cornerContributions<W>(t, &contrib[3 * f], &contribMag[3 * f]);
+    glm::vec4 base;
+    float scale[3];
+    faceWeights<W>(t, base, scale);
+    for (int k = 0; k < 3; ++k) {
+      contrib[3 * f + k] = glm::vec3(base) * scale[k];
+      contribMag[3 * f + k] = base.w * scale[k];
+    }
   }
   // Corners around each representative vertex, in corner order (CSR).
   std::vector<std::uint32_t> start(positions.size() + 1, 0);
