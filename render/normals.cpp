@@ -547,20 +547,36 @@ void creasedCornerNormals(const std::vector<glm::vec3>& positions, const std::ve
   for (std::size_t c = 0; c < corners; ++c) around[fill[rep[indices[c]]]++] = static_cast<std::uint32_t>(c);
 
   cornerNormal.resize(corners);
-  for (std::size_t c = 0; c < corners; ++c) {
-    const std::size_t f = c / 3;
-    const std::uint32_t r = rep[indices[c]];
-    glm::vec3 s(0.0f);
-    float m = 0.0f;
+  for (std::size_t r = 0; r < positions.size(); ++r) {
+    // Faces with (within 1e-6 rad) the same normal select the same neighbours, so a run of them (a
+    // flat fan, a cylinder cap) is summed once: linear instead of quadratic in the fan size. The
+    // reused set differs from the exact one at most by a face lying within 1e-6 rad of the crease
+    // angle, and equal normals then deduplicate into one vertex.
+    bool haveLast = false;
+    glm::vec3 lastUnit(0.0f), lastNormal(0.0f);
     for (std::uint32_t k = start[r]; k < start[r + 1]; ++k) {
-      const std::uint32_t c2 = around[k];
-      const std::size_t g = c2 / 3;
-      // A degenerate face has no direction of its own: its corners take the full smooth normal.
-      if (valid[f] && g != f && dot3(unit[f], unit[g]) < cosCrease) continue;
-      s += contrib[c2];
-      m += contribMag[c2];
+      const std::uint32_t c = around[k];
+      const std::size_t f = c / 3;
+      const glm::vec3 d = unit[f] - lastUnit;
+      if (haveLast && valid[f] && dot3(d, d) <= 1e-12f && dot3(unit[f], lastUnit) >= cosCrease) {
+        cornerNormal[c] = lastNormal;
+        continue;
+      }
+      glm::vec3 s(0.0f);
+      float m = 0.0f;
+      for (std::uint32_t k2 = start[r]; k2 < start[r + 1]; ++k2) {
+        const std::uint32_t c2 = around[k2];
+        const std::size_t g = c2 / 3;
+        // A degenerate face has no direction of its own: its corners take the full smooth normal.
+        if (valid[f] && g != f && dot3(unit[f], unit[g]) < cosCrease) continue;
+        s += contrib[c2];
+        m += contribMag[c2];
+      }
+      cornerNormal[c] = finalizeNormal(s, m);
+      haveLast = valid[f];
+      lastUnit = unit[f];
+      lastNormal = cornerNormal[c];
     }
-    cornerNormal[c] = finalizeNormal(s, m);
   }
 }
 
@@ -569,9 +585,10 @@ glm::vec2 texcoordOf(const Mesh& mesh, std::uint32_t v) {
 }
 
 void copyIndexedStreams(const Mesh& mesh, const std::vector<glm::vec3>& normals, ShadedMesh& out) {
-  out.vertices.resize(mesh.positions.size());
+  // Reserved and appended rather than resized: a resize would zero 32 bytes per vertex first.
+  out.vertices.reserve(mesh.positions.size());
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    out.vertices[v] = {mesh.positions[v], texcoordOf(mesh, static_cast<std::uint32_t>(v)), normals[v]};
+    out.vertices.push_back({mesh.positions[v], texcoordOf(mesh, static_cast<std::uint32_t>(v)), normals[v]});
   }
   out.colors = mesh.colors;
   out.indices = mesh.indices;

@@ -585,6 +585,26 @@ TEST(Crease, SmoothSphereIsUnchangedByAWideCrease) {
               1e-6);
 }
 
+TEST(Crease, LargeFlatFanStaysFastAndFlat) {
+  // A disc of 100k triangles around one centre vertex (a cylinder cap): every corner at the centre
+  // sees the whole fan, which must not cost time quadratic in the fan size.
+  const int n = 100000;
+  Mesh m;
+  m.positions.push_back(glm::vec3(0.0f));
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / n;
+    m.positions.push_back(glm::vec3(float(std::cos(a)), float(std::sin(a)), 0.0f));
+  }
+  for (int i = 0; i < n; ++i) m.indices.insert(m.indices.end(), {0u, 1u + i, 1u + (i + 1) % n});
+  NormalSettings s;
+  s.mode = NormalMode::Vertex;
+  s.weighting = Weighting::Angle;
+  s.creaseDeg = 30.0f;
+  const ShadedMesh sm = buildShadedMesh(m, s);
+  EXPECT_EQ(sm.vertices.size(), m.positions.size());
+  for (const Vertex& v : sm.vertices) EXPECT_LT(angleRad(v.m_normal, glm::vec3(0, 0, 1)), 1e-6);
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Threads.
 
