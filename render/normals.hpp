@@ -2,8 +2,9 @@
 // Face and vertex normals (uniform, area, angle and Max weights; welding; crease angle) and the
 // GPU-ready vertex streams built from them.
 #include <cstdint>
-#include <glm/glm.hpp>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "scene.hpp"
 
