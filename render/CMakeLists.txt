@@ -1,6 +1,7 @@
 # The render library: no window, no UI. It links no GL provider either: each executable links exactly
 # one (libOSMesa headless, libGL in the editor), which resolves the core-profile prototypes.
 add_library(lightlab_render STATIC
+  accuracy.cpp
   builtin_models.cpp
   camera.cpp
   gltf_export.cpp

@@ -1,0 +1,80 @@
+#pragma once
+// What accuracy costs: for a scene and its settings, each accuracy option's error against a stated
+// reference and its cost in milliseconds, measured on demand (never per frame).
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "scene.hpp"
+#include "settings.hpp"
+
+namespace lightlab {
+
+/// The accuracy options that are measured.
+enum class AccuracyOption { Weighting, Weld, Shading, Msaa, NormalMatrix };
+
+/// How far a choice is from its reference: mean and max in the option's unit, or no measurement
+/// when nothing can serve as the reference (a mesh without its own normals).
+struct ErrorStat {
+  bool measured = false;
+  double mean = 0.0;
+  double max = 0.0;
+  std::size_t samples = 0;  ///< vertices or pixels compared
+};
+
+/// One choice of an option, with its error and its cost.
+struct AccuracyChoice {
+  std::string name;        ///< as on the command line: "angle", "on", "vertex", "4", "world"
+  bool current = false;    ///< the settings use this choice
+  bool reference = false;  ///< this choice is (or equals) the reference, so its error is 0 by definition
+  ErrorStat error;
+  double costMs = 0.0;  ///< median; what it covers is AccuracyOptionReport::cost
+  std::string note;     ///< e.g. "runs as 4x" when the driver rounds a sample count
+};
+
+/// Every choice of one option, with what its error is measured against and what its cost times.
+struct AccuracyOptionReport {
+  AccuracyOption option = AccuracyOption::Weighting;
+  std::string errorUnit;  ///< "deg" or "/255"
+  std::string reference;  ///< what the error is measured against, in words
+  std::string cost;       ///< what the cost times, in words
+  bool inUse = true;      ///< false when the current settings make the option irrelevant
+  std::vector<AccuracyChoice> choices;
+};
+
+/// Everything one measurement found.
+struct AccuracyReport {
+  std::string scene;
+  int width = 0, height = 0;  ///< the size the renders were measured at
+  std::string glRenderer;
+  double measureMs = 0.0;  ///< how long the whole measurement took
+  std::vector<AccuracyOptionReport> options;
+  /// The report of `option`, or nullptr if it was not measured.
+  const AccuracyOptionReport* find(AccuracyOption option) const;
+};
+
+/// How much to measure.
+struct AccuracyOptions {
+  int width = 1280;  ///< render size for the shading and MSAA measurements
+  int height = 720;
+  int frames = 5;  ///< timed frames per choice, after one warm-up frame
+  int runs = 5;    ///< timed buildShadedMesh runs per choice (fewer on meshes that take long)
+  std::vector<int> msaaChoices{0, 2, 4, 8};
+};
+
+/// `width` x `height` scaled down (aspect kept) to fit within 1280x720: the size the editor measures at.
+glm::ivec2 accuracyRenderSize(int width, int height);
+
+/// Measures every option for `scene` under `settings`. Needs a current GL 3.3+ context; it draws only
+/// into framebuffers of its own and restores the framebuffer bindings, viewport and the state the
+/// renderer changes. Takes a moment (tens of frames on llvmpipe): call it on demand.
+AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings,
+                               const AccuracyOptions& options = {});
+
+/// The report as pretty-printed JSON (what `lightlab-render --accuracy` prints).
+std::string accuracyToJson(const AccuracyReport& report);
+
+/// "weighting", "weld", "shading", "msaa", "normal-matrix".
+const char* toString(AccuracyOption option);
+
+}  // namespace lightlab
