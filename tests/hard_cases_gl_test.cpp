@@ -7,39 +7,13 @@
 
 #include "builtin_models.hpp"
 #include "gl_test_util.hpp"
+#include "hard_mesh.hpp"
 
 namespace lightlab {
 namespace {
 
 constexpr int kSize = 128;
 constexpr float kAmbient = 0.1f;
-
-// The sphere with 5% zero-area triangles (repeated indices and collinear triples) and slivers of aspect
-// ratio ~1e6 appended, as in the performance anchors' hard meshes.
-Mesh hardSphere() {
-  Mesh m = makeUvSphere(32, 64);
-  const std::size_t tris = m.triangleCount();
-  for (std::size_t t = 0; t < tris / 20; ++t) {
-    const std::uint32_t a = m.indices[3 * t], b = m.indices[3 * t + 1];
-    if (t % 2)
-      m.indices.insert(m.indices.end(), {a, a, b});  // repeated index
-    else {
-      const auto mid = std::uint32_t(m.positions.size());
-      m.positions.push_back(0.5f * (m.positions[a] + m.positions[b]));  // collinear: a, midpoint, b
-      m.normals.push_back(glm::normalize(m.positions.back()));
-      m.indices.insert(m.indices.end(), {a, mid, b});
-    }
-  }
-  for (std::uint32_t s = 0; s < 8; ++s) {
-    const std::uint32_t a = m.indices[3 * s * 97], b = m.indices[3 * s * 97 + 1];
-    const auto c = std::uint32_t(m.positions.size());
-    const glm::vec3 mid = 0.5f * (m.positions[a] + m.positions[b]);
-    m.positions.push_back(mid + 1e-6f * glm::length(m.positions[a] - m.positions[b]) * glm::normalize(mid));
-    m.normals.push_back(glm::normalize(mid));
-    m.indices.insert(m.indices.end(), {a, b, c});
-  }
-  return m;
-}
 
 Scene sceneOf(Mesh mesh, const glm::mat4& world) {
   Scene s;
@@ -76,7 +50,7 @@ Settings settingsFor(NormalMode mode, Weighting w) {
 }
 
 TEST(HardCases, DegenerateAndSliverTrianglesLeaveNoSpeckles) {
-  const Scene scene = sceneOf(hardSphere(), glm::mat4(1.0f));
+  const Scene scene = sceneOf(test::makeHardMesh(makeUvSphere(32, 64)), glm::mat4(1.0f));
   for (NormalMode mode : {NormalMode::Face, NormalMode::Vertex})
     for (Weighting w : {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max})
       for (Shading shading : {Shading::Fragment, Shading::Vertex}) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "builtin_models.hpp"
+#include "hard_mesh.hpp"
 
 namespace lightlab {
 namespace {
@@ -316,38 +317,9 @@ TEST(Degenerate, EmptyAndNonFiniteInput) {
   for (const glm::vec3& n : faceNormals(p, idx)) EXPECT_EQ(n, kFallbackNormal);
 }
 
-// The sphere with 5% zero-area triangles and 8 slivers of aspect ~1e6, as in the performance anchors.
-Mesh hardSphere(const Mesh& base) {
-  Mesh m = base;
-  const std::size_t triangles = base.triangleCount();
-  for (std::size_t k = 0; k < triangles / 20; ++k) {
-    const std::size_t f = (k * 7919) % triangles;
-    const std::uint32_t a = base.indices[3 * f], b = base.indices[3 * f + 1];
-    if (k % 2 == 0) {
-      m.indices.insert(m.indices.end(), {a, a, b});
-    } else {
-      const auto mid = static_cast<std::uint32_t>(m.positions.size());
-      m.positions.push_back(0.5f * (base.positions[a] + base.positions[b]));
-      m.normals.push_back(base.normals[a]);
-      m.indices.insert(m.indices.end(), {a, mid, b});
-    }
-  }
-  for (int s = 0; s < 8; ++s) {
-    const std::size_t f = (s * 104729 + 17) % triangles;
-    const std::uint32_t a = base.indices[3 * f], b = base.indices[3 * f + 1];
-    const glm::vec3 pa = base.positions[a], pb = base.positions[b];
-    const glm::vec3 off = glm::normalize(glm::cross(pb - pa, base.normals[a])) * glm::length(pb - pa) * 1e-6f;
-    const auto apex = static_cast<std::uint32_t>(m.positions.size());
-    m.positions.push_back(0.5f * (pa + pb) + off);
-    m.normals.push_back(base.normals[a]);
-    m.indices.insert(m.indices.end(), {a, b, apex});
-  }
-  return m;
-}
-
 TEST(Degenerate, HardSphere) {
   const Mesh base = makeUvSphere(64, 128);
-  const Mesh m = hardSphere(base);
+  const Mesh m = test::makeHardMesh(base);
   for (Weighting w : {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max}) {
     const std::vector<glm::vec3> n = vertexNormals(m.positions, m.indices, w);
     for (const glm::vec3& v : n) ASSERT_TRUE(isUnitFinite(v)) << name(w);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "builtin_models.hpp"
+#include "hard_mesh.hpp"
 #include "normals.hpp"
 
 namespace {
@@ -23,37 +24,6 @@ const Mesh& sphere(int triangles) {
   if (it != cache.end()) return it->second;
   Mesh m = triangles >= 1000000 ? lightlab::makeUvSphere(501, 1000) : lightlab::makeUvSphere(201, 250);
   return cache.emplace(triangles, std::move(m)).first->second;
-}
-
-// The sphere with 5% zero-area triangles (repeated indices; crack fillers at an edge midpoint) and 8
-// slivers of aspect ratio ~1e6, as in the performance anchors.
-Mesh hardMesh(const Mesh& base) {
-  Mesh m = base;
-  const std::size_t triangles = base.triangleCount();
-  const std::size_t extra = triangles / 20;
-  for (std::size_t k = 0; k < extra; ++k) {
-    const std::size_t f = (k * 7919) % triangles;
-    const std::uint32_t a = base.indices[3 * f], b = base.indices[3 * f + 1];
-    if (k % 2 == 0) {
-      m.indices.insert(m.indices.end(), {a, a, b});
-    } else {
-      const auto mid = static_cast<std::uint32_t>(m.positions.size());
-      m.positions.push_back(0.5f * (base.positions[a] + base.positions[b]));
-      m.normals.push_back(base.normals[a]);
-      m.indices.insert(m.indices.end(), {a, mid, b});
-    }
-  }
-  for (int s = 0; s < 8; ++s) {
-    const std::size_t f = (s * 104729 + 17) % triangles;
-    const std::uint32_t a = base.indices[3 * f], b = base.indices[3 * f + 1];
-    const glm::vec3 pa = base.positions[a], pb = base.positions[b];
-    const glm::vec3 off = glm::normalize(glm::cross(pb - pa, base.normals[a])) * glm::length(pb - pa) * 1e-6f;
-    const auto apex = static_cast<std::uint32_t>(m.positions.size());
-    m.positions.push_back(0.5f * (pa + pb) + off);
-    m.normals.push_back(base.normals[a]);
-    m.indices.insert(m.indices.end(), {a, b, apex});
-  }
-  return m;
 }
 
 // The seed's CalcNormals, kept in its structure: interleaved vertices, unit face normals added to each
@@ -117,7 +87,7 @@ void BM_SeedCalcNormals(benchmark::State& state, int triangles) {
 }
 
 void BM_SeedCalcNormalsHard(benchmark::State& state, int triangles) {
-  runSeed(state, hardMesh(sphere(triangles)));
+  runSeed(state, lightlab::test::makeHardMesh(sphere(triangles)));
 }
 
 void BM_VertexNormals(benchmark::State& state, Weighting w, bool weld, int triangles, unsigned threads) {
@@ -137,7 +107,7 @@ void BM_VertexNormals(benchmark::State& state, Weighting w, bool weld, int trian
 }
 
 void BM_VertexNormalsHard(benchmark::State& state, Weighting w, int triangles) {
-  const Mesh m = hardMesh(sphere(triangles));
+  const Mesh m = lightlab::test::makeHardMesh(sphere(triangles));
   std::vector<glm::vec3> n;
   for (auto _ : state) {
     n = lightlab::vertexNormals(m.positions, m.indices, w, 1);
