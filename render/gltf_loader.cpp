@@ -794,10 +794,21 @@ class Converter {
       const std::size_t stride =
           view.byteStride ? view.byteStride : std::size_t(elementSize(acc.componentType, acc.type));
       const unsigned char* base = viewData(acc.bufferView) + acc.byteOffset;
-      for (std::size_t e = 0; e < acc.count; ++e) {
-        for (int c = 0; c < nc; ++c) {
-          out[e * std::size_t(nc) + std::size_t(c)] =
-              readComponent(base + e * stride + std::size_t(c) * cs, acc.componentType, acc.normalized);
+      if (acc.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+        // Plain floats (every POSITION and NORMAL): copied as bytes, the bulk of a large model's load.
+        const std::size_t bytes = std::size_t(nc) * sizeof(float);
+        if (stride == bytes) {
+          std::memcpy(out.data(), base, acc.count * bytes);
+        } else {
+          for (std::size_t e = 0; e < acc.count; ++e)
+            std::memcpy(&out[e * std::size_t(nc)], base + e * stride, bytes);
+        }
+      } else {
+        for (std::size_t e = 0; e < acc.count; ++e) {
+          for (int c = 0; c < nc; ++c) {
+            out[e * std::size_t(nc) + std::size_t(c)] =
+                readComponent(base + e * stride + std::size_t(c) * cs, acc.componentType, acc.normalized);
+          }
         }
       }
     }
@@ -821,7 +832,10 @@ class Converter {
     std::vector<std::uint32_t> out(acc.count, 0);
     if (acc.bufferView >= 0) {
       const unsigned char* base = viewData(acc.bufferView) + acc.byteOffset;
-      for (std::size_t e = 0; e < acc.count; ++e) out[e] = readUint(base + e * cs, acc.componentType);
+      if (acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)  // index views have no byteStride
+        std::memcpy(out.data(), base, acc.count * sizeof(std::uint32_t));
+      else
+        for (std::size_t e = 0; e < acc.count; ++e) out[e] = readUint(base + e * cs, acc.componentType);
     }
     if (acc.sparse.isSparse) {
       const std::vector<std::uint32_t> idx = sparseIndices(i);
