@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "accuracy.hpp"
+#include "accuracy_panel.hpp"
 #include "arcball.hpp"
 #include "camera.hpp"
 #include "dialogs.hpp"
@@ -26,6 +28,7 @@
 #include "error.hpp"
 #include "gizmo.hpp"
 #include "gl.hpp"
+#include "gl_objects.hpp"
 #include "gltf_export.hpp"
 #include "gltf_loader.hpp"
 #include "offscreen.hpp"
@@ -70,6 +73,31 @@ struct InputEvent {
 };
 
 enum class DragMode { None, Orbit, Pan, Light };
+
+/// The viewport's multisampled framebuffer and the single-sample one it resolves into before the
+/// blit to the window (a resolve blit between buffers of different formats is not allowed everywhere).
+struct ViewportMsaa {
+  ViewportMsaa(int w, int h, int s) : width(w), height(h), samples(s) {
+    glBindRenderbuffer(GL_RENDERBUFFER, color.id());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth.id());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT24, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolveColor.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+    complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor.id());
+    complete = complete && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  int width, height, samples;
+  bool complete = false;
+  gl::Framebuffer fbo, resolveFbo;
+  gl::Renderbuffer color, depth, resolveColor;
+};
 
 // SIGINT/SIGTERM end the loop normally, so imgui.ini and the recent files are still written.
 volatile std::sig_atomic_t g_stopRequested = 0;
@@ -116,6 +144,8 @@ class Editor {
   void updateFollowCamera();
   void updateProbe();
   void drawViewport();
+  void accuracyWindow();
+  void runAccuracy();
 
   // Actions; failures become a message and leave the editor as it was.
   bool loadModel(const std::string& source);
@@ -185,6 +215,17 @@ class Editor {
   NormalSettings m_probeNormals;
   const Scene* m_probeScene = nullptr;
 
+  // Accuracy & cost: measured on request, after the frame that shows "measuring..." is on screen.
+  bool m_showAccuracy = false;
+  AccuracyPanelState m_accuracy;
+  int m_accuracyWaitFrames = 0;
+  Settings m_accuracySettings;
+  std::string m_accuracySource;
+
+  std::unique_ptr<ViewportMsaa> m_msaa;  ///< only while the settings ask for MSAA
+  int m_maxSamples = 0;
+  int m_windowSamples = 0;  ///< the window's own multisampling (GLFW_SAMPLES), under every MSAA choice
+
   double m_frameMs = 0.0, m_normalsMs = 0.0;
   int m_maxShotSize = 4096;
   std::string m_glRenderer;
@@ -198,6 +239,7 @@ Editor::~Editor() {
     ImGui::DestroyContext();  // also writes imgui.ini
   }
   m_renderer.reset();  // GL objects go while the context is alive
+  m_msaa.reset();
   if (m_window) glfwDestroyWindow(m_window);
   glfwTerminate();
 }
@@ -261,6 +303,9 @@ bool Editor::init() {
   m_renderer = std::make_unique<Renderer>();
   m_glRenderer = Renderer::glRendererName();
   m_maxShotSize = OffscreenTarget::maxSize();
+  glGetIntegerv(GL_MAX_SAMPLES, &m_maxSamples);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glGetIntegerv(GL_SAMPLES, &m_windowSamples);
   m_shot.folder = m_options.screenshotDir;
 
   if (!loadModel(m_options.model) && !m_scene) {
@@ -432,6 +477,15 @@ void Editor::frame() {
   glViewport(0, 0, fbW, fbH);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(m_window);
+  if (m_accuracy.measuring) {
+    // Synchronous (about half a second on llvmpipe), once "measuring..." has been presented.
+    if (m_accuracyWaitFrames > 0) {
+      --m_accuracyWaitFrames;
+    } else {
+      runAccuracy();
+    }
+    m_framesToDraw = std::max(m_framesToDraw, 2);
+  }
 
   // One undo step per finished edit: commit only once no widget or gizmo drag is in progress.
   if (!ImGui::IsAnyItemActive() && !m_gizmo.dragging() && !m_lightUi.xyzWasActive)
@@ -698,10 +752,30 @@ void Editor::drawViewport() {
   // which is exactly where the renderer's glViewport(0, 0, w, h) puts it.
   const int w = std::max(1, int(std::lround(m_viewportW * sx))),
             h = std::max(1, int(std::lround(m_viewportH * sy)));
+  const int samples = m_settings.output.msaa <= 1 ? 0 : std::min(m_settings.output.msaa, m_maxSamples);
+  if (samples <= 1) {
+    m_msaa.reset();
+  } else if (!m_msaa || m_msaa->width != w || m_msaa->height != h || m_msaa->samples != samples) {
+    m_msaa = std::make_unique<ViewportMsaa>(w, h, samples);
+    if (!m_msaa->complete) {
+      m_msaa.reset();
+      setMessage("MSAA " + std::to_string(samples) + "x: the framebuffer is incomplete; drawing without it",
+                 true);
+    }
+  }
   try {
     Settings s = m_settings;
     s.output.background.a = 1.0f;
+    if (m_msaa) glBindFramebuffer(GL_FRAMEBUFFER, m_msaa->fbo.id());
     m_renderer->draw(s, w, h);
+    if (m_msaa) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, m_msaa->fbo.id());
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_msaa->resolveFbo.id());
+      glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, m_msaa->resolveFbo.id());
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
     if (m_renderer->stats().normalsRecomputed || m_renderer->stats().normalsMs > 0.0)
       m_normalsMs = m_renderer->stats().normalsMs;
   } catch (const std::exception& e) {
@@ -747,6 +821,7 @@ void Editor::buildUi() {
   }
   dialogs();
   helpWindow(&m_showHelp);
+  accuracyWindow();
   if (m_showProbe) {
     ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(360.0f, 0.0f), ImVec2(360.0f, 1e6f));
@@ -755,6 +830,47 @@ void Editor::buildUi() {
     ImGui::End();
   }
   messageOverlay();
+}
+
+void Editor::accuracyWindow() {
+  if (!m_showAccuracy) return;
+  m_accuracy.stale = m_accuracy.hasReport &&
+                     (!m_scene || m_scene->source != m_accuracySource || m_settings != m_accuracySettings);
+  ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Accuracy & cost", &m_showAccuracy, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (accuracyContents(m_accuracy, m_settings) && m_scene) {
+      m_accuracy.measuring = true;
+      m_accuracyWaitFrames = 1;
+    }
+    if (m_windowSamples > 1)
+      ImGui::TextDisabled("The MSAA rows are offscreen renders; this window itself has %dx MSAA.",
+                          m_windowSamples);
+  }
+  ImGui::End();
+}
+
+void Editor::runAccuracy() {
+  m_accuracy.measuring = false;
+  if (!m_scene) return;
+  try {
+    int fbW = 0, fbH = 0, winW = 0, winH = 0;
+    glfwGetFramebufferSize(m_window, &fbW, &fbH);
+    glfwGetWindowSize(m_window, &winW, &winH);
+    const float sx = winW > 0 ? float(fbW) / float(winW) : 1.0f,
+                sy = winH > 0 ? float(fbH) / float(winH) : 1.0f;
+    AccuracyOptions options;
+    const glm::ivec2 size =
+        accuracyRenderSize(int(std::lround(m_viewportW * sx)), int(std::lround(m_viewportH * sy)));
+    options.width = size.x;
+    options.height = size.y;
+    m_accuracy.report = measureAccuracy(*m_scene, m_settings, options);
+    m_accuracy.hasReport = true;
+    m_accuracy.stale = false;
+    m_accuracySettings = m_settings;
+    m_accuracySource = m_scene->source;
+  } catch (const std::exception& e) {
+    setMessage(std::string("Accuracy & cost: ") + e.what(), true);
+  }
 }
 
 void Editor::menuBar() {
@@ -808,6 +924,7 @@ void Editor::menuBar() {
       frameScene();
     }
     ImGui::MenuItem("Pixel probe", "P", &m_showProbe);
+    ImGui::MenuItem("Accuracy & cost", nullptr, &m_showAccuracy);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -841,6 +958,20 @@ void Editor::sidebar() {
   if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen)) shadingPanel(m_settings);
   if (ImGui::CollapsingHeader("Pixel probe")) {
     ImGui::Checkbox("Probe the pixel under the mouse (P)", &m_showProbe);
+  }
+  if (ImGui::CollapsingHeader("Accuracy & cost", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::BeginDisabled(m_accuracy.measuring || !m_scene);
+    if (ImGui::Button("Measure##sidebar")) {
+      m_accuracy.measuring = true;
+      m_accuracyWaitFrames = 1;
+      m_showAccuracy = true;
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::Checkbox("Show the table", &m_showAccuracy);
+    ImGui::TextDisabled("%s", m_accuracy.measuring   ? "measuring..."
+                              : m_accuracy.hasReport ? "each option's error and cost, measured"
+                                                     : "error and cost of each accuracy option");
   }
   // The stats line sits at the bottom of the panel.
   const float lineH = ImGui::GetTextLineHeightWithSpacing() * 2.0f + 8.0f;

@@ -1,6 +1,7 @@
 # The editor's UI: ImGui panels, dialogs and the viewport gizmo, plus the pure logic behind them
 # (arcball, orbit camera, undo history, picking, file naming). Issues no GL calls of its own.
 add_library(lightlab_ui STATIC
+  accuracy_panel.cpp
   arcball.cpp
   dialogs.cpp
   editor_files.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "arcball.hpp"
 
@@ -302,6 +303,23 @@ bool shadingPanel(Settings& settings) {
   helpMarker(
       "What the pixels show: the seed's sum, one of its two terms, the raw cosine as grey, or the "
       "normal as a colour. Keys 1-5, V cycles.");
+  // 16 is only reachable from a settings file; it is listed when in use so the combo shows it.
+  static const int samples[] = {0, 2, 4, 8, 16};
+  const int msaa = settings.output.msaa <= 1 ? 0 : settings.output.msaa;
+  const int shown = msaa == 16 ? 5 : 4;
+  auto name = [](int n) { return n == 0 ? std::string("off") : std::to_string(n) + "x"; };
+  if (ImGui::BeginCombo("MSAA", name(msaa).c_str())) {
+    for (int i = 0; i < shown; ++i) {
+      if (ImGui::Selectable(name(samples[i]).c_str(), samples[i] == msaa) && samples[i] != msaa) {
+        settings.output.msaa = samples[i];
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  helpMarker(
+      "Multisampled anti-aliasing of the viewport and screenshots: smoother edges for an extra pass and "
+      "a resolve. The driver may round the count (llvmpipe has only 4x). See Accuracy & cost.");
   glm::vec4& bg = settings.output.background;
   changed |= ImGui::ColorEdit3("Background", &bg.x);
   ImGui::PopItemWidth();
@@ -358,8 +376,10 @@ void probeContents(const ProbeSample& s, const Settings& settings) {
     ImGui::TextDisabled("Hover the model to probe a pixel.");
     return;
   }
-  ImGui::Text("N  %+.3f %+.3f %+.3f  (surface normal)", s.normal.x + 0.0f, s.normal.y + 0.0f, s.normal.z + 0.0f);
-  ImGui::Text("L  %+.3f %+.3f %+.3f  (to the light)", s.toLight.x + 0.0f, s.toLight.y + 0.0f, s.toLight.z + 0.0f);
+  ImGui::Text("N  %+.3f %+.3f %+.3f  (surface normal)", s.normal.x + 0.0f, s.normal.y + 0.0f,
+              s.normal.z + 0.0f);
+  ImGui::Text("L  %+.3f %+.3f %+.3f  (to the light)", s.toLight.x + 0.0f, s.toLight.y + 0.0f,
+              s.toLight.z + 0.0f);
   ImGui::Text("angle %.2f deg   cos = %.4f%s", s.angleDeg, s.cosTheta,
               settings.shading == Shading::Vertex ? " (interpolated)" : "");
   auto swatch = [](const char* label, const glm::vec3& c) {

@@ -1,5 +1,6 @@
 # Unit tests of the editor's pure logic (no window, no GL): arcball, orbit camera, undo, naming, probe.
 add_executable(ui_logic_test
+  accuracy_panel_test.cpp
   arcball_test.cpp
   editor_files_test.cpp
   orbit_camera_test.cpp
