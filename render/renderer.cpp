@@ -136,7 +136,7 @@ struct Renderer::Impl {
     return *lines;
   }
 
-  void upload(GpuMesh& g) {
+  void upload(GpuMesh& g, bool hasTexcoords) {
     const ShadedMesh& s = g.shaded;
     glBindVertexArray(g.vao.id());
     glBindBuffer(GL_ARRAY_BUFFER, g.vertices.id());
@@ -145,9 +145,15 @@ struct Renderer::Impl {
     glEnableVertexAttribArray(kPosition);
     glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
-    glEnableVertexAttribArray(kTexCoord);
-    glVertexAttribPointer(kTexCoord, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<const void*>(offsetof(Vertex, m_tex)));
+    // Texture coordinates are fetched only for meshes that have them (llvmpipe fetches every enabled
+    // array, used or not).
+    if (hasTexcoords) {
+      glEnableVertexAttribArray(kTexCoord);
+      glVertexAttribPointer(kTexCoord, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                            reinterpret_cast<const void*>(offsetof(Vertex, m_tex)));
+    } else {
+      glDisableVertexAttribArray(kTexCoord);
+    }
     glEnableVertexAttribArray(kNormal);
     glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
@@ -225,7 +231,7 @@ void Renderer::ensureUploaded(int mesh, const NormalSettings& settings) {
   m_stats.normalsMs += msSince(start);
   m_stats.normalsRecomputed = true;
   start = Clock::now();
-  m_impl->upload(g);
+  m_impl->upload(g, !m_scene->meshes[std::size_t(mesh)].texcoords.empty());
   m_stats.uploadMs += msSince(start);
   g.built = true;
   g.key = key;

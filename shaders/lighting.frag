@@ -43,9 +43,10 @@ void main()
     if (!gl_FrontFacing) light = BackLight0;
 #endif
 #else
-    // Interpolation shortens the normal; renormalize, and keep a zero one from becoming NaN.
-    float len2 = dot(Normal0, Normal0);
-    vec3 n = len2 > 0.0 ? Normal0 * inversesqrt(len2) : vec3(0.0, 0.0, 1.0);
+    // Interpolation shortens the normal: renormalize. The floor keeps a zero normal (only a singular
+    // node matrix makes one) from becoming NaN: it gets no diffuse light. Branch-free, which llvmpipe
+    // rasterizes markedly faster than a select.
+    vec3 n = Normal0 * inversesqrt(max(dot(Normal0, Normal0), 1e-30));
 #ifdef DOUBLE_SIDED
     if (!gl_FrontFacing) n = -n;
 #endif

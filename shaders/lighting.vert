@@ -33,8 +33,7 @@ void main()
     vec3 worldNormal = gNormalMatrix * Normal;
 #ifdef SHADING_VERTEX
     // A zero normal (possible only through a singular world matrix) must not become NaN.
-    float len2 = dot(worldNormal, worldNormal);
-    vec3 n = len2 > 0.0 ? worldNormal * inversesqrt(len2) : vec3(0.0, 0.0, 1.0);
+    vec3 n = worldNormal * inversesqrt(max(dot(worldNormal, worldNormal), 1e-30));
 #if VIEW_MODE == VIEW_NORMALS
     Light0 = n * 0.5 + 0.5;
 #else

@@ -1,6 +1,8 @@
-// Per-frame cost on llvmpipe at 1280x720 (OSMesa): the Renderer's frame against one raw draw call of
-// the same mesh (own VAO, own minimal program, glDrawElements), both clearing and finishing, in the
-// same run. Also what each accuracy option costs per frame: MSAA and per-vertex against per-pixel.
+// Per-frame cost on llvmpipe at 1280x720 (OSMesa), all clearing and finishing, in the same run:
+// - BM_RendererDraw against BM_RawDraw (the same shader and streams, one hand-made glDrawElements): the
+//   renderer's own per-frame overhead;
+// - BM_RawDraw against BM_MinimalShaderDraw (a bare lit shader): what the seed's shader itself costs;
+// - what each accuracy option adds per frame: MSAA, per-vertex against per-pixel shading, arrows.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 
 #include "builtin_models.hpp"
 #include "headless_context.hpp"
+#include "lightlab/lightlab_shaders.hpp"
 #include "offscreen.hpp"
 #include "renderer.hpp"
 #include "shader_program.hpp"
@@ -42,7 +45,8 @@ in vec3 Normal0;
 out vec4 FragColor;
 void main() { FragColor = vec4(vec3(0.1 + 0.8 * max(0.0, dot(normalize(Normal0), vec3(-1, 0, 0)))), 1.0); })";
 
-void BM_RawDraw(benchmark::State& state) {
+// A minimal lit shader on separate position and normal arrays: what drawing this mesh costs at all.
+void BM_MinimalShaderDraw(benchmark::State& state) {
   ensureContext();
   const Mesh& mesh = sphere(state.range(0)).meshes[0];
   OffscreenTarget target(kWidth, kHeight, 0);
@@ -73,6 +77,57 @@ void BM_RawDraw(benchmark::State& state) {
   for (auto _ : state) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+    glFinish();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// The renderer's own shader and vertex streams, set up once by hand, then only clear + draw + finish:
+// the floor the Renderer's per-frame overhead (state, uniforms, caches) is measured against.
+void BM_RawDraw(benchmark::State& state) {
+  ensureContext();
+  const Mesh& mesh = sphere(state.range(0)).meshes[0];
+  const ShadedMesh shaded = buildShadedMesh(mesh, NormalSettings{});
+  OffscreenTarget target(kWidth, kHeight, 0);
+  const std::string defines =
+      "#define VIEW_COMBINED 0\n#define VIEW_AMBIENT 1\n#define VIEW_DIFFUSE 2\n#define VIEW_COSINE 3\n"
+      "#define VIEW_NORMALS 4\n#define VIEW_MODE 0\n";
+  ShaderProgram program({embedded::k_lighting_common_glsl, embedded::k_lighting_vert},
+                        {embedded::k_lighting_common_glsl, embedded::k_lighting_frag}, defines);
+  gl::VertexArray vao;
+  gl::Buffer vertices, indices;
+  glBindVertexArray(vao.id());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices.id());
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shaded.vertices.size() * sizeof(Vertex)), shaded.vertices.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
+  glEnableVertexAttribArray(2);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(shaded.indices.size() * 4), shaded.indices.data(),
+               GL_STATIC_DRAW);
+  program.use();
+  const CameraMatrices cam =
+      cameraMatrices(CameraSettings{}, sphere(state.range(0)).bounds, float(kWidth) / kHeight);
+  const glm::mat4 wvp = cam.proj * cam.view;
+  const glm::mat3 nm(1.0f);
+  const DirectionalLight light;
+  glUniformMatrix4fv(program.uniform("gWVP"), 1, GL_FALSE, glm::value_ptr(wvp));
+  glUniformMatrix3fv(program.uniform("gNormalMatrix"), 1, GL_FALSE, glm::value_ptr(nm));
+  glUniform4f(program.uniform("gBaseColorFactor"), 1, 1, 1, 1);
+  glUniform3fv(program.uniform("gDirectionalLight.Color"), 1, glm::value_ptr(light.color));
+  glUniform1f(program.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
+  glUniform1f(program.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
+  glUniform3fv(program.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(light.direction));
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glViewport(0, 0, kWidth, kHeight);
+  for (auto _ : state) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawElements(GL_TRIANGLES, GLsizei(shaded.indices.size()), GL_UNSIGNED_INT, nullptr);
     glFinish();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -120,6 +175,7 @@ void BM_RendererDrawArrows(benchmark::State& state) {
   rendererFrame(state, s);
 }
 
+BENCHMARK(BM_MinimalShaderDraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_RawDraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_RendererDraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_RendererDrawVertexShading)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
