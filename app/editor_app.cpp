@@ -224,7 +224,6 @@ class Editor {
 
   std::unique_ptr<ViewportMsaa> m_msaa;  ///< only while the settings ask for MSAA
   int m_maxSamples = 0;
-  int m_windowSamples = 0;  ///< the window's own multisampling (GLFW_SAMPLES), under every MSAA choice
 
   double m_frameMs = 0.0, m_normalsMs = 0.0;
   int m_maxShotSize = 4096;
@@ -257,12 +256,10 @@ bool Editor::init() {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_DEPTH_BITS, 24);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  // No multisampling of the window's own: the viewport's is the MSAA setting's (a multisampled
+  // framebuffer, only while it asks for one), so "off" is off and costs what the Accuracy table says.
+  glfwWindowHint(GLFW_SAMPLES, 0);
   m_window = glfwCreateWindow(m_options.width, m_options.height, "LightLab", nullptr, nullptr);
-  if (!m_window) {
-    glfwWindowHint(GLFW_SAMPLES, 0);  // some servers offer no multisampled visual
-    m_window = glfwCreateWindow(m_options.width, m_options.height, "LightLab", nullptr, nullptr);
-  }
   if (!m_window) {
     std::cerr << "lightlab: error: cannot create an OpenGL 3.3 core window\n";
     return false;
@@ -305,7 +302,6 @@ bool Editor::init() {
   m_maxShotSize = OffscreenTarget::maxSize();
   glGetIntegerv(GL_MAX_SAMPLES, &m_maxSamples);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glGetIntegerv(GL_SAMPLES, &m_windowSamples);
   m_shot.folder = m_options.screenshotDir;
 
   if (!loadModel(m_options.model) && !m_scene) {
@@ -842,9 +838,6 @@ void Editor::accuracyWindow() {
       m_accuracy.measuring = true;
       m_accuracyWaitFrames = 1;
     }
-    if (m_windowSamples > 1)
-      ImGui::TextDisabled("The MSAA rows are offscreen renders; this window itself has %dx MSAA.",
-                          m_windowSamples);
   }
   ImGui::End();
 }

@@ -159,10 +159,10 @@ Mesh makeTorus(float R, float r, int major, int minor) {
   m.positions.reserve(std::size_t(major) * minor);
   for (int i = 0; i < major; ++i) {
     const double u = 2.0 * glm::pi<double>() * i / major;
-    const glm::dvec3 ringDir(std::cos(u), 0.0, -std::sin(u));
+    const glm::dvec3 ringDir(std::cos(u), std::sin(u), 0.0);
     for (int j = 0; j < minor; ++j) {
       const double v = 2.0 * glm::pi<double>() * j / minor;
-      const glm::dvec3 n = std::cos(v) * ringDir + glm::dvec3(0.0, std::sin(v), 0.0);
+      const glm::dvec3 n = std::cos(v) * ringDir + glm::dvec3(0.0, 0.0, std::sin(v));
       m.positions.emplace_back(glm::dvec3(R) * ringDir + double(r) * n);
       m.normals.emplace_back(n);
     }

@@ -18,7 +18,8 @@ Scene makeBuiltin(const std::string& spec);
 /// 2 * segments * (rings - 1) triangles.
 Mesh makeUvSphere(int rings, int segments);
 
-/// A torus around +Y with radii R (ring) and r (tube), analytic normals, 2 * major * minor triangles.
+/// A torus around +Z (facing the default camera) with radii R (ring) and r (tube), analytic normals,
+/// 2 * major * minor triangles.
 Mesh makeTorus(float R, float r, int major, int minor);
 
 }  // namespace lightlab

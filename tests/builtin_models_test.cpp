@@ -37,9 +37,9 @@ TEST(BuiltinModels, TorusNormalsAreAnalytic) {
   const Mesh m = makeTorus(R, r, 24, 12);
   EXPECT_EQ(m.triangleCount(), 2u * 24 * 12);
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
-    // The tube centre lies on the ring of radius R in the XZ plane; the normal points away from it.
+    // The tube centre lies on the ring of radius R in the XY plane; the normal points away from it.
     const glm::vec3 p = m.positions[i];
-    const glm::vec3 centre = R * glm::normalize(glm::vec3(p.x, 0.0f, p.z));
+    const glm::vec3 centre = R * glm::normalize(glm::vec3(p.x, p.y, 0.0f));
     EXPECT_NEAR(glm::length(p - centre), r, 1e-5f);
     EXPECT_LT(glm::length(glm::normalize(p - centre) - m.normals[i]), 1e-5f);
   }
