@@ -786,9 +786,18 @@ class Converter {
   /// and float matrices (which have no column padding).
   std::vector<float> readFloats(std::size_t i) const {
     const auto& acc = m_model.accessors[i];
+    std::vector<float> out(acc.count * std::size_t(componentCount(acc.type)));
+    readFloatsInto(i, out.data());
+    return out;
+  }
+
+  // Reads accessor i as floats into out[count * components] (zeros where it has no bufferView), so
+  // the converter can fill a Mesh's vectors without an intermediate copy.
+  void readFloatsInto(std::size_t i, float* out) const {
+    const auto& acc = m_model.accessors[i];
     const int nc = componentCount(acc.type);
     const std::size_t cs = std::size_t(componentSize(acc.componentType));
-    std::vector<float> out(acc.count * std::size_t(nc), 0.0f);
+    if (acc.bufferView < 0) std::fill(out, out + acc.count * std::size_t(nc), 0.0f);
     if (acc.bufferView >= 0) {
       const auto& view = m_model.bufferViews[std::size_t(acc.bufferView)];
       const std::size_t stride =
@@ -798,7 +807,7 @@ class Converter {
         // Plain floats (every POSITION and NORMAL): copied as bytes, the bulk of a large model's load.
         const std::size_t bytes = std::size_t(nc) * sizeof(float);
         if (stride == bytes) {
-          std::memcpy(out.data(), base, acc.count * bytes);
+          std::memcpy(out, base, acc.count * bytes);
         } else {
           for (std::size_t e = 0; e < acc.count; ++e)
             std::memcpy(&out[e * std::size_t(nc)], base + e * stride, bytes);
@@ -823,7 +832,6 @@ class Converter {
         }
       }
     }
-    return out;
   }
 
   std::vector<std::uint32_t> readIndexValues(std::size_t i) const {
@@ -1127,14 +1135,27 @@ class Converter {
       const auto& acc = m_model.accessors[i];
       if (acc.componentType != kFloat || (acc.bufferView == -1 && !acc.sparse.isSparse)) continue;
       if (m_usedAsNormal[i] && !m_usedOtherwise[i]) continue;
-      const std::vector<float> values = readFloats(i);
       const int nc = componentCount(acc.type);
-      for (std::size_t k = 0; k < values.size(); ++k) {
-        if (!std::isfinite(values[k])) {
-          fail(accessorLabel(i) + " element " + std::to_string(k / std::size_t(nc)) + " contains " +
-               formatNumber(values[k]) + " (glTF floats must be finite)");
+      const auto reject = [&](std::size_t element, float value) {
+        fail(accessorLabel(i) + " element " + std::to_string(element) + " contains " + formatNumber(value) +
+             " (glTF floats must be finite)");
+      };
+      if (!acc.sparse.isSparse) {  // scanned in place: no copy of what may be most of the file
+        const auto& view = m_model.bufferViews[std::size_t(acc.bufferView)];
+        const std::size_t bytes = std::size_t(nc) * sizeof(float);
+        const std::size_t stride = view.byteStride ? view.byteStride : bytes;
+        const unsigned char* base = viewData(acc.bufferView) + acc.byteOffset;
+        for (std::size_t e = 0; e < acc.count; ++e) {
+          float v[16];  // up to MAT4
+          std::memcpy(v, base + e * stride, bytes);
+          for (int c = 0; c < nc; ++c)
+            if (!std::isfinite(v[c])) reject(e, v[c]);
         }
+        continue;
       }
+      const std::vector<float> values = readFloats(i);
+      for (std::size_t k = 0; k < values.size(); ++k)
+        if (!std::isfinite(values[k])) reject(k / std::size_t(nc), values[k]);
     }
   }
 
@@ -1218,16 +1239,14 @@ class Converter {
       const auto it = prim.attributes.find(name);
       return it == prim.attributes.end() ? -1 : it->second;
     };
-    const std::vector<float> pos = readFloats(std::size_t(attr("POSITION")));
-    const std::size_t n = pos.size() / 3;
+    // glm::vec3 is three tightly packed floats, so the accessors are read straight into the Mesh.
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::vec2) == 2 * sizeof(float));
+    const std::size_t n = m_model.accessors[std::size_t(attr("POSITION"))].count;
     out.positions.resize(n);
-    for (std::size_t v = 0; v < n; ++v)
-      out.positions[v] = glm::vec3(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]);
+    readFloatsInto(std::size_t(attr("POSITION")), glm::value_ptr(out.positions[0]));
     if (attr("NORMAL") >= 0) {
-      const std::vector<float> nrm = readFloats(std::size_t(attr("NORMAL")));
       out.normals.resize(n);
-      for (std::size_t v = 0; v < n; ++v)
-        out.normals[v] = glm::vec3(nrm[3 * v], nrm[3 * v + 1], nrm[3 * v + 2]);
+      readFloatsInto(std::size_t(attr("NORMAL")), glm::value_ptr(out.normals[0]));
     }
     applyMorphTargets(mesh, prim, out, where);
     for (std::size_t v = 0; v < n; ++v) {
@@ -1238,9 +1257,8 @@ class Converter {
     }
     checkNormals(out.normals, where);
     if (attr("TEXCOORD_0") >= 0) {
-      const std::vector<float> uv = readFloats(std::size_t(attr("TEXCOORD_0")));
       out.texcoords.resize(n);
-      for (std::size_t v = 0; v < n; ++v) out.texcoords[v] = glm::vec2(uv[2 * v], uv[2 * v + 1]);
+      readFloatsInto(std::size_t(attr("TEXCOORD_0")), glm::value_ptr(out.texcoords[0]));
     }
     if (attr("COLOR_0") >= 0) {
       const std::size_t acc = std::size_t(attr("COLOR_0"));
