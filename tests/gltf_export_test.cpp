@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "error.hpp"
+#include "test_output.hpp"
 
 namespace lightlab {
 namespace {
@@ -18,9 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string outPath(const std::string& name) {
-  const fs::path dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "gltf_export";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  return test::outputPath("gltf_export", name);
 }
 
 // A unit quad in z = 0 facing +Z (two triangles), textured and coloured, placed twice: as is, and

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "error.hpp"
+#include "test_output.hpp"
 
 namespace lightlab {
 namespace {
@@ -20,9 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string outPath(const std::string& name) {
-  const fs::path dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "png_io";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  return test::outputPath("png_io", name);
 }
 
 // Noise, gradients and partial alpha: every byte value and filter case shows up.

@@ -10,6 +10,7 @@
 
 #include "error.hpp"
 #include "png_io.hpp"
+#include "test_output.hpp"
 
 namespace lightlab {
 namespace {
@@ -17,9 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string outPath(const std::string& name) {
-  const fs::path dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "settings";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  return test::outputPath("settings", name);
 }
 
 void writeText(const std::string& path, const std::string& text) {

@@ -45,6 +45,19 @@ in vec3 Normal0;
 out vec4 FragColor;
 void main() { FragColor = vec4(vec3(0.1 + 0.8 * max(0.0, dot(normalize(Normal0), vec3(-1, 0, 0)))), 1.0); })";
 
+// The timed loop of the hand-made draws: clear, one glDrawElements of the bound VAO and program, finish.
+void timeRawDraws(benchmark::State& state, GLsizei indexCount) {
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glViewport(0, 0, kWidth, kHeight);
+  for (auto _ : state) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
+    glFinish();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 // A minimal lit shader on separate position and normal arrays: what drawing this mesh costs at all.
 void BM_MinimalShaderDraw(benchmark::State& state) {
   ensureContext();
@@ -71,15 +84,7 @@ void BM_MinimalShaderDraw(benchmark::State& state) {
   const glm::mat4 wvp = glm::perspective(glm::radians(45.0f), float(kWidth) / kHeight, d - 1.5f, d + 1.5f) *
                         glm::lookAt(glm::vec3(0, 0, d), glm::vec3(0), glm::vec3(0, 1, 0));
   glUniformMatrix4fv(program.uniform("gWVP"), 1, GL_FALSE, glm::value_ptr(wvp));
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glViewport(0, 0, kWidth, kHeight);
-  for (auto _ : state) {
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
-    glFinish();
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
+  timeRawDraws(state, GLsizei(mesh.indices.size()));
 }
 
 // The renderer's own shader and vertex streams, set up once by hand, then only clear + draw + finish:
@@ -122,15 +127,7 @@ void BM_RawDraw(benchmark::State& state) {
   glUniform1f(program.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
   glUniform1f(program.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
   glUniform3fv(program.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(light.direction));
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_CULL_FACE);
-  glViewport(0, 0, kWidth, kHeight);
-  for (auto _ : state) {
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDrawElements(GL_TRIANGLES, GLsizei(shaded.indices.size()), GL_UNSIGNED_INT, nullptr);
-    glFinish();
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
+  timeRawDraws(state, GLsizei(shaded.indices.size()));
 }
 
 // The renderer's steady-state frame: settings unchanged, so only uniforms and the draw.
