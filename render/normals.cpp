@@ -428,13 +428,15 @@ bool splitVertexRanges(const std::uint32_t* idx, const std::uint32_t* remap, std
 
 // Vertex normals, optionally accumulated over welded groups (remap[v] = the group's representative,
 // remap[r] == r); every vertex gets its representative's normal.
-std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
-                                     const std::vector<std::uint32_t>& indices, const std::uint32_t* remap,
-                                     Weighting weighting, unsigned requestedThreads) {
+void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                   const std::uint32_t* remap, Weighting weighting, unsigned requestedThreads,
+                   std::vector<glm::vec3>& out) {
   const std::size_t vertexCount = positions.size();
   const std::size_t triangles = indices.size() / 3;
-  std::vector<glm::vec3> out;
-  if (vertexCount == 0) return out;
+  if (vertexCount == 0) {
+    out.clear();
+    return;
+  }
   const auto V = static_cast<std::uint32_t>(vertexCount);
   // Not value-initialised: each thread zeroes the range it owns, so the first touch is its own.
   glm::vec4* const acc = static_cast<glm::vec4*>(t_accumulatorScratch.get(sizeof(glm::vec4) * vertexCount));
@@ -476,7 +478,7 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
   if (threads == 1) {
     out.resize(vertexCount);
     work(0);
-    return out;
+    return;
   }
   std::vector<std::thread> pool;
   pool.reserve(threads - 1);
@@ -486,7 +488,6 @@ std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
   out.resize(vertexCount);
   work(0);
   for (std::thread& th : pool) th.join();
-  return out;
 }
 
 inline std::uint32_t canonicalBits(float f) {
@@ -608,17 +609,31 @@ std::vector<glm::vec3> faceNormals(const std::vector<glm::vec3>& positions,
   return out;
 }
 
+void vertexNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                   Weighting weighting, std::vector<glm::vec3>& out, unsigned threads) {
+  smoothNormals(positions, indices, nullptr, weighting, threads, out);
+}
+
 std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions,
                                      const std::vector<std::uint32_t>& indices, Weighting weighting,
                                      unsigned threads) {
-  return smoothNormals(positions, indices, nullptr, weighting, threads);
+  std::vector<glm::vec3> out;
+  vertexNormals(positions, indices, weighting, out, threads);
+  return out;
+}
+
+void weldedVertexNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                         Weighting weighting, std::vector<glm::vec3>& out, unsigned threads) {
+  const std::vector<std::uint32_t> rep = weldMap(positions);
+  smoothNormals(positions, indices, rep.data(), weighting, threads, out);
 }
 
 std::vector<glm::vec3> weldedVertexNormals(const std::vector<glm::vec3>& positions,
                                            const std::vector<std::uint32_t>& indices, Weighting weighting,
                                            unsigned threads) {
-  const std::vector<std::uint32_t> rep = weldMap(positions);
-  return smoothNormals(positions, indices, rep.data(), weighting, threads);
+  std::vector<glm::vec3> out;
+  weldedVertexNormals(positions, indices, weighting, out, threads);
+  return out;
 }
 
 std::vector<std::uint32_t> weldMap(const std::vector<glm::vec3>& positions) {
@@ -714,8 +729,9 @@ ShadedMesh buildShadedMesh(const Mesh& mesh, const NormalSettings& settings) {
   std::vector<std::uint32_t> rep;
   if (settings.weld) rep = weldMap(mesh.positions);
   if (!(settings.creaseDeg < 180.0f)) {
-    const std::vector<glm::vec3> normals = smoothNormals(
-        mesh.positions, mesh.indices, settings.weld ? rep.data() : nullptr, settings.weighting, 0);
+    std::vector<glm::vec3> normals;
+    smoothNormals(mesh.positions, mesh.indices, settings.weld ? rep.data() : nullptr, settings.weighting, 0,
+                  normals);
     copyIndexedStreams(mesh, normals, out);
     return out;
   }

@@ -2,9 +2,8 @@
 // Face and vertex normals (uniform, area, angle and Max weights; welding; crease angle) and the
 // GPU-ready vertex streams built from them.
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "scene.hpp"
 
@@ -55,12 +54,18 @@ std::vector<glm::vec3> faceNormals(const std::vector<glm::vec3>& positions,
 std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions,
                                      const std::vector<std::uint32_t>& indices, Weighting weighting,
                                      unsigned threads = 0);
+/// The same into `out`, whose storage is reused when it already holds the vertex count (a recompute).
+void vertexNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                   Weighting weighting, std::vector<glm::vec3>& out, unsigned threads = 0);
 
 /// vertexNormals summed over groups of vertices at exactly the same position (weldMap); every member
 /// of a group gets the group's normal. What buildShadedMesh uses for NormalSettings::weld.
 std::vector<glm::vec3> weldedVertexNormals(const std::vector<glm::vec3>& positions,
                                            const std::vector<std::uint32_t>& indices, Weighting weighting,
                                            unsigned threads = 0);
+/// The same into `out` (see vertexNormals).
+void weldedVertexNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                         Weighting weighting, std::vector<glm::vec3>& out, unsigned threads = 0);
 
 /// For each vertex, the index of the first vertex at exactly the same position (itself if none).
 std::vector<std::uint32_t> weldMap(const std::vector<glm::vec3>& positions);

@@ -19,6 +19,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A folder of this test's own: ctest runs the tests in parallel processes, so no two may share one.
+fs::path scratchDir() {
+  const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  for (char& c : name)
+    if (c == '/') c = '_';
+  const fs::path dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "gltf_loader" / name;
+  fs::create_directories(dir);
+  return dir;
+}
+
 const std::string kCorpus = LIGHTLAB_CORPUS_DIR;
 const std::string kFixtures = std::string(LIGHTLAB_SOURCE_DIR) + "/tests/fixtures";
 
@@ -377,7 +388,7 @@ TEST(GltfLoaderFixtures, AbsoluteUriIsRefused) {
 
 TEST(GltfLoaderFixtures, AbsoluteUriLoadsWhenAllowed) {
   // The absolute path depends on the checkout, so this model is written at run time.
-  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_test";
+  const fs::path dir = scratchDir();
   fs::create_directories(dir);
   const std::string bin = fs::absolute(fixture("triangle.bin")).lexically_normal().string();
   const std::string path = (dir / "absolute.gltf").string();
@@ -413,7 +424,7 @@ TEST(GltfLoaderFixtures, HugeAccessorCountIsRejectedBeforeAllocating) {
 }
 
 TEST(GltfLoaderFixtures, HugeImplicitAccessorIsRejected) {
-  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_implicit";
+  const fs::path dir = scratchDir();
   fs::create_directories(dir);
   const std::string path = (dir / "implicit.gltf").string();
   // No bufferView means all zeros, so only the loader's own limit stands between this and 13 TB.
@@ -434,7 +445,7 @@ TEST(GltfLoaderFixtures, MirroredNodeHasNegativeDeterminant) {
 }
 
 TEST(GltfLoaderFixtures, DeepHierarchyIsRejected) {
-  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_deep";
+  const fs::path dir = scratchDir();
   fs::create_directories(dir);
   const std::string path = (dir / "deep.gltf").string();
   std::ofstream out(path);
@@ -490,7 +501,7 @@ std::string withZeroBuffers(const std::string& name, const fs::path& dir) {
 class HiddenDefect : public testing::TestWithParam<ReasonCase> {};
 
 TEST_P(HiddenDefect, IsFoundOnceTheBufferExists) {
-  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_hidden";
+  const fs::path dir = scratchDir();
   const std::string message = loadError(withZeroBuffers(GetParam().file, dir));
   EXPECT_NE(message.find(GetParam().reason), std::string::npos) << message;
   fs::remove_all(dir);
@@ -515,7 +526,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Single-byte corruptions and truncations of every valid file must load or throw Error, nothing else.
 TEST(GltfLoaderRobustness, CorruptedValidFilesNeverCrash) {
-  const fs::path dir = fs::temp_directory_path() / "lightlab_gltf_loader_fuzz";
+  const fs::path dir = scratchDir();
   fs::create_directories(dir);
   std::uint32_t seed = 12345;
   const auto next = [&seed]() {

@@ -92,16 +92,15 @@ void BM_SeedCalcNormalsHard(benchmark::State& state, int triangles) {
 
 void BM_VertexNormals(benchmark::State& state, Weighting w, bool weld, int triangles, unsigned threads) {
   const Mesh& m = sphere(triangles);
-  if (!weld) {
-    for (auto _ : state) {
-      std::vector<glm::vec3> n = lightlab::vertexNormals(m.positions, m.indices, w, threads);
-      benchmark::DoNotOptimize(n.data());
-    }
-  } else {
-    for (auto _ : state) {
-      std::vector<glm::vec3> n = lightlab::weldedVertexNormals(m.positions, m.indices, w, threads);
-      benchmark::DoNotOptimize(n.data());
-    }
+  // Into storage kept across iterations, as the seed's loop writes into its vertex array: a recompute.
+  std::vector<glm::vec3> n;
+  for (auto _ : state) {
+    if (weld)
+      lightlab::weldedVertexNormals(m.positions, m.indices, w, n, threads);
+    else
+      lightlab::vertexNormals(m.positions, m.indices, w, n, threads);
+    benchmark::DoNotOptimize(n.data());
+    benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
 }
@@ -110,7 +109,7 @@ void BM_VertexNormalsHard(benchmark::State& state, Weighting w, int triangles) {
   const Mesh m = lightlab::test::makeHardMesh(sphere(triangles));
   std::vector<glm::vec3> n;
   for (auto _ : state) {
-    n = lightlab::vertexNormals(m.positions, m.indices, w, 1);
+    lightlab::vertexNormals(m.positions, m.indices, w, n, 1);
     benchmark::DoNotOptimize(n.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
