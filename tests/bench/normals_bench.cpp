@@ -2,7 +2,9 @@
 // (the machine is a shared 2-core VM). items_per_second counts triangles.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -146,6 +148,54 @@ void BM_FaceNormals(benchmark::State& state, int triangles) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.triangleCount()));
 }
 
+// Ratios measured in alternation: each iteration times the peer and ours back to back, so a change in
+// the machine's speed (shared host, other load) hits both; the counters are ratios of the summed times.
+// speed_vs_seed > 1: ours is faster than the seed's loop; speedup: one thread's time over two threads'.
+using Clock = std::chrono::steady_clock;
+double secondsOf(const std::function<void()>& f) {
+  const auto t0 = Clock::now();
+  f();
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void BM_RatioToSeed(benchmark::State& state, Weighting w, bool weld, int triangles) {
+  const Mesh& m = sphere(triangles);
+  std::vector<lightlab::Vertex> verts = seedVertices(m);
+  std::vector<glm::vec3> n;
+  double seed = 0.0, ours = 0.0;
+  for (auto _ : state) {
+    seed += secondsOf([&] {
+      for (lightlab::Vertex& v : verts) v.m_normal = glm::vec3(0.0f);
+      seedCalcNormals(m.indices.data(), static_cast<unsigned>(m.indices.size()), verts.data(),
+                      static_cast<unsigned>(verts.size()));
+      benchmark::DoNotOptimize(verts.data());
+    });
+    ours += secondsOf([&] {
+      if (weld)
+        lightlab::weldedVertexNormals(m.positions, m.indices, w, n, 1);
+      else
+        lightlab::vertexNormals(m.positions, m.indices, w, n, 1);
+      benchmark::DoNotOptimize(n.data());
+    });
+    benchmark::ClobberMemory();
+  }
+  state.counters["speed_vs_seed"] = seed / ours;
+  state.counters["ours_Mtri_per_s"] = double(state.iterations()) * double(m.triangleCount()) / ours / 1e6;
+  state.counters["seed_Mtri_per_s"] = double(state.iterations()) * double(m.triangleCount()) / seed / 1e6;
+}
+
+void BM_ThreadSpeedup(benchmark::State& state, Weighting w, int triangles) {
+  const Mesh& m = sphere(triangles);
+  std::vector<glm::vec3> n;
+  double one = 0.0, two = 0.0;
+  for (auto _ : state) {
+    one += secondsOf([&] { lightlab::vertexNormals(m.positions, m.indices, w, n, 1); });
+    two += secondsOf([&] { lightlab::vertexNormals(m.positions, m.indices, w, n, 2); });
+    benchmark::DoNotOptimize(n.data());
+  }
+  state.counters["speedup"] = one / two;
+}
+
 const std::pair<const char*, Weighting> kWeightings[] = {{"uniform", Weighting::Uniform},
                                                          {"area", Weighting::Area},
                                                          {"angle", Weighting::Angle},
@@ -174,6 +224,23 @@ void registerAll() {
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }
+  }
+  for (int n : {100000, 1000000}) {
+    for (const auto& [name, w] : kWeightings) {
+      for (bool weld : {false, true}) {
+        const std::string full =
+            std::string("BM_RatioToSeed/") + name + (weld ? "/weld/" : "/noweld/") + std::to_string(n);
+        RegisterBenchmark(full.c_str(), BM_RatioToSeed, w, weld, n)
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(1.0);
+      }
+    }
+  }
+  for (const auto& [name, w] : kWeightings) {
+    RegisterBenchmark((std::string("BM_ThreadSpeedup/") + name + "/1000000").c_str(), BM_ThreadSpeedup, w,
+                      1000000)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(1.0);
   }
   RegisterBenchmark("BM_SeedCalcNormalsHard/100000", BM_SeedCalcNormalsHard, 100000)
       ->Unit(benchmark::kMillisecond);
