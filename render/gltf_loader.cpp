@@ -1277,7 +1277,7 @@ class Converter {
       vertexOrder.resize(n);
       for (std::size_t v = 0; v < n; ++v) vertexOrder[v] = std::uint32_t(v);
     }
-    out.indices = toTriangleList(vertexOrder, prim.mode, where);
+    out.indices = toTriangleList(std::move(vertexOrder), prim.mode, where);
     out.material = prim.material;
     return out;
   }
@@ -1320,7 +1320,8 @@ class Converter {
     }
   }
 
-  std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& v, int mode,
+  // Takes the vertex order by value: a triangle list, the common case, is moved through uncopied.
+  std::vector<std::uint32_t> toTriangleList(std::vector<std::uint32_t> v, int mode,
                                             const std::string& where) {
     std::vector<std::uint32_t> tri;
     const std::size_t n = v.size();
@@ -1328,8 +1329,10 @@ class Converter {
       if (n % 3 != 0)
         warn(where + ": " + std::to_string(n) +
              " TRIANGLES vertices is not a multiple of 3; the rest is dropped");
-      tri.assign(v.begin(), v.begin() + std::ptrdiff_t(n - n % 3));
-    } else if (n >= 3) {
+      v.resize(n - n % 3);
+      return v;
+    }
+    if (n >= 3) {
       tri.reserve((n - 2) * 3);
       for (std::size_t i = 0; i + 2 < n; ++i) {
         if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
