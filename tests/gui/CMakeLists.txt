@@ -9,5 +9,8 @@ if(Python3_Interpreter_FOUND AND XVFB_EXECUTABLE AND XDOTOOL_EXECUTABLE AND IMPO
                    ${CMAKE_CURRENT_BINARY_DIR}/output)
   set_tests_properties(editor_gui_test PROPERTIES TIMEOUT 180 LABELS gui)
 else()
-  message(WARNING "editor_gui_test disabled: it needs python3, Xvfb, xdotool and ImageMagick's import")
+  # Missing tools fail the test rather than skip it: a GUI test that did not run has not passed.
+  message(WARNING "editor_gui_test cannot run: it needs python3, Xvfb, xdotool and ImageMagick's import "
+                  "(scripts/lightlab.sh installs them)")
+  add_test(NAME editor_gui_test COMMAND ${CMAKE_COMMAND} -E false)
 endif()
