@@ -62,8 +62,10 @@ struct CarefulCross {
   float n2;
 };
 
-__attribute__((noinline)) CarefulCross carefulCross(const glm::vec3& p0, const glm::vec3& p1,
-                                                    const glm::vec3& p2) {
+// Takes the triangle by index so the fast path need not keep its corners in memory for the call.
+__attribute__((noinline, noclone)) CarefulCross carefulCross(const glm::vec3* pos, std::uint32_t i0,
+                                                             std::uint32_t i1, std::uint32_t i2) {
+  const glm::vec3 p0 = pos[i0], p1 = pos[i1], p2 = pos[i2];
   const glm::vec3 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
   const float l0 = dot3(e0, e0), l1 = dot3(e1, e1), l2 = dot3(e2, e2);
   glm::vec3 n = cross3(e2, e0);
@@ -85,8 +87,9 @@ __attribute__((noinline)) CarefulCross carefulCross(const glm::vec3& p0, const g
 
 // kAllEdges: also e1 and l1 (angle and Max weights need them).
 template <bool kAllEdges>
-LIGHTLAB_FORCE_INLINE TriangleGeometry triangleGeometry(const glm::vec3& p0, const glm::vec3& p1,
-                                                        const glm::vec3& p2) {
+LIGHTLAB_FORCE_INLINE TriangleGeometry triangleGeometry(const glm::vec3* pos, std::uint32_t i0,
+                                                        std::uint32_t i1, std::uint32_t i2) {
+  const glm::vec3 p0 = pos[i0], p1 = pos[i1], p2 = pos[i2];
   TriangleGeometry t;
   // Subtracting first keeps the result independent of the distance from the origin (and exact by
   // Sterbenz's lemma when the vertices are within a factor of two of each other per coordinate).
@@ -104,7 +107,7 @@ LIGHTLAB_FORCE_INLINE TriangleGeometry triangleGeometry(const glm::vec3& p0, con
   // Fast path: corner 0's angle has sin^2 > 1e-4, so its cross product is good to ~1e-5 relative.
   // The comparison is false for NaN, which takes the careful path and is rejected there.
   if (__builtin_expect(!(t.n2 > 1e-4f * t.l0 * t.l2 && t.n2 <= std::numeric_limits<float>::max()), 0)) {
-    const CarefulCross c = carefulCross(p0, p1, p2);
+    const CarefulCross c = carefulCross(pos, i0, i1, i2);
     t.n = c.n;
     t.n2 = c.n2;
     t.valid = c.n2 >= 0.0f;
@@ -274,7 +277,7 @@ void accumulateFaces(const glm::vec3* pos, const std::uint32_t* idx, const std::
   constexpr bool kAllEdges = W == Weighting::Angle || W == Weighting::Max;
   for (std::size_t f = f0; f < f1; ++f) {
     const std::uint32_t v0 = idx[3 * f], v1 = idx[3 * f + 1], v2 = idx[3 * f + 2];
-    const TriangleGeometry t = triangleGeometry<kAllEdges>(pos[v0], pos[v1], pos[v2]);
+    const TriangleGeometry t = triangleGeometry<kAllEdges>(pos, v0, v1, v2);
     if (!t.valid) continue;
 #if defined(__SSE2__)
     if constexpr (W == Weighting::Uniform) {
@@ -341,6 +344,58 @@ inline glm::vec3 finalizeNormal(const glm::vec3& s, float m) {
   const float ulen2 = dot3(u, u);
   if (!(ulen2 > kCancelRel2) || !(ulen2 <= std::numeric_limits<float>::max())) return kFallbackNormal;
   return u * (1.0f / std::sqrt(ulen2));
+}
+
+// out[v] = finalizeNormal(acc[remap[v]]) for v in [lo, hi). Four vertices at a time: when all four
+// take finalizeNormal's first branch the same operations run in four lanes (identical results);
+// otherwise those four go through finalizeNormal itself. Writes nothing outside [lo, hi).
+template <bool kRemap>
+void finalizeRange(const glm::vec4* acc, const std::uint32_t* remap, glm::vec3* out, std::uint32_t lo,
+                   std::uint32_t hi) {
+  std::uint32_t v = lo;
+#if defined(__SSE2__)
+  const __m128 cancel = _mm_set1_ps(kCancelRel2);
+  const __m128 tiny = _mm_set1_ps(std::numeric_limits<float>::min());
+  const __m128 huge = _mm_set1_ps(std::numeric_limits<float>::max());
+  const __m128 one = _mm_set1_ps(1.0f);
+  for (; v + 4 <= hi; v += 4) {
+    __m128 r0 = _mm_loadu_ps(&acc[kRemap ? remap[v] : v].x);
+    __m128 r1 = _mm_loadu_ps(&acc[kRemap ? remap[v + 1] : v + 1].x);
+    __m128 r2 = _mm_loadu_ps(&acc[kRemap ? remap[v + 2] : v + 2].x);
+    __m128 r3 = _mm_loadu_ps(&acc[kRemap ? remap[v + 3] : v + 3].x);
+    __m128 x = r0, y = r1, z = r2, m = r3;
+    _MM_TRANSPOSE4_PS(x, y, z, m);
+    const __m128 len2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z));
+    const __m128 mm = _mm_mul_ps(m, m);
+    const __m128 ok =
+        _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(len2, _mm_mul_ps(cancel, mm)), _mm_cmpge_ps(mm, tiny)),
+                   _mm_and_ps(_mm_cmpge_ps(len2, tiny), _mm_cmple_ps(len2, huge)));
+    if (_mm_movemask_ps(ok) != 0xF) {
+      for (std::uint32_t k = 0; k < 4; ++k) {
+        const glm::vec4& s = acc[kRemap ? remap[v + k] : v + k];
+        out[v + k] = finalizeNormal(glm::vec3(s), s.w);
+      }
+      continue;
+    }
+    const __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
+    r0 = _mm_mul_ps(r0, _mm_shuffle_ps(inv, inv, _MM_SHUFFLE(0, 0, 0, 0)));
+    r1 = _mm_mul_ps(r1, _mm_shuffle_ps(inv, inv, _MM_SHUFFLE(1, 1, 1, 1)));
+    r2 = _mm_mul_ps(r2, _mm_shuffle_ps(inv, inv, _MM_SHUFFLE(2, 2, 2, 2)));
+    r3 = _mm_mul_ps(r3, _mm_shuffle_ps(inv, inv, _MM_SHUFFLE(3, 3, 3, 3)));
+    // Each 16-byte store spills one float into the next vertex, which the next store overwrites;
+    // the last vertex is stored as 8 + 4 bytes.
+    float* o = &out[v].x;
+    _mm_storeu_ps(o, r0);
+    _mm_storeu_ps(o + 3, r1);
+    _mm_storeu_ps(o + 6, r2);
+    _mm_storel_pi(reinterpret_cast<__m64*>(o + 9), r3);
+    _mm_store_ss(o + 11, _mm_movehl_ps(r3, r3));
+  }
+#endif
+  for (; v < hi; ++v) {
+    const glm::vec4& s = acc[kRemap ? remap[v] : v];
+    out[v] = finalizeNormal(glm::vec3(s), s.w);
+  }
 }
 
 // Working memory kept per thread between calls. A fresh multi-megabyte block costs a page fault per
@@ -469,10 +524,10 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
       // A welded vertex may read a representative in another thread's range.
       if (remap) barrier.arriveAndWait();
     }
-    for (std::uint32_t v = lo; v < hi; ++v) {
-      const glm::vec4& s = acc[remap ? remap[v] : v];
-      out[v] = finalizeNormal(glm::vec3(s), s.w);
-    }
+    if (remap)
+      finalizeRange<true>(acc, remap, out.data(), lo, hi);
+    else
+      finalizeRange<false>(acc, remap, out.data(), lo, hi);
   };
 
   if (threads == 1) {
@@ -526,8 +581,8 @@ void creasedCornerNormals(const std::vector<glm::vec3>& positions, const std::ve
   std::vector<float> contribMag(corners, 0.0f);
   std::vector<unsigned char> valid(triangles, 0);
   for (std::size_t f = 0; f < triangles; ++f) {
-    const TriangleGeometry t = triangleGeometry<true>(
-        positions[indices[3 * f]], positions[indices[3 * f + 1]], positions[indices[3 * f + 2]]);
+    const TriangleGeometry t =
+        triangleGeometry<true>(positions.data(), indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]);
     if (!t.valid) continue;
     valid[f] = 1;
     unit[f] = t.n * (1.0f / std::sqrt(t.n2));
@@ -602,8 +657,8 @@ std::vector<glm::vec3> faceNormals(const std::vector<glm::vec3>& positions,
   const std::size_t triangles = indices.size() / 3;
   std::vector<glm::vec3> out(triangles);
   for (std::size_t f = 0; f < triangles; ++f) {
-    const TriangleGeometry t = triangleGeometry<true>(
-        positions[indices[3 * f]], positions[indices[3 * f + 1]], positions[indices[3 * f + 2]]);
+    const TriangleGeometry t =
+        triangleGeometry<true>(positions.data(), indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]);
     out[f] = t.valid ? t.n * (1.0f / std::sqrt(t.n2)) : kFallbackNormal;
   }
   return out;
