@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #if defined(__SSE2__)
@@ -440,6 +442,85 @@ class SpinBarrier {
   std::atomic<unsigned> m_generation{0};
 };
 
+// Worker threads started on first use, parked on a condition variable between calls and joined at
+// exit: starting a thread per call cost about as much as a tenth of the work at 1M triangles. One
+// call at a time uses the pool (others start threads of their own, as before the pool). The spill
+// lists live here too, so their storage is reused from call to call.
+class WorkerPool {
+ public:
+  using Fn = void (*)(void*, unsigned);
+
+  static WorkerPool& instance() {
+    static WorkerPool pool;
+    return pool;
+  }
+  ~WorkerPool() {
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      m_stop = true;
+    }
+    m_wake.notify_all();
+    for (std::thread& t : m_workers) t.join();
+  }
+
+  /// Whether the calling thread may use the pool; if so it must call run() and then release().
+  bool acquire() { return m_inUse.try_lock(); }
+  void release() { m_inUse.unlock(); }
+  std::vector<std::vector<Spill>>& spills(unsigned n) {
+    if (m_spills.size() < n) m_spills.resize(n);
+    return m_spills;
+  }
+  /// fn(ctx, t) for t in [0, n): t = 0 on the caller, the others on workers; returns when all are done.
+  void run(unsigned n, Fn fn, void* ctx) {
+    while (m_workers.size() + 1 < n) {
+      const unsigned id = static_cast<unsigned>(m_workers.size()) + 1;
+      m_workers.emplace_back([this, id] { loop(id); });
+    }
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      m_fn = fn;
+      m_ctx = ctx;
+      m_n = n;
+      m_pending = static_cast<unsigned>(m_workers.size());
+      ++m_generation;
+    }
+    m_wake.notify_all();
+    fn(ctx, 0);
+    std::unique_lock<std::mutex> lock(m_mutex);
+    m_done.wait(lock, [this] { return m_pending == 0; });
+  }
+
+ private:
+  void loop(unsigned id) {
+    std::uint64_t seen = 0;
+    std::unique_lock<std::mutex> lock(m_mutex);
+    for (;;) {
+      m_wake.wait(lock, [&] { return m_stop || m_generation != seen; });
+      if (m_stop) return;
+      seen = m_generation;
+      const Fn fn = m_fn;
+      void* const ctx = m_ctx;
+      const unsigned n = m_n;
+      lock.unlock();
+      if (id < n) fn(ctx, id);
+      lock.lock();
+      if (--m_pending == 0) m_done.notify_one();
+    }
+  }
+
+  std::mutex m_inUse;
+  std::mutex m_mutex;
+  std::condition_variable m_wake, m_done;
+  std::vector<std::thread> m_workers;
+  std::vector<std::vector<Spill>> m_spills;
+  Fn m_fn = nullptr;
+  void* m_ctx = nullptr;
+  unsigned m_n = 0;
+  unsigned m_pending = 0;
+  std::uint64_t m_generation = 0;
+  bool m_stop = false;
+};
+
 unsigned chooseThreads(std::size_t triangles, unsigned requested) {
   unsigned t = requested;
   if (t == 0) {
@@ -502,14 +583,24 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
   if (threads == 1) bounds = {0, V};
 
   const AccumulateFn accumulate = pickAccumulate(weighting, remap != nullptr, threads > 1);
-  std::vector<std::vector<Spill>> spills(threads);
+  WorkerPool* pool = nullptr;
+  if (threads > 1 && WorkerPool::instance().acquire()) pool = &WorkerPool::instance();
+  std::vector<std::vector<Spill>> localSpills;
+  if (threads > 1 && !pool) localSpills.resize(threads);
+  std::vector<std::vector<Spill>>& spills = pool ? pool->spills(threads) : localSpills;
   SpinBarrier barrier(threads);
 
   auto work = [&](unsigned t) {
+    // Zeroing (and page-faulting) a new result overlaps the other threads' face passes; they touch
+    // it only after the barrier.
+    if (t == 0) out.resize(vertexCount);
     const std::uint32_t lo = bounds[t], hi = bounds[t + 1];
     std::memset(static_cast<void*>(acc + lo), 0, sizeof(glm::vec4) * (hi - lo));
-    Accumulator a{acc, lo, hi, &spills[t]};
-    if (threads > 1) spills[t].reserve(4096);
+    Accumulator a{acc, lo, hi, threads > 1 ? &spills[t] : nullptr};
+    if (threads > 1) {
+      spills[t].clear();
+      spills[t].reserve(4096);
+    }
     accumulate(positions.data(), indices.data(), remap, triangles * t / threads,
                triangles * (t + 1) / threads, a);
     if (threads > 1) {
@@ -531,18 +622,20 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
   };
 
   if (threads == 1) {
-    out.resize(vertexCount);
     work(0);
     return;
   }
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  // Zeroing (and page-faulting) the result is serial; it overlaps the other threads' face passes.
-  // They touch it only after the barrier.
-  out.resize(vertexCount);
+  if (pool) {
+    pool->run(
+        threads, [](void* w, unsigned t) { (*static_cast<decltype(work)*>(w))(t); }, &work);
+    pool->release();
+    return;
+  }
+  std::vector<std::thread> started;
+  started.reserve(threads - 1);
+  for (unsigned t = 1; t < threads; ++t) started.emplace_back(work, t);
   work(0);
-  for (std::thread& th : pool) th.join();
+  for (std::thread& th : started) th.join();
 }
 
 inline std::uint32_t canonicalBits(float f) {
