@@ -228,6 +228,7 @@ struct Accumulator {
   glm::vec4* sum;
   std::uint32_t lo = 0, hi = 0;  // the vertex range this thread owns
   std::vector<Spill>* spill = nullptr;
+  std::uint32_t loadLimit = 0;  // corners below this index can be read as 16 bytes (vertexCount - 1)
 };
 
 #if defined(__SSE2__)
@@ -271,43 +272,146 @@ LIGHTLAB_FORCE_INLINE void addCorner(std::uint32_t v, Packed c, const std::uint3
   add4(sum[r], c);
 }
 
+template <Weighting W, bool kRemap, bool kSplit, bool kAllEdges>
+LIGHTLAB_FORCE_INLINE void accumulateOne(const glm::vec3* pos, const std::uint32_t* idx,
+                                         const std::uint32_t* remap, std::size_t f, glm::vec4* sum,
+                                         std::uint32_t lo, std::uint32_t span, Accumulator& acc) {
+  const std::uint32_t v0 = idx[3 * f], v1 = idx[3 * f + 1], v2 = idx[3 * f + 2];
+  const TriangleGeometry t = triangleGeometry<kAllEdges>(pos, v0, v1, v2);
+  if (!t.valid) return;
+#if defined(__SSE2__)
+  if constexpr (W == Weighting::Uniform) {
+    // (n, |n|) / |n| gives the unit normal and the unit count in one division.
+    const float len = std::sqrt(t.n2);
+    const Packed c4 = _mm_div_ps(_mm_setr_ps(t.n.x, t.n.y, t.n.z, len), _mm_set1_ps(len));
+    addCorner<kRemap, kSplit>(v0, c4, remap, sum, lo, span, acc);
+    addCorner<kRemap, kSplit>(v1, c4, remap, sum, lo, span, acc);
+    addCorner<kRemap, kSplit>(v2, c4, remap, sum, lo, span, acc);
+    return;
+  }
+#endif
+  glm::vec4 base;
+  float scale[3];
+  faceWeights<W>(t, base, scale);
+  const Packed b4 = pack(glm::vec3(base), base.w);
+  if constexpr (W == Weighting::Uniform || W == Weighting::Area) {
+    addCorner<kRemap, kSplit>(v0, b4, remap, sum, lo, span, acc);
+    addCorner<kRemap, kSplit>(v1, b4, remap, sum, lo, span, acc);
+    addCorner<kRemap, kSplit>(v2, b4, remap, sum, lo, span, acc);
+  } else {
+    addCorner<kRemap, kSplit>(v0, scaled(b4, scale[0]), remap, sum, lo, span, acc);
+    addCorner<kRemap, kSplit>(v1, scaled(b4, scale[1]), remap, sum, lo, span, acc);
+    addCorner<kRemap, kSplit>(v2, scaled(b4, scale[2]), remap, sum, lo, span, acc);
+  }
+}
+
+#if defined(__SSE2__)
+// Four triangles (12 corners from ix) in four lanes, for uniform, area and Max weights: the same
+// operations in the same order as triangleGeometry's fast path and faceWeights, so the sums are
+// bit-identical to the one-triangle path. Returns false, having added nothing, when a corner's
+// position cannot be read as 16 bytes or a triangle needs the careful path (or Max's wide range);
+// the caller then takes the four one at a time.
+template <Weighting W, bool kRemap, bool kSplit>
+LIGHTLAB_FORCE_INLINE bool accumulateFour(const glm::vec3* pos, const std::uint32_t* ix,
+                                          const std::uint32_t* remap, glm::vec4* sum, std::uint32_t lo,
+                                          std::uint32_t span, Accumulator& acc) {
+  const __m128i bias = _mm_set1_epi32(std::numeric_limits<std::int32_t>::min());
+  const __m128i limit = _mm_xor_si128(_mm_set1_epi32(static_cast<std::int32_t>(acc.loadLimit)), bias);
+  const __m128i q0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ix));
+  const __m128i q1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ix + 4));
+  const __m128i q2 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ix + 8));
+  const __m128i inRange = _mm_and_si128(_mm_and_si128(_mm_cmplt_epi32(_mm_xor_si128(q0, bias), limit),
+                                                      _mm_cmplt_epi32(_mm_xor_si128(q1, bias), limit)),
+                                        _mm_cmplt_epi32(_mm_xor_si128(q2, bias), limit));
+  if (_mm_movemask_epi8(inRange) != 0xFFFF) return false;
+  auto load = [&](int k) { return _mm_loadu_ps(&pos[ix[k]].x); };
+  __m128 ax = load(0), ay = load(3), az = load(6), aw = load(9);
+  __m128 bx = load(1), by = load(4), bz = load(7), bw = load(10);
+  __m128 cx = load(2), cy = load(5), cz = load(8), cw = load(11);
+  _MM_TRANSPOSE4_PS(ax, ay, az, aw);
+  _MM_TRANSPOSE4_PS(bx, by, bz, bw);
+  _MM_TRANSPOSE4_PS(cx, cy, cz, cw);
+  const __m128 e0x = _mm_sub_ps(bx, ax), e0y = _mm_sub_ps(by, ay), e0z = _mm_sub_ps(bz, az);
+  const __m128 e2x = _mm_sub_ps(ax, cx), e2y = _mm_sub_ps(ay, cy), e2z = _mm_sub_ps(az, cz);
+  auto dot = [](__m128 x0, __m128 y0, __m128 z0, __m128 x1, __m128 y1, __m128 z1) {
+    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(x0, x1), _mm_mul_ps(y0, y1)), _mm_mul_ps(z0, z1));
+  };
+  const __m128 l0 = dot(e0x, e0y, e0z, e0x, e0y, e0z);
+  const __m128 l2 = dot(e2x, e2y, e2z, e2x, e2y, e2z);
+  const __m128 nx = _mm_sub_ps(_mm_mul_ps(e2y, e0z), _mm_mul_ps(e2z, e0y));
+  const __m128 ny = _mm_sub_ps(_mm_mul_ps(e2z, e0x), _mm_mul_ps(e2x, e0z));
+  const __m128 nz = _mm_sub_ps(_mm_mul_ps(e2x, e0y), _mm_mul_ps(e2y, e0x));
+  const __m128 n2 = dot(nx, ny, nz, nx, ny, nz);
+  const __m128 fltMax = _mm_set1_ps(std::numeric_limits<float>::max());
+  __m128 fast = _mm_and_ps(_mm_cmpgt_ps(n2, _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(1e-4f), l0), l2)),
+                           _mm_cmple_ps(n2, fltMax));
+  __m128 s0, s1, s2;
+  if constexpr (W == Weighting::Max) {
+    const __m128 e1x = _mm_sub_ps(cx, bx), e1y = _mm_sub_ps(cy, by), e1z = _mm_sub_ps(cz, bz);
+    const __m128 l1 = dot(e1x, e1y, e1z, e1x, e1y, e1z);
+    const __m128 prod = _mm_mul_ps(_mm_mul_ps(l0, l1), l2);
+    fast = _mm_and_ps(fast, _mm_and_ps(_mm_cmpge_ps(prod, _mm_set1_ps(std::numeric_limits<float>::min())),
+                                       _mm_cmple_ps(prod, fltMax)));
+    const __m128 r = _mm_div_ps(_mm_set1_ps(1.0f), prod);
+    s0 = _mm_mul_ps(l1, r);
+    s1 = _mm_mul_ps(l2, r);
+    s2 = _mm_mul_ps(l0, r);
+  }
+  if (_mm_movemask_ps(fast) != 0xF) return false;
+  __m128 w;
+  __m128 ux = nx, uy = ny, uz = nz;
+  if constexpr (W == Weighting::Uniform) {
+    const __m128 len = _mm_sqrt_ps(n2);
+    ux = _mm_div_ps(nx, len);
+    uy = _mm_div_ps(ny, len);
+    uz = _mm_div_ps(nz, len);
+    w = _mm_div_ps(len, len);
+  } else {
+    const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
+    w = _mm_add_ps(_mm_add_ps(_mm_and_ps(nx, absMask), _mm_and_ps(ny, absMask)), _mm_and_ps(nz, absMask));
+  }
+  _MM_TRANSPOSE4_PS(ux, uy, uz, w);
+  const __m128 rows[4] = {ux, uy, uz, w};
+  if constexpr (W == Weighting::Max) {
+    alignas(16) float t0[4], t1[4], t2[4];
+    _mm_store_ps(t0, s0);
+    _mm_store_ps(t1, s1);
+    _mm_store_ps(t2, s2);
+    for (int j = 0; j < 4; ++j) {
+      addCorner<kRemap, kSplit>(ix[3 * j], scaled(rows[j], t0[j]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(ix[3 * j + 1], scaled(rows[j], t1[j]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(ix[3 * j + 2], scaled(rows[j], t2[j]), remap, sum, lo, span, acc);
+    }
+  } else {
+    for (int j = 0; j < 4; ++j) {
+      addCorner<kRemap, kSplit>(ix[3 * j], rows[j], remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(ix[3 * j + 1], rows[j], remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(ix[3 * j + 2], rows[j], remap, sum, lo, span, acc);
+    }
+  }
+  return true;
+}
+#endif
+
 template <Weighting W, bool kRemap, bool kSplit>
 void accumulateFaces(const glm::vec3* pos, const std::uint32_t* idx, const std::uint32_t* remap,
                      std::size_t f0, std::size_t f1, Accumulator& acc) {
   glm::vec4* sum = acc.sum;
   const std::uint32_t lo = acc.lo, span = acc.hi - acc.lo;
   constexpr bool kAllEdges = W == Weighting::Angle || W == Weighting::Max;
-  for (std::size_t f = f0; f < f1; ++f) {
-    const std::uint32_t v0 = idx[3 * f], v1 = idx[3 * f + 1], v2 = idx[3 * f + 2];
-    const TriangleGeometry t = triangleGeometry<kAllEdges>(pos, v0, v1, v2);
-    if (!t.valid) continue;
+  std::size_t f = f0;
 #if defined(__SSE2__)
-    if constexpr (W == Weighting::Uniform) {
-      // (n, |n|) / |n| gives the unit normal and the unit count in one division.
-      const float len = std::sqrt(t.n2);
-      const Packed c4 = _mm_div_ps(_mm_setr_ps(t.n.x, t.n.y, t.n.z, len), _mm_set1_ps(len));
-      addCorner<kRemap, kSplit>(v0, c4, remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v1, c4, remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v2, c4, remap, sum, lo, span, acc);
-      continue;
-    }
-#endif
-    glm::vec4 base;
-    float scale[3];
-    faceWeights<W>(t, base, scale);
-    const Packed b4 = pack(glm::vec3(base), base.w);
-    if constexpr (W == Weighting::Uniform || W == Weighting::Area) {
-      addCorner<kRemap, kSplit>(v0, b4, remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v1, b4, remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v2, b4, remap, sum, lo, span, acc);
-    } else {
-      addCorner<kRemap, kSplit>(v0, scaled(b4, scale[0]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v1, scaled(b4, scale[1]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(v2, scaled(b4, scale[2]), remap, sum, lo, span, acc);
+  if constexpr (W != Weighting::Angle) {
+    for (; f + 4 <= f1; f += 4) {
+      if (__builtin_expect(accumulateFour<W, kRemap, kSplit>(pos, idx + 3 * f, remap, sum, lo, span, acc), 1))
+        continue;
+      for (std::size_t g = f; g < f + 4; ++g)
+        accumulateOne<W, kRemap, kSplit, kAllEdges>(pos, idx, remap, g, sum, lo, span, acc);
     }
   }
+#endif
+  for (; f < f1; ++f) accumulateOne<W, kRemap, kSplit, kAllEdges>(pos, idx, remap, f, sum, lo, span, acc);
 }
-
 using AccumulateFn = void (*)(const glm::vec3*, const std::uint32_t*, const std::uint32_t*, std::size_t,
                               std::size_t, Accumulator&);
 
@@ -596,7 +700,7 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
     if (t == 0) out.resize(vertexCount);
     const std::uint32_t lo = bounds[t], hi = bounds[t + 1];
     std::memset(static_cast<void*>(acc + lo), 0, sizeof(glm::vec4) * (hi - lo));
-    Accumulator a{acc, lo, hi, threads > 1 ? &spills[t] : nullptr};
+    Accumulator a{acc, lo, hi, threads > 1 ? &spills[t] : nullptr, V - 1};
     if (threads > 1) {
       spills[t].clear();
       spills[t].reserve(4096);
