@@ -585,13 +585,14 @@ class WorkerPool {
       m_fn = fn;
       m_ctx = ctx;
       m_n = n;
-      m_pending = static_cast<unsigned>(m_workers.size());
+      m_pending.store(static_cast<unsigned>(m_workers.size()), std::memory_order_relaxed);
       ++m_generation;
     }
     m_wake.notify_all();
     fn(ctx, 0);
-    std::unique_lock<std::mutex> lock(m_mutex);
-    m_done.wait(lock, [this] { return m_pending == 0; });
+    // The workers finish within microseconds of the caller (the work is split evenly), so waiting
+    // on a futex would add its wake-up latency to every call.
+    while (m_pending.load(std::memory_order_acquire) != 0) std::this_thread::yield();
   }
 
  private:
@@ -608,19 +609,19 @@ class WorkerPool {
       lock.unlock();
       if (id < n) fn(ctx, id);
       lock.lock();
-      if (--m_pending == 0) m_done.notify_one();
+      m_pending.fetch_sub(1, std::memory_order_acq_rel);
     }
   }
 
   std::mutex m_inUse;
   std::mutex m_mutex;
-  std::condition_variable m_wake, m_done;
+  std::condition_variable m_wake;
   std::vector<std::thread> m_workers;
   std::vector<std::vector<Spill>> m_spills;
   Fn m_fn = nullptr;
   void* m_ctx = nullptr;
   unsigned m_n = 0;
-  unsigned m_pending = 0;
+  std::atomic<unsigned> m_pending{0};
   std::uint64_t m_generation = 0;
   bool m_stop = false;
 };
