@@ -324,6 +324,15 @@ LIGHTLAB_FORCE_INLINE bool accumulateFour(const glm::vec3* pos, const std::uint3
                                                       _mm_cmplt_epi32(_mm_xor_si128(q1, bias), limit)),
                                         _mm_cmplt_epi32(_mm_xor_si128(q2, bias), limit));
   if (_mm_movemask_epi8(inRange) != 0xFFFF) return false;
+  // Split without a remap: when all twelve corners are this thread's (all but the groups near a
+  // chunk boundary), one test here replaces twelve in addCorner; otherwise the one-face path spills.
+  constexpr bool kCornerTests = kSplit && kRemap;
+  if constexpr (kSplit && !kRemap) {
+    const __m128i base = _mm_set1_epi32(static_cast<std::int32_t>(lo));
+    const __m128i width = _mm_xor_si128(_mm_set1_epi32(static_cast<std::int32_t>(span)), bias);
+    auto own = [&](__m128i q) { return _mm_cmplt_epi32(_mm_xor_si128(_mm_sub_epi32(q, base), bias), width); };
+    if (_mm_movemask_epi8(_mm_and_si128(_mm_and_si128(own(q0), own(q1)), own(q2))) != 0xFFFF) return false;
+  }
   auto load = [&](int k) { return _mm_loadu_ps(&pos[ix[k]].x); };
   __m128 ax = load(0), ay = load(3), az = load(6), aw = load(9);
   __m128 bx = load(1), by = load(4), bz = load(7), bw = load(10);
@@ -378,15 +387,15 @@ LIGHTLAB_FORCE_INLINE bool accumulateFour(const glm::vec3* pos, const std::uint3
     _mm_store_ps(t1, s1);
     _mm_store_ps(t2, s2);
     for (int j = 0; j < 4; ++j) {
-      addCorner<kRemap, kSplit>(ix[3 * j], scaled(rows[j], t0[j]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(ix[3 * j + 1], scaled(rows[j], t1[j]), remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(ix[3 * j + 2], scaled(rows[j], t2[j]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kCornerTests>(ix[3 * j], scaled(rows[j], t0[j]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kCornerTests>(ix[3 * j + 1], scaled(rows[j], t1[j]), remap, sum, lo, span, acc);
+      addCorner<kRemap, kCornerTests>(ix[3 * j + 2], scaled(rows[j], t2[j]), remap, sum, lo, span, acc);
     }
   } else {
     for (int j = 0; j < 4; ++j) {
-      addCorner<kRemap, kSplit>(ix[3 * j], rows[j], remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(ix[3 * j + 1], rows[j], remap, sum, lo, span, acc);
-      addCorner<kRemap, kSplit>(ix[3 * j + 2], rows[j], remap, sum, lo, span, acc);
+      addCorner<kRemap, kCornerTests>(ix[3 * j], rows[j], remap, sum, lo, span, acc);
+      addCorner<kRemap, kCornerTests>(ix[3 * j + 1], rows[j], remap, sum, lo, span, acc);
+      addCorner<kRemap, kCornerTests>(ix[3 * j + 2], rows[j], remap, sum, lo, span, acc);
     }
   }
   return true;
