@@ -951,25 +951,25 @@ ShadedMesh buildShadedMesh(const Mesh& mesh, const NormalSettings& settings) {
   out.mode = mode;
 
   if (mode == NormalMode::File) {
-    std::vector<glm::vec3> normals(mesh.normals.size());
+    // Renormalized straight into the streams; a zero or non-finite normal is marked zero and repaired
+    // from the computed vertex normal, which is computed only if there is one.
+    out.vertices.reserve(mesh.positions.size());
     bool repair = false;
-    for (std::size_t v = 0; v < normals.size(); ++v) {
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
       const glm::vec3 n = mesh.normals[v];
       const float len2 = dot3(n, n);
-      if (len2 > 0.0f && len2 <= std::numeric_limits<float>::max()) {
-        normals[v] = n * (1.0f / std::sqrt(len2));
-      } else {
-        repair = true;
-        normals[v] = glm::vec3(0.0f);
-      }
+      const bool usable = len2 > 0.0f && len2 <= std::numeric_limits<float>::max();
+      repair |= !usable;
+      out.vertices.push_back({mesh.positions[v], texcoordOf(mesh, static_cast<std::uint32_t>(v)),
+                              usable ? n * (1.0f / std::sqrt(len2)) : glm::vec3(0.0f)});
     }
     if (repair) {
       const std::vector<glm::vec3> computed = vertexNormals(mesh.positions, mesh.indices, settings.weighting);
-      for (std::size_t v = 0; v < normals.size(); ++v) {
-        if (normals[v] == glm::vec3(0.0f)) normals[v] = computed[v];
-      }
+      for (std::size_t v = 0; v < out.vertices.size(); ++v)
+        if (out.vertices[v].m_normal == glm::vec3(0.0f)) out.vertices[v].m_normal = computed[v];
     }
-    copyIndexedStreams(mesh, normals, out);
+    out.colors = mesh.colors;
+    out.indices = mesh.indices;
     return out;
   }
 
