@@ -9,6 +9,8 @@ namespace {
 
 // Room around the bounding sphere for normal arrows and the light gizmo, which reach past the model.
 constexpr float kDepthMargin = 1.5f;
+// The framed bounding sphere fills this share of the view's smaller side, leaving a margin around it.
+constexpr float kFramingFill = 0.9f;
 // Near never closer than far / this: keeps 24-bit depth precise inside the scene.
 constexpr float kMaxDepthRatio = 1e4f;
 
@@ -18,7 +20,7 @@ CameraSettings framingCamera(const Bounds& bounds, float fovDeg, float aspect) {
   const float radius = std::max(bounds.radius(), 1e-30f);
   const float halfV = glm::radians(fovDeg) * 0.5f;
   const float halfH = std::atan(std::tan(halfV) * std::max(aspect, 1e-3f));
-  const float distance = radius / std::sin(std::min(halfV, halfH));
+  const float distance = radius / (kFramingFill * std::sin(std::min(halfV, halfH)));
   CameraSettings camera;
   camera.automatic = false;
   camera.fovDeg = fovDeg;

@@ -1,5 +1,6 @@
 #include "scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lightlab {
@@ -12,12 +13,21 @@ std::size_t Scene::triangleCount() const {
 
 Bounds computeWorldBounds(const Scene& scene) {
   Bounds b;
-  for (const MeshInstance& inst : scene.instances) {
-    for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
-      const glm::vec4 w = inst.world * glm::vec4(p, 1.0f);
-      if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) b.extend(glm::vec3(w));
+  // Two passes over the transformed points: the box, then the farthest point from its centre.
+  auto forEachPoint = [&scene](auto&& f) {
+    for (const MeshInstance& inst : scene.instances) {
+      for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
+        const glm::vec4 w = inst.world * glm::vec4(p, 1.0f);
+        if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) f(glm::vec3(w));
+      }
     }
-  }
+  };
+  forEachPoint([&b](const glm::vec3& p) { b.extend(p); });
+  if (b.empty()) return b;
+  const glm::vec3 c = b.center();
+  float far2 = 0.0f;
+  forEachPoint([&](const glm::vec3& p) { far2 = std::max(far2, glm::dot(p - c, p - c)); });
+  b.sphereRadius = std::sqrt(far2);
   return b;
 }
 

@@ -1,11 +1,10 @@
 #pragma once
 // The CPU-side scene: meshes in object space, their instances, materials and images.
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace lightlab {
 
@@ -35,7 +34,7 @@ struct Material {
 struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;  ///< the file's NORMAL (analytic for built-ins); empty if none
+  std::vector<glm::vec3> normals;    ///< the file's NORMAL (analytic for built-ins); empty if none
   std::vector<glm::vec2> texcoords;  ///< TEXCOORD_0; empty if none
   std::vector<glm::vec4> colors;     ///< COLOR_0 as RGBA; empty if none
   std::vector<std::uint32_t> indices;
@@ -49,17 +48,25 @@ struct MeshInstance {
   glm::mat4 world{1.0f};
 };
 
-/// An axis-aligned box; empty until a point is added.
+/// An axis-aligned box, with the radius of the sphere around its centre that holds the points; empty
+/// until a point is added.
 struct Bounds {
   glm::vec3 min{std::numeric_limits<float>::max()};
   glm::vec3 max{std::numeric_limits<float>::lowest()};
+  /// The farthest point's distance from center(), when known (computeWorldBounds sets it); until then
+  /// the box's half diagonal stands in, which is up to sqrt(3) times larger (a sphere's box).
+  float sphereRadius = -1.0f;
   bool empty() const { return min.x > max.x; }
   void extend(const glm::vec3& p) {
     min = glm::min(min, p);
     max = glm::max(max, p);
+    sphereRadius = -1.0f;
   }
   glm::vec3 center() const { return empty() ? glm::vec3(0.0f) : 0.5f * (min + max); }
-  float radius() const { return empty() ? 1.0f : 0.5f * glm::length(max - min); }
+  float radius() const {
+    if (empty()) return 1.0f;
+    return sphereRadius >= 0.0f ? sphereRadius : 0.5f * glm::length(max - min);
+  }
 };
 
 /// What a model file (or a built-in) becomes: everything the renderer needs, nothing of glTF's.
@@ -74,7 +81,8 @@ struct Scene {
   std::size_t triangleCount() const;
 };
 
-/// World-space bounds of every instance's vertices.
+/// World-space bounds of every instance's vertices, with the tight sphere radius around the box's centre
+/// (so a framed model fills the view).
 Bounds computeWorldBounds(const Scene& scene);
 
 }  // namespace lightlab
