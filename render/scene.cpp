@@ -16,9 +16,13 @@ Bounds computeWorldBounds(const Scene& scene) {
   // Two passes over the transformed points: the box, then the farthest point from its centre.
   auto forEachPoint = [&scene](auto&& f) {
     for (const MeshInstance& inst : scene.instances) {
+      // glTF node matrices are affine; most are the identity, which needs no arithmetic at all.
+      const glm::mat3 linear(inst.world);
+      const glm::vec3 offset(inst.world[3]);
+      const bool identity = inst.world == glm::mat4(1.0f);
       for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
-        const glm::vec4 w = inst.world * glm::vec4(p, 1.0f);
-        if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) f(glm::vec3(w));
+        const glm::vec3 w = identity ? p : linear * p + offset;
+        if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) f(w);
       }
     }
   };
