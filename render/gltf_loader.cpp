@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "builtin_models.hpp"
@@ -987,7 +988,7 @@ class Converter {
     const std::uint32_t restart = acc.componentType == kUnsignedByte    ? 0xFFu
                                   : acc.componentType == kUnsignedShort ? 0xFFFFu
                                                                         : 0xFFFFFFFFu;
-    const std::vector<std::uint32_t> indices = readIndexValues(accIndex);
+    std::vector<std::uint32_t> indices = readIndexValues(accIndex);
     for (std::size_t k = 0; k < indices.size(); ++k) {
       if (indices[k] == restart) {
         fail("indices " + where + " (accessor " + std::to_string(accIndex) + ") element " +
@@ -1000,6 +1001,7 @@ class Converter {
              std::to_string(vertexCount) + " vertices");
       }
     }
+    m_checkedIndices[accIndex] = std::move(indices);
   }
 
   void checkNumbers(const std::vector<double>& values, std::size_t expected, const std::string& what) const {
@@ -1248,11 +1250,13 @@ class Converter {
       out.normals.resize(n);
       readFloatsInto(std::size_t(attr("NORMAL")), glm::value_ptr(out.normals[0]));
     }
-    applyMorphTargets(mesh, prim, out, where);
-    for (std::size_t v = 0; v < n; ++v) {
-      const glm::vec3& p = out.positions[v];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-        fail(where + " POSITION " + std::to_string(v) + " is not finite after applying morph targets");
+    // POSITION itself was checked finite; only morphing can make it otherwise.
+    if (applyMorphTargets(mesh, prim, out, where)) {
+      for (std::size_t v = 0; v < n; ++v) {
+        const glm::vec3& p = out.positions[v];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+          fail(where + " POSITION " + std::to_string(v) + " is not finite after applying morph targets");
+        }
       }
     }
     checkNormals(out.normals, where);
@@ -1272,7 +1276,13 @@ class Converter {
     }
     std::vector<std::uint32_t> vertexOrder;
     if (prim.indices >= 0) {
-      vertexOrder = readIndexValues(std::size_t(prim.indices));
+      const auto checked = m_checkedIndices.find(std::size_t(prim.indices));
+      if (checked != m_checkedIndices.end()) {
+        vertexOrder = std::move(checked->second);
+        m_checkedIndices.erase(checked);
+      } else {
+        vertexOrder = readIndexValues(std::size_t(prim.indices));
+      }
     } else {
       vertexOrder.resize(n);
       for (std::size_t v = 0; v < n; ++v) vertexOrder[v] = std::uint32_t(v);
@@ -1282,11 +1292,14 @@ class Converter {
     return out;
   }
 
-  void applyMorphTargets(const tinygltf::Mesh& mesh, const tinygltf::Primitive& prim, Mesh& out,
+  // Returns whether any target had a non-zero weight.
+  bool applyMorphTargets(const tinygltf::Mesh& mesh, const tinygltf::Primitive& prim, Mesh& out,
                          const std::string& where) {
+    bool applied = false;
     for (std::size_t t = 0; t < prim.targets.size(); ++t) {
       const float w = t < mesh.weights.size() ? float(mesh.weights[t]) : 0.0f;
       if (w == 0.0f) continue;
+      applied = true;
       if (!std::isfinite(w)) fail(where + " morph weight " + std::to_string(t) + " is not finite");
       for (const auto& [name, acc] : prim.targets[t]) {
         std::vector<glm::vec3>* dst = name == "POSITION" ? &out.positions
@@ -1298,6 +1311,7 @@ class Converter {
           (*dst)[v] += w * glm::vec3(d[3 * v], d[3 * v + 1], d[3 * v + 2]);
       }
     }
+    return applied;
   }
 
   void checkNormals(const std::vector<glm::vec3>& normals, const std::string& where) {
@@ -1418,6 +1432,8 @@ class Converter {
   std::vector<bool> m_usedOtherwise;
   std::vector<int> m_parent;
   std::vector<std::vector<int>> m_firstMesh;  // glTF mesh -> its lightlab meshes
+  // Index lists read once: range-checked by checkIndexValues, then moved into the mesh.
+  mutable std::unordered_map<std::size_t, std::vector<std::uint32_t>> m_checkedIndices;
 };
 
 Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options) {
