@@ -37,7 +37,8 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
   const int limit = maxSize();
   if (width < 1 || height < 1 || width > limit || height > limit)
     throw Error("offscreen", "size " + std::to_string(width) + "x" + std::to_string(height) +
-                                 " is outside 1.." + std::to_string(limit));
+                                 " is outside 1.." + std::to_string(limit) +
+                                 " (this GL's GL_MAX_RENDERBUFFER_SIZE)");
   GLint maxSamples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   m_samples = samples <= 1 ? 0 : std::min(samples, int(maxSamples));

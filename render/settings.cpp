@@ -24,7 +24,8 @@ using OrderedJson = nlohmann::ordered_json;  // written in a reading order: vers
 
 constexpr int kSettingsVersion = 1;
 constexpr float kMaxIntensity = 10.0f;  // far past white; larger values are typos, not looks
-constexpr int kMaxOutputSide = 16384;   // the context's real limit is checked at render time
+constexpr int kMaxOutputSide =
+    65536;  // a sanity bound; the context's GL_MAX_RENDERBUFFER_SIZE is checked at render time
 constexpr std::uintmax_t kMaxSettingsFileBytes = 16u << 20;
 
 // Enum tables: one place for the names used in JSON, on the command line and in the UI.

@@ -147,7 +147,7 @@ TEST(Settings, OutOfRangeValues) {
   expectError(R"({"light": {"ambientIntensity": -0.5}})", "light.ambientIntensity");
   expectError(R"({"light": {"color": [1, -1, 1]}})", "light.color");
   expectError(R"({"output": {"width": 0}})", "output size");
-  expectError(R"({"output": {"height": 16385}})", "output size");
+  expectError(R"({"output": {"height": 65537}})", "output size");
   expectError(R"({"output": {"msaa": 3}})", "output.msaa");
   expectError(R"({"output": {"pngCompression": 10}})", "output.pngCompression");
   expectError(R"({"output": {"background": [0, 0, 0, 2]}})", "output.background");
