@@ -1028,7 +1028,6 @@ void Editor::addRecent(const std::string& path) {
 bool Editor::loadModel(const std::string& source) {
   try {
     auto scene = std::make_unique<Scene>(loadScene(source));
-    if (scene->bounds.empty()) scene->bounds = computeWorldBounds(*scene);
     m_renderer->setScene(scene.get());
     m_scene = std::move(scene);
     m_hit = {};
@@ -1053,8 +1052,7 @@ bool Editor::loadModel(const std::string& source) {
 
 bool Editor::loadSettings(const std::string& path) {
   try {
-    Settings s = loadSettingsFile(path, m_settings);
-    validateSettings(s, path);
+    const Settings s = loadSettingsFile(path, m_settings);  // validated by the reader
     m_settings = s;
     if (!s.camera.automatic) {
       m_orbit = OrbitCamera::fromSettings(s.camera);
