@@ -772,8 +772,7 @@ void Editor::drawViewport() {
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
       glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
-    if (m_renderer->stats().normalsRecomputed || m_renderer->stats().normalsMs > 0.0)
-      m_normalsMs = m_renderer->stats().normalsMs;
+    if (m_renderer->stats().normalsRecomputed) m_normalsMs = m_renderer->stats().normalsMs;
   } catch (const std::exception& e) {
     setMessage(e.what(), true);
   }

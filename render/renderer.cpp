@@ -75,6 +75,13 @@ struct GpuTexture {
   gl::Texture texture;
 };
 
+// A lighting variant with its uniform locations, looked up once when it is built (not per draw).
+struct LightingProgram {
+  std::unique_ptr<ShaderProgram> program;
+  GLint wvp = -1, normalMatrix = -1, baseColor = -1, lightColor = -1, ambient = -1, diffuse = -1,
+        direction = -1;
+};
+
 struct ArrowKey {
   bool valid = false;
   float length = 0.0f;
@@ -109,24 +116,32 @@ glm::mat3 normalMatrix(const glm::mat4& world, NormalMatrixMode mode) {
 struct Renderer::Impl {
   std::vector<GpuMesh> meshes;
   std::vector<GpuTexture> textures;
-  std::unordered_map<unsigned, std::unique_ptr<ShaderProgram>> programs;
+  std::unordered_map<unsigned, LightingProgram> programs;
   std::unique_ptr<ShaderProgram> lines;
   gl::VertexArray arrowVao;
   gl::Buffer arrowBuffer;
   GLsizei arrowVertices = 0;
   ArrowKey arrowKey;
 
-  ShaderProgram& program(const Variant& v) {
-    auto& slot = programs[v.key()];
-    if (!slot) {
-      slot = std::make_unique<ShaderProgram>(
+  LightingProgram& program(const Variant& v) {
+    LightingProgram& slot = programs[v.key()];
+    if (!slot.program) {
+      slot.program = std::make_unique<ShaderProgram>(
           std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_vert},
           std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_frag},
           v.defines());
-      slot->use();
-      glUniform1i(slot->uniform("gSampler"), 0);
+      ShaderProgram& p = *slot.program;
+      p.use();
+      glUniform1i(p.uniform("gSampler"), 0);
+      slot.wvp = p.uniform("gWVP");
+      slot.normalMatrix = p.uniform("gNormalMatrix");
+      slot.baseColor = p.uniform("gBaseColorFactor");
+      slot.lightColor = p.uniform("gDirectionalLight.Color");
+      slot.ambient = p.uniform("gDirectionalLight.AmbientIntensity");
+      slot.diffuse = p.uniform("gDirectionalLight.DiffuseIntensity");
+      slot.direction = p.uniform("gDirectionalLight.Direction");
     }
-    return *slot;
+    return slot;
   }
 
   ShaderProgram& linesProgram() {
@@ -250,8 +265,6 @@ const ShadedMesh& Renderer::shadedMesh(int mesh, const NormalSettings& settings)
 }
 
 void Renderer::draw(const Settings& settings, int width, int height) {
-  const bool keepNormalsTime = !m_stats.normalsRecomputed;
-  const double lastNormalsMs = m_stats.normalsMs;
   m_stats = {};
   const auto drawStart = Clock::now();
 
@@ -293,8 +306,8 @@ void Renderer::draw(const Settings& settings, int width, int height) {
     v.doubleSided = material.doubleSided;
     v.srgb = settings.output.srgb;
     v.view = settings.view;
-    ShaderProgram& p = m_impl->program(v);
-    p.use();
+    const LightingProgram& p = m_impl->program(v);
+    p.program->use();
 
     if (v.texture) {
       GpuTexture& t = m_impl->textures[std::size_t(material.baseColorTexture)];
@@ -310,13 +323,13 @@ void Renderer::draw(const Settings& settings, int width, int height) {
 
     const glm::mat4 wvp = viewProj * instance.world;
     const glm::mat3 nm = normalMatrix(instance.world, settings.normalMatrix);
-    glUniformMatrix4fv(p.uniform("gWVP"), 1, GL_FALSE, glm::value_ptr(wvp));
-    glUniformMatrix3fv(p.uniform("gNormalMatrix"), 1, GL_FALSE, glm::value_ptr(nm));
-    glUniform4fv(p.uniform("gBaseColorFactor"), 1, glm::value_ptr(material.baseColorFactor));
-    glUniform3fv(p.uniform("gDirectionalLight.Color"), 1, glm::value_ptr(light.color));
-    glUniform1f(p.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
-    glUniform1f(p.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
-    glUniform3fv(p.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(direction));
+    glUniformMatrix4fv(p.wvp, 1, GL_FALSE, glm::value_ptr(wvp));
+    glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniform4fv(p.baseColor, 1, glm::value_ptr(material.baseColorFactor));
+    glUniform3fv(p.lightColor, 1, glm::value_ptr(light.color));
+    glUniform1f(p.ambient, light.ambientIntensity);
+    glUniform1f(p.diffuse, light.diffuseIntensity);
+    glUniform3fv(p.direction, 1, glm::value_ptr(direction));
 
     // A mirroring transform reverses the screen-space winding of every triangle.
     glFrontFace(glm::determinant(glm::mat3(instance.world)) < 0.0f ? GL_CW : GL_CCW);
@@ -333,9 +346,7 @@ void Renderer::draw(const Settings& settings, int width, int height) {
   glFrontFace(GL_CCW);
 
   if (settings.arrows.show) drawArrows(settings, viewProj);
-  if (!m_stats.normalsRecomputed && keepNormalsTime) m_stats.normalsMs = lastNormalsMs;
-  m_stats.drawMs =
-      msSince(drawStart) - m_stats.uploadMs - (m_stats.normalsRecomputed ? m_stats.normalsMs : 0.0);
+  m_stats.drawMs = msSince(drawStart) - m_stats.uploadMs - m_stats.normalsMs;
 }
 
 void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {

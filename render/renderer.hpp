@@ -15,7 +15,7 @@ namespace lightlab {
 
 /// What the last frame cost, for --stats and the editor's stats line.
 struct RenderStats {
-  double normalsMs = 0.0;  ///< time of the last normal recompute (0 if none this frame)
+  double normalsMs = 0.0;  ///< time spent recomputing normals in this frame (0 if none)
   double uploadMs = 0.0;   ///< buffer and texture uploads this frame
   double drawMs = 0.0;     ///< CPU time issuing the draw calls (GPU work is asynchronous)
   std::size_t triangles = 0;
