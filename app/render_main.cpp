@@ -5,7 +5,9 @@
 #endif
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -26,6 +28,39 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// A model loading on a second thread. `needs` becomes ready as soon as the file is parsed, with what its
+// meshes need from the shader (empty for a built-in or a file that fails before that), so the main
+// thread can set GL up and build those shaders while the geometry is still validated and converted.
+struct Loading {
+  std::future<std::vector<ShadingNeeds>> needs;
+  std::future<Scene> scene;
+  std::shared_ptr<double> ms = std::make_shared<double>(0.0);  ///< the load's own time, once `scene` is ready
+};
+
+Loading startLoading(const std::string& model, LoadOptions options) {
+  auto needs = std::make_shared<std::promise<std::vector<ShadingNeeds>>>();
+  Loading loading;
+  loading.needs = needs->get_future();
+  loading.scene = std::async(std::launch::async, [model, options, needs, ms = loading.ms]() mutable {
+    bool told = false;
+    options.onParsed = [&](const std::vector<ShadingNeeds>& n) {
+      needs->set_value(n);
+      told = true;
+    };
+    const auto start = Clock::now();
+    try {
+      Scene scene = loadScene(model, options);
+      *ms = msSince(start);
+      if (!told) needs->set_value({});
+      return scene;
+    } catch (...) {
+      if (!told) needs->set_value({});
+      throw;
+    }
+  });
+  return loading;
 }
 
 // Parses "A,B,C[,D]" into exactly `n` (or `n - 1` when the last is optional) finite numbers.
@@ -97,6 +132,7 @@ int main(int argc, char** argv) {
   // faults (measured with perf), at no cost in peak memory (the blocks are reused, not added).
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_ARENA_MAX, 1);
 #endif
   CLI::App app{
       "lightlab-render: renders a glTF model (or builtin:NAME) under the seed's directional light to a PNG."};
@@ -240,11 +276,6 @@ int main(int argc, char** argv) {
 
   std::map<std::string, double> ms;
   try {
-    auto start = Clock::now();
-    Scene scene = loadScene(model, loadOptions);
-    ms["load"] = msSince(start);
-    for (const std::string& w : scene.warnings)
-      std::cerr << "lightlab-render: warning: " << model << ": " << w << "\n";
     if (output.empty()) {
       const std::string base = model.rfind("builtin:", 0) == 0 ? model.substr(8) : model;
       const auto slash = base.find_last_of('/');
@@ -253,15 +284,27 @@ int main(int argc, char** argv) {
       output = (stem.empty() ? "lightlab" : stem) + ".png";
     }
 
-    start = Clock::now();
+    // The model loads on the other core while this one creates the context, the target and the shaders.
+    Loading loading = startLoading(model, loadOptions);
+    auto start = Clock::now();
     HeadlessContext context;
+    OffscreenTarget target(settings.output.width, settings.output.height, settings.output.msaa);
+    target.bind();
     ms["context"] = msSince(start);
     RendererOptions options;
     options.keepCpuStreams = settings.arrows.show;  // arrows are built from the CPU streams in this frame
     Renderer renderer(options);
+    const std::vector<ShadingNeeds> needs = loading.needs.get();
+    start = Clock::now();
+    renderer.prepare(settings, needs, target.width(), target.height());
+    ms["shaders"] = msSince(start);
+    start = Clock::now();
+    Scene scene = loading.scene.get();
+    ms["load"] = *loading.ms;
+    ms["load_wait"] = msSince(start);
+    for (const std::string& w : scene.warnings)
+      std::cerr << "lightlab-render: warning: " << model << ": " << w << "\n";
     renderer.setScene(&scene);
-    OffscreenTarget target(settings.output.width, settings.output.height, settings.output.msaa);
-    target.bind();
     start = Clock::now();
     renderer.draw(settings, target.width(), target.height());
     glFinish();  // the draw is asynchronous: wait so the time covers the rasterisation

@@ -1436,6 +1436,31 @@ class Converter {
   mutable std::unordered_map<std::size_t, std::vector<std::uint32_t>> m_checkedIndices;
 };
 
+/// What the triangle primitives of `model` will need from the shader, read defensively (the references
+/// are not validated yet); mirrors what convertMaterials and convertMeshes keep.
+std::vector<ShadingNeeds> predictShadingNeeds(const tinygltf::Model& model) {
+  std::vector<ShadingNeeds> needs;
+  for (const auto& mesh : model.meshes) {
+    for (const auto& prim : mesh.primitives) {
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+          prim.mode != TINYGLTF_MODE_TRIANGLE_FAN)
+        continue;
+      const bool hasMaterial = prim.material >= 0 && std::size_t(prim.material) < model.materials.size();
+      const tinygltf::Material* material = hasMaterial ? &model.materials[std::size_t(prim.material)] : nullptr;
+      ShadingNeeds n;
+      if (material != nullptr) {
+        const int texture = material->pbrMetallicRoughness.baseColorTexture.index;
+        n.texture = texture >= 0 && std::size_t(texture) < model.textures.size() &&
+                    model.textures[std::size_t(texture)].source >= 0 && prim.attributes.count("TEXCOORD_0") > 0;
+        n.doubleSided = material->doubleSided;
+      }
+      n.color = prim.attributes.count("COLOR_0") > 0;
+      if (std::find(needs.begin(), needs.end(), n) == needs.end()) needs.push_back(n);
+    }
+  }
+  return needs;
+}
+
 Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options) {
   std::vector<unsigned char> bytes;
   std::string why;
@@ -1473,6 +1498,8 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options) {
     const std::string reason = oneLine(err);
     throw Error(path, reason.empty() ? "tinygltf could not parse the file" : reason);
   }
+
+  if (options.onParsed) options.onParsed(predictShadingNeeds(model));
 
   Scene scene;
   scene.source = path;

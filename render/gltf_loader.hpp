@@ -1,6 +1,8 @@
 #pragma once
 // Loads glTF 2.0 (.gltf, .glb) through tinygltf into a Scene, after validating every index and range.
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "scene.hpp"
 
@@ -9,6 +11,11 @@ namespace lightlab {
 struct LoadOptions {
   /// Allow buffer and image URIs that are absolute or climb out of the model's folder.
   bool allowExternalUris = false;
+  /// Called once the file is parsed, before its geometry is validated and converted (the longer part
+  /// of a load), with what the meshes will need from the shader, one entry per distinct combination.
+  /// A prediction: the file may still fail validation. Lets a caller build shaders meanwhile on another
+  /// thread. Not called for built-ins or for files that fail to parse.
+  std::function<void(const std::vector<ShadingNeeds>&)> onParsed;
 };
 
 /// Loads `source`: a .gltf/.glb path or builtin:NAME. Throws Error("SOURCE: reason") on any invalid

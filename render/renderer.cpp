@@ -41,6 +41,18 @@ struct Variant {
   bool doubleSided = false;
   bool srgb = false;
   ViewMode view = ViewMode::Combined;
+  static Variant of(const ShadingNeeds& needs, const Settings& settings) {
+    Variant v;
+    v.vertexShading = settings.shading == Shading::Vertex;
+    // Only the views that show the surface colour sample the texture.
+    v.texture = needs.texture && (settings.view == ViewMode::Combined || settings.view == ViewMode::Ambient ||
+                                  settings.view == ViewMode::Diffuse);
+    v.color = needs.color;
+    v.doubleSided = needs.doubleSided;
+    v.srgb = settings.output.srgb;
+    v.view = settings.view;
+    return v;
+  }
   unsigned key() const {
     return unsigned(vertexShading) | unsigned(texture) << 1 | unsigned(color) << 2 |
            unsigned(doubleSided) << 3 | unsigned(srgb) << 4 | unsigned(view) << 5;
@@ -59,12 +71,29 @@ struct Variant {
   }
 };
 
+const Material& materialOf(const Scene& scene, const Mesh& mesh) {
+  static const Material kDefaultMaterial;
+  return mesh.material >= 0 && std::size_t(mesh.material) < scene.materials.size()
+             ? scene.materials[std::size_t(mesh.material)]
+             : kDefaultMaterial;
+}
+
+ShadingNeeds shadingNeeds(const Scene& scene, const Mesh& mesh) {
+  const Material& material = materialOf(scene, mesh);
+  ShadingNeeds needs;
+  needs.texture = material.baseColorTexture >= 0 && std::size_t(material.baseColorTexture) < scene.images.size() &&
+                  !mesh.texcoords.empty();
+  needs.color = !mesh.colors.empty();
+  needs.doubleSided = material.doubleSided;
+  return needs;
+}
+
 struct GpuMesh {
   bool built = false;
   NormalSettings key;
   ShadedMesh shaded;  ///< the CPU copy; emptied after upload unless RendererOptions::keepCpuStreams
   GLsizei indexCount = 0;
-  bool hasColors = false;
+  ShadingNeeds needs;
   gl::VertexArray vao;
   gl::Buffer vertices, colors, indices;
 };
@@ -123,9 +152,10 @@ struct Renderer::Impl {
   GLsizei arrowVertices = 0;
   ArrowKey arrowKey;
 
-  LightingProgram& program(const Variant& v) {
+  LightingProgram& program(const Variant& v, RenderStats& stats) {
     LightingProgram& slot = programs[v.key()];
     if (!slot.program) {
+      ++stats.programsBuilt;
       slot.program = std::make_unique<ShaderProgram>(
           std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_vert},
           std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_frag},
@@ -151,7 +181,7 @@ struct Renderer::Impl {
     return *lines;
   }
 
-  void upload(GpuMesh& g, bool hasTexcoords) {
+  void upload(GpuMesh& g) {
     const ShadedMesh& s = g.shaded;
     glBindVertexArray(g.vao.id());
     glBindBuffer(GL_ARRAY_BUFFER, g.vertices.id());
@@ -160,9 +190,9 @@ struct Renderer::Impl {
     glEnableVertexAttribArray(kPosition);
     glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
-    // Texture coordinates are fetched only for meshes that have them (llvmpipe fetches every enabled
-    // array, used or not).
-    if (hasTexcoords) {
+    // Texture coordinates are fetched only for meshes whose material samples a texture (llvmpipe
+    // fetches every enabled array, used or not).
+    if (g.needs.texture) {
       glEnableVertexAttribArray(kTexCoord);
       glVertexAttribPointer(kTexCoord, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                             reinterpret_cast<const void*>(offsetof(Vertex, m_tex)));
@@ -172,7 +202,7 @@ struct Renderer::Impl {
     glEnableVertexAttribArray(kNormal);
     glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
-    if (!s.colors.empty()) {
+    if (g.needs.color) {
       glBindBuffer(GL_ARRAY_BUFFER, g.colors.id());
       glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.colors.size() * sizeof(glm::vec4)), s.colors.data(),
                    GL_STATIC_DRAW);
@@ -246,12 +276,12 @@ void Renderer::ensureUploaded(int mesh, const NormalSettings& settings) {
   m_stats.normalsMs += msSince(start);
   m_stats.normalsRecomputed = true;
   start = Clock::now();
-  m_impl->upload(g, !m_scene->meshes[std::size_t(mesh)].texcoords.empty());
+  g.needs = shadingNeeds(*m_scene, m_scene->meshes[std::size_t(mesh)]);
+  m_impl->upload(g);
   m_stats.uploadMs += msSince(start);
   g.built = true;
   g.key = key;
   g.indexCount = GLsizei(g.shaded.indices.size());
-  g.hasColors = !g.shaded.colors.empty();
   if (!m_options.keepCpuStreams) g.shaded = ShadedMesh{};
   m_impl->arrowKey.valid = false;
 }
@@ -262,6 +292,41 @@ const ShadedMesh& Renderer::shadedMesh(int mesh, const NormalSettings& settings)
   if (g.shaded.indices.empty() && g.indexCount > 0)  // released after upload: rebuild the CPU copy only
     g.shaded = buildShadedMesh(m_scene->meshes[std::size_t(mesh)], g.key);
   return g.shaded;
+}
+
+void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs, int width,
+                       int height) {
+  setScene(nullptr);
+  if (needs.empty()) return;
+  // llvmpipe turns a program into machine code at its first draw under a given state (vertex layout,
+  // culling, texture format), not at link time. A small triangle per need, drawn through the same path
+  // as the real frame, pays that here instead.
+  Scene standIn;
+  standIn.images.push_back(Image{"stand-in", 1, 1, {255, 255, 255, 255}, true});
+  for (const ShadingNeeds& n : needs) {
+    Mesh mesh;
+    mesh.positions = {{-1.0f, -1.0f, 0.0f}, {1.0f, -1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}};
+    mesh.normals.assign(3, glm::vec3(0.0f, 0.0f, 1.0f));
+    if (n.texture) mesh.texcoords = {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.5f, 1.0f}};
+    if (n.color) mesh.colors.assign(3, glm::vec4(1.0f));
+    mesh.indices = {0, 1, 2};
+    mesh.material = int(standIn.materials.size());
+    Material material;
+    material.baseColorTexture = n.texture ? 0 : -1;
+    material.doubleSided = n.doubleSided;
+    standIn.materials.push_back(material);
+    standIn.instances.push_back({int(standIn.meshes.size()), glm::mat4(1.0f)});
+    standIn.meshes.push_back(std::move(mesh));
+  }
+  standIn.bounds = computeWorldBounds(standIn);
+  Settings s = settings;
+  s.camera.automatic = true;
+  s.normals.mode = NormalMode::File;
+  s.arrows.show = false;
+  setScene(&standIn);
+  draw(s, width, height);
+  setScene(nullptr);
+  m_stats = {};
 }
 
 void Renderer::draw(const Settings& settings, int width, int height) {
@@ -292,21 +357,9 @@ void Renderer::draw(const Settings& settings, int width, int height) {
     if (mesh.indices.empty()) continue;
     ensureUploaded(instance.mesh, settings.normals);
     const GpuMesh& g = m_impl->meshes[std::size_t(instance.mesh)];
-    static const Material kDefaultMaterial;
-    const Material& material = mesh.material >= 0 && std::size_t(mesh.material) < m_scene->materials.size()
-                                   ? m_scene->materials[std::size_t(mesh.material)]
-                                   : kDefaultMaterial;
-    Variant v;
-    v.vertexShading = settings.shading == Shading::Vertex;
-    v.texture = material.baseColorTexture >= 0 && !mesh.texcoords.empty() &&
-                std::size_t(material.baseColorTexture) < m_scene->images.size() &&
-                (settings.view == ViewMode::Combined || settings.view == ViewMode::Ambient ||
-                 settings.view == ViewMode::Diffuse);
-    v.color = g.hasColors;
-    v.doubleSided = material.doubleSided;
-    v.srgb = settings.output.srgb;
-    v.view = settings.view;
-    const LightingProgram& p = m_impl->program(v);
+    const Material& material = materialOf(*m_scene, mesh);
+    const Variant v = Variant::of(g.needs, settings);
+    const LightingProgram& p = m_impl->program(v, m_stats);
     p.program->use();
 
     if (v.texture) {

@@ -20,6 +20,7 @@ struct RenderStats {
   double drawMs = 0.0;     ///< CPU time issuing the draw calls (GPU work is asynchronous)
   std::size_t triangles = 0;
   bool normalsRecomputed = false;
+  int programsBuilt = 0;  ///< lighting shader variants compiled and linked this frame
 };
 
 struct RendererOptions {
@@ -39,6 +40,11 @@ class Renderer {
   /// Replaces the scene (kept by pointer, must outlive the renderer or the next setScene).
   void setScene(const Scene* scene);
   const Scene* scene() const { return m_scene; }
+
+  /// Builds the shaders that meshes with `needs` call for under `settings`, ready for a first draw at
+  /// width x height into the bound framebuffer, which it leaves to be cleared by that draw. Meant to run
+  /// while the scene still loads on another thread (see LoadOptions::onParsed). Drops the current scene.
+  void prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs, int width, int height);
 
   /// Draws into the bound framebuffer at viewport (0, 0, width, height), clearing it first.
   void draw(const Settings& settings, int width, int height);

@@ -28,6 +28,16 @@ struct Material {
   }
 };
 
+/// The features of the lighting shader one drawn mesh calls for; a renderer compiles in only these.
+struct ShadingNeeds {
+  bool texture = false;      ///< a base colour texture, sampled through TEXCOORD_0
+  bool color = false;        ///< COLOR_0
+  bool doubleSided = false;  ///< the material is double-sided
+  bool operator==(const ShadingNeeds& o) const {
+    return texture == o.texture && color == o.color && doubleSided == o.doubleSided;
+  }
+};
+
 /// One triangle list with its attributes in object space (a glTF primitive after conversion).
 /// Invariant: indices.size() is a multiple of 3 and every index is below positions.size(); every
 /// non-empty attribute array has positions.size() entries.

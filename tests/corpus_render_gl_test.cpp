@@ -65,6 +65,24 @@ TEST_P(CorpusRender, LoadsAndDrawsWithoutBlackSpeckles) {
       EXPECT_GT(covered, 0u) << GetParam() << " drew nothing in mode " << toString(mode);
     }
   }
+
+  // Shaders built ahead from the loader's prediction (as lightlab-render does while the model loads)
+  // leave no trace: the frame is byte for byte the one drawn without them.
+  LoadOptions options;
+  std::vector<ShadingNeeds> predicted;
+  options.onParsed = [&](const std::vector<ShadingNeeds>& needs) { predicted = needs; };
+  scene = loadScene(GetParam(), options);
+  s.normals.mode = NormalMode::File;
+  const std::vector<std::uint8_t> direct = test::render(scene, s);
+  Renderer renderer;
+  OffscreenTarget target(s.output.width, s.output.height, s.output.msaa);
+  target.bind();
+  renderer.prepare(s, predicted, target.width(), target.height());
+  EXPECT_EQ(renderer.scene(), nullptr);
+  renderer.setScene(&scene);
+  renderer.draw(s, target.width(), target.height());
+  EXPECT_EQ(renderer.stats().programsBuilt, 0) << GetParam() << ": a shader the prediction missed";
+  EXPECT_TRUE(target.readRgba() == direct) << GetParam() << ": the prepared frame differs";
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, CorpusRender, ::testing::ValuesIn(corpusFiles()),

@@ -121,9 +121,32 @@ class ValidCorpus : public testing::TestWithParam<std::string> {};
 
 TEST_P(ValidCorpus, Loads) {
   const std::string path = valid(GetParam());
+  LoadOptions options;
+  int calls = 0;
+  std::vector<ShadingNeeds> predicted;
+  options.onParsed = [&](const std::vector<ShadingNeeds>& needs) {
+    ++calls;
+    predicted = needs;
+  };
   Scene scene;
-  ASSERT_NO_THROW(scene = loadScene(path)) << loadError(path);
+  ASSERT_NO_THROW(scene = loadScene(path, options)) << loadError(path);
   EXPECT_EQ(scene.source, path);
+  // The early prediction covers what every loaded mesh turns out to need (it may hold more: meshes of
+  // other scenes, or ones dropped later).
+  EXPECT_EQ(calls, 1);
+  for (const Mesh& mesh : scene.meshes) {
+    const bool hasMaterial = mesh.material >= 0 && std::size_t(mesh.material) < scene.materials.size();
+    ShadingNeeds actual;
+    if (hasMaterial) {
+      const Material& m = scene.materials[std::size_t(mesh.material)];
+      actual.texture = m.baseColorTexture >= 0 && !mesh.texcoords.empty();
+      actual.doubleSided = m.doubleSided;
+    }
+    actual.color = !mesh.colors.empty();
+    EXPECT_NE(std::find(predicted.begin(), predicted.end(), actual), predicted.end())
+        << "mesh " << mesh.name << ": texture " << actual.texture << " color " << actual.color
+        << " double-sided " << actual.doubleSided << " was not predicted";
+  }
   expectWellFormed(scene);
   if (scene.triangleCount() > 0) {
     EXPECT_FALSE(scene.bounds.empty());
@@ -156,6 +179,34 @@ TEST(InvalidCorpusListing, HasAll55TestFiles) {
 }
 
 // --- Specific valid files -----------------------------------------------------------------------------
+
+// --- The early shading prediction -----------------------------------------------------------------------
+
+std::vector<ShadingNeeds> predictedNeeds(const std::string& path) {
+  LoadOptions options;
+  std::vector<ShadingNeeds> predicted;
+  options.onParsed = [&](const std::vector<ShadingNeeds>& needs) { predicted = needs; };
+  loadScene(path, options);
+  return predicted;
+}
+
+TEST(ShadingPrediction, NamesTextureColourAndDoubleSidedAsTheFileDeclaresThem) {
+  ShadingNeeds textured, colored, plain;
+  textured.texture = true;  // BoxTextured: baseColorTexture and TEXCOORD_0
+  colored.color = true;     // BoxVertexColors: COLOR_0, no texture
+  EXPECT_EQ(predictedNeeds(valid("BoxTextured.gltf")), std::vector<ShadingNeeds>{textured});
+  EXPECT_EQ(predictedNeeds(valid("BoxVertexColors.gltf")), std::vector<ShadingNeeds>{colored});
+  EXPECT_EQ(predictedNeeds(valid("Box.gltf")), std::vector<ShadingNeeds>{plain});
+}
+
+TEST(ShadingPrediction, NotMadeForBuiltinsOrFilesThatDoNotParse) {
+  int calls = 0;
+  LoadOptions options;
+  options.onParsed = [&](const std::vector<ShadingNeeds>&) { ++calls; };
+  loadScene("builtin:pyramid", options);
+  EXPECT_THROW(loadScene(invalid("glb__invalid_magic.glb"), options), Error);
+  EXPECT_EQ(calls, 0);
+}
 
 TEST(GltfLoader, TriangleHasOneTriangleAsInTheFile) {
   const Scene scene = loadScene(valid("Triangle.gltf"));
