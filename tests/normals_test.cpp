@@ -604,6 +604,17 @@ TEST(Threads, OneAndTwoThreadsAgree) {
   }
 }
 
+TEST(Threads, ResultDoesNotDependOnWhichThreadRanWhichChunk) {
+  // The face pass is claimed chunk by chunk, so the split between the threads changes from run to run;
+  // the sums are per chunk and merged in chunk order, so the bits must not.
+  const Mesh m = makeUvSphere(301, 500);
+  const std::vector<glm::vec3> first = vertexNormals(m.positions, m.indices, Weighting::Angle, 2);
+  for (int run = 0; run < 20; ++run) {
+    const std::vector<glm::vec3> again = vertexNormals(m.positions, m.indices, Weighting::Angle, 2);
+    ASSERT_TRUE(again == first) << "run " << run;
+  }
+}
+
 TEST(Threads, ScatteredTriangleOrderStillAgrees) {
   // Triangles in a scrambled order defeat the vertex-range split (it then runs on one thread); the
   // result must agree either way.

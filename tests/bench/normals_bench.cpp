@@ -2,11 +2,15 @@
 // (the machine is a shared 2-core VM). items_per_second counts triangles.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -152,6 +156,12 @@ void BM_FaceNormals(benchmark::State& state, int triangles) {
 // the machine's speed (shared host, other load) hits both; the counters are ratios of the summed times.
 // speed_vs_seed > 1: ours is faster than the seed's loop; speedup: one thread's time over two threads'.
 using Clock = std::chrono::steady_clock;
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 double secondsOf(const std::function<void()>& f) {
   const auto t0 = Clock::now();
   f();
@@ -184,16 +194,101 @@ void BM_RatioToSeed(benchmark::State& state, Weighting w, bool weld, int triangl
   state.counters["seed_Mtri_per_s"] = double(state.iterations()) * double(m.triangleCount()) / seed / 1e6;
 }
 
+// One helper thread parked on a condition variable, woken for each job: the same hand-off the normals'
+// worker pool uses, so the ceiling below pays what the library pays to start its second thread.
+class HelperThread {
+ public:
+  HelperThread() : m_thread([this] { loop(); }) {}
+  ~HelperThread() {
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      m_quit = true;
+    }
+    m_wake.notify_one();
+    m_thread.join();
+  }
+  /// Runs `theirs` on the helper and `mine` on the caller; returns when both are done.
+  void run(const std::function<void()>& theirs, const std::function<void()>& mine) {
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      m_job = &theirs;
+    }
+    m_wake.notify_one();
+    mine();
+    std::unique_lock<std::mutex> lock(m_mutex);
+    m_done.wait(lock, [this] { return m_job == nullptr; });
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(m_mutex);
+    while (true) {
+      m_wake.wait(lock, [this] { return m_quit || m_job != nullptr; });
+      if (m_quit) return;
+      lock.unlock();
+      (*m_job)();
+      lock.lock();
+      m_job = nullptr;
+      m_done.notify_one();
+    }
+  }
+  std::mutex m_mutex;
+  std::condition_variable m_wake, m_done;
+  const std::function<void()>* m_job = nullptr;
+  bool m_quit = false;
+  std::thread m_thread;
+};
+
+// Unit face normals of triangles [f0, f1): the gathers and cross products of the normals pass with no
+// shared writes, so two threads on halves gain all the machine gives (the ceiling).
+void faceNormalsRange(const Mesh& m, std::size_t f0, std::size_t f1, glm::vec3* out) {
+  for (std::size_t f = f0; f < f1; ++f) {
+    const glm::vec3& a = m.positions[m.indices[3 * f]];
+    const glm::vec3& b = m.positions[m.indices[3 * f + 1]];
+    const glm::vec3& c = m.positions[m.indices[3 * f + 2]];
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    out[f] = n / std::max(glm::length(n), 1e-30f);
+  }
+}
+
+// Two threads against one, timed in alternation within each iteration. The host is shared, so the
+// other core is not always ours: each iteration also times the ceiling (faceNormalsRange on one thread
+// and on two), and `of_ceiling` says how much of what the machine gave at that moment the library got,
+// and the hand-off alone (an empty job on the helper).
+// Medians of the per-iteration ratios, so one descheduled iteration does not move the figure.
 void BM_ThreadSpeedup(benchmark::State& state, Weighting w, int triangles) {
   const Mesh& m = sphere(triangles);
-  std::vector<glm::vec3> n;
+  const std::size_t faces = m.triangleCount();
+  std::vector<glm::vec3> n, faceOut(faces);
+  HelperThread helper;
+  std::vector<double> ours, ceiling, handoff, single;
   double one = 0.0, two = 0.0;
   for (auto _ : state) {
-    one += secondsOf([&] { lightlab::vertexNormals(m.positions, m.indices, w, n, 1); });
-    two += secondsOf([&] { lightlab::vertexNormals(m.positions, m.indices, w, n, 2); });
+    const double t1 = secondsOf([&] { lightlab::vertexNormals(m.positions, m.indices, w, n, 1); });
+    const double t2 = secondsOf([&] { lightlab::vertexNormals(m.positions, m.indices, w, n, 2); });
+    const double c1 = secondsOf([&] { faceNormalsRange(m, 0, faces, faceOut.data()); });
+    const double c2 = secondsOf([&] {
+      helper.run([&] { faceNormalsRange(m, faces / 2, faces, faceOut.data()); },
+                 [&] { faceNormalsRange(m, 0, faces / 2, faceOut.data()); });
+    });
+    const double wake = secondsOf([&] { helper.run([] {}, [] {}); });
     benchmark::DoNotOptimize(n.data());
+    benchmark::DoNotOptimize(faceOut.data());
+    handoff.push_back(wake);
+    single.push_back(t1);
+    one += t1;
+    two += t2;
+    ours.push_back(t1 / t2);
+    ceiling.push_back(c1 / c2);
   }
-  state.counters["speedup"] = one / two;
+  state.counters["speedup"] = median(ours);
+  state.counters["speedup_of_sums"] = one / two;
+  state.counters["ceiling"] = median(ceiling);
+  state.counters["of_ceiling"] = median(ours) / median(ceiling);
+  // Waking a parked thread and hearing back costs this much on this host; against a one-thread time of
+  // `one_ms`, it caps the speedup at one_ms / (one_ms / 2 + handoff) however the work is split.
+  state.counters["one_ms"] = median(single) * 1e3;
+  state.counters["handoff_us"] = median(handoff) * 1e6;
 }
 
 const std::pair<const char*, Weighting> kWeightings[] = {{"uniform", Weighting::Uniform},
@@ -236,11 +331,14 @@ void registerAll() {
       }
     }
   }
-  for (const auto& [name, w] : kWeightings) {
-    RegisterBenchmark((std::string("BM_ThreadSpeedup/") + name + "/1000000").c_str(), BM_ThreadSpeedup, w,
-                      1000000)
-        ->Unit(benchmark::kMillisecond)
-        ->MinTime(1.0);
+  // Just above the size where two threads start (kAutoThreadThreshold), and at 1M.
+  for (int n : {300000, 1000000}) {
+    for (const auto& [name, w] : kWeightings) {
+      RegisterBenchmark((std::string("BM_ThreadSpeedup/") + name + "/" + std::to_string(n)).c_str(),
+                        BM_ThreadSpeedup, w, n)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(1.0);
+    }
   }
   RegisterBenchmark("BM_SeedCalcNormalsHard/100000", BM_SeedCalcNormalsHard, 100000)
       ->Unit(benchmark::kMillisecond);
