@@ -647,30 +647,23 @@ unsigned chooseThreads(std::size_t triangles, unsigned requested) {
   return std::min(t, 64u);
 }
 
-// The face pass runs in chunks claimed by whichever thread is free, not in one block per thread: a
-// worker that wakes late (waking a parked thread takes about 0.1 ms on a VM, a tenth of a 300k-triangle
-// pass) or that the host slows down just claims fewer. Each chunk owns a vertex range; the result
-// depends on the chunks, never on which thread ran one.
-constexpr unsigned kChunksPerThread = 8;
-
-// Vertex ranges owned by each of `parts` triangle chunks, derived from the vertices the chunks touch.
-// Returns false if the index order has too little locality for the split to pay (most corners would
-// spill).
+// Vertex ranges owned by each thread, derived from the vertices the triangle chunks touch. Returns
+// false if the index order has too little locality for the split to pay (most corners would spill).
 bool splitVertexRanges(const std::uint32_t* idx, const std::uint32_t* remap, std::size_t triangles,
-                       std::uint32_t vertexCount, unsigned parts, std::vector<std::uint32_t>& bounds) {
+                       std::uint32_t vertexCount, unsigned threads, std::vector<std::uint32_t>& bounds) {
   auto vert = [&](std::size_t corner) { return remap ? remap[idx[corner]] : idx[corner]; };
-  bounds.assign(parts + 1, 0);
-  bounds[parts] = vertexCount;
-  for (unsigned t = 1; t < parts; ++t) {
-    const std::size_t end = triangles * t / parts;
+  bounds.assign(threads + 1, 0);
+  bounds[threads] = vertexCount;
+  for (unsigned t = 1; t < threads; ++t) {
+    const std::size_t end = triangles * t / threads;
     const std::size_t begin = end > 32 ? end - 32 : 0;
     std::uint32_t hi = 0;
     for (std::size_t c = 3 * begin; c < 3 * end; ++c) hi = std::max(hi, vert(c));
     bounds[t] = std::min(vertexCount, std::max(bounds[t - 1], hi + 1));
   }
   std::size_t outside = 0, sampled = 0;
-  for (unsigned t = 0; t < parts; ++t) {
-    const std::size_t f0 = triangles * t / parts, f1 = triangles * (t + 1) / parts;
+  for (unsigned t = 0; t < threads; ++t) {
+    const std::size_t f0 = triangles * t / threads, f1 = triangles * (t + 1) / threads;
     const std::size_t step = std::max<std::size_t>(1, (f1 - f0) / 256);
     for (std::size_t f = f0; f < f1; f += step) {
       for (int k = 0; k < 3; ++k) {
@@ -695,66 +688,57 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
     return;
   }
   const auto V = static_cast<std::uint32_t>(vertexCount);
-  // Not value-initialised: each chunk zeroes the range it owns, so the first touch is its thread's.
+  // Not value-initialised: each thread zeroes the range it owns, so the first touch is its own.
   glm::vec4* const acc = static_cast<glm::vec4*>(t_accumulatorScratch.get(sizeof(glm::vec4) * vertexCount));
 
   unsigned threads = chooseThreads(triangles, requestedThreads);
-  const unsigned chunks = threads * kChunksPerThread;
   std::vector<std::uint32_t> bounds;
-  if (threads > 1 && !splitVertexRanges(indices.data(), remap, triangles, V, chunks, bounds)) threads = 1;
+  if (threads > 1 && !splitVertexRanges(indices.data(), remap, triangles, V, threads, bounds)) threads = 1;
+  if (threads == 1) bounds = {0, V};
 
-  if (threads == 1) {
-    std::memset(static_cast<void*>(acc), 0, sizeof(glm::vec4) * vertexCount);
-    Accumulator a{acc, 0, V, nullptr, V - 1};
-    pickAccumulate(weighting, remap != nullptr, false)(positions.data(), indices.data(), remap, 0, triangles,
-                                                       a);
-    out.resize(vertexCount);
-    if (remap)
-      finalizeRange<true>(acc, remap, out.data(), 0, V);
-    else
-      finalizeRange<false>(acc, remap, out.data(), 0, V);
-    return;
-  }
-
-  const AccumulateFn accumulate = pickAccumulate(weighting, remap != nullptr, true);
+  const AccumulateFn accumulate = pickAccumulate(weighting, remap != nullptr, threads > 1);
   WorkerPool* pool = nullptr;
-  if (WorkerPool::instance().acquire()) pool = &WorkerPool::instance();
+  if (threads > 1 && WorkerPool::instance().acquire()) pool = &WorkerPool::instance();
   std::vector<std::vector<Spill>> localSpills;
-  if (!pool) localSpills.resize(chunks);
-  std::vector<std::vector<Spill>>& spills = pool ? pool->spills(chunks) : localSpills;
-  std::atomic<unsigned> nextChunk{0};
+  if (threads > 1 && !pool) localSpills.resize(threads);
+  std::vector<std::vector<Spill>>& spills = pool ? pool->spills(threads) : localSpills;
   SpinBarrier barrier(threads);
 
   auto work = [&](unsigned t) {
     // Zeroing (and page-faulting) a new result overlaps the other threads' face passes; they touch
     // it only after the barrier.
     if (t == 0) out.resize(vertexCount);
-    for (unsigned c; (c = nextChunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
-      const std::uint32_t lo = bounds[c], hi = bounds[c + 1];
-      std::memset(static_cast<void*>(acc + lo), 0, sizeof(glm::vec4) * (hi - lo));
-      spills[c].clear();
-      spills[c].reserve(1024);
-      Accumulator a{acc, lo, hi, &spills[c], V - 1};
-      accumulate(positions.data(), indices.data(), remap, triangles * c / chunks, triangles * (c + 1) / chunks,
-                 a);
+    const std::uint32_t lo = bounds[t], hi = bounds[t + 1];
+    std::memset(static_cast<void*>(acc + lo), 0, sizeof(glm::vec4) * (hi - lo));
+    Accumulator a{acc, lo, hi, threads > 1 ? &spills[t] : nullptr, V - 1};
+    if (threads > 1) {
+      spills[t].clear();
+      spills[t].reserve(4096);
     }
-    barrier.arriveAndWait();
-    // Each thread then completes an even share of the vertices: the spills into it, in chunk order so the
-    // sums do not depend on scheduling, then the normals.
-    const std::uint32_t lo = bounds[chunks * t / threads], hi = bounds[chunks * (t + 1) / threads];
-    for (unsigned c = 0; c < chunks; ++c) {
-      for (const Spill& sp : spills[c]) {
-        if (sp.v >= lo && sp.v < hi) acc[sp.v] += sp.c;
+    accumulate(positions.data(), indices.data(), remap, triangles * t / threads,
+               triangles * (t + 1) / threads, a);
+    if (threads > 1) {
+      barrier.arriveAndWait();
+      // In thread order, so the result does not depend on scheduling.
+      for (unsigned s = 0; s < threads; ++s) {
+        if (s == t) continue;
+        for (const Spill& sp : spills[s]) {
+          if (sp.v >= lo && sp.v < hi) acc[sp.v] += sp.c;
+        }
       }
+      // A welded vertex may read a representative in another thread's range.
+      if (remap) barrier.arriveAndWait();
     }
-    // A welded vertex may read a representative in another thread's range.
-    if (remap) barrier.arriveAndWait();
     if (remap)
       finalizeRange<true>(acc, remap, out.data(), lo, hi);
     else
       finalizeRange<false>(acc, remap, out.data(), lo, hi);
   };
 
+  if (threads == 1) {
+    work(0);
+    return;
+  }
   if (pool) {
     pool->run(
         threads, [](void* w, unsigned t) { (*static_cast<decltype(work)*>(w))(t); }, &work);

@@ -604,9 +604,9 @@ TEST(Threads, OneAndTwoThreadsAgree) {
   }
 }
 
-TEST(Threads, ResultDoesNotDependOnWhichThreadRanWhichChunk) {
-  // The face pass is claimed chunk by chunk, so the split between the threads changes from run to run;
-  // the sums are per chunk and merged in chunk order, so the bits must not.
+TEST(Threads, ResultDoesNotDependOnScheduling) {
+  // The threads finish their face passes in a different order from run to run; the spills are merged
+  // in thread order, so the bits must not change.
   const Mesh m = makeUvSphere(301, 500);
   const std::vector<glm::vec3> first = vertexNormals(m.positions, m.indices, Weighting::Angle, 2);
   for (int run = 0; run < 20; ++run) {
