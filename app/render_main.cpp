@@ -129,7 +129,9 @@ int main(int argc, char** argv) {
 #if defined(__GLIBC__)
   // A one-shot render frees the file's bytes and the loader's buffers, then allocates the vertex streams:
   // keeping freed blocks in the heap instead of unmapping them saves ~10% of a 1M-triangle run in page
-  // faults (measured with perf), at no cost in peak memory (the blocks are reused, not added).
+  // faults (measured with perf), at no cost in peak memory (the blocks are reused, not added). One arena:
+  // the loader thread's frees must be reusable by the main thread's streams (with an arena per thread
+  // the 1M-triangle normals pass took 16-22 ms instead of 8, faulting in fresh pages).
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_ARENA_MAX, 1);
