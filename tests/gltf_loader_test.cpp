@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <glm/glm.hpp>
@@ -575,7 +576,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 // --- Robustness ---------------------------------------------------------------------------------------
 
-// Single-byte corruptions and truncations of every valid file must load or throw Error, nothing else.
+// Corruptions and truncations of every valid file must load into a well-formed Scene or throw an Error
+// naming the file, nothing else. Under the sanitizer build this is a small fuzz pass over the loader.
 TEST(GltfLoaderRobustness, CorruptedValidFilesNeverCrash) {
   const fs::path dir = scratchDir();
   fs::create_directories(dir);
@@ -585,15 +587,24 @@ TEST(GltfLoaderRobustness, CorruptedValidFilesNeverCrash) {
     return seed >> 8;
   };
   const char kDigits[] = "0123456789-.e9";
-  std::size_t loads = 0;
+  const char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::size_t loads = 0, loaded = 0;
   for (const std::string& name : listFiles(kCorpus + "/valid", {})) {
     std::ifstream in(valid(name), std::ios::binary);
     const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::string path = (dir / name).string();
-    for (int round = 0; round < 40; ++round) {
+    // Where the first data URI's payload starts: changing a character there changes the buffer's bytes
+    // (indices, floats) while the JSON stays valid.
+    const std::size_t base64 = original.find(";base64,");
+    for (int round = 0; round < 48; ++round) {
       std::string bytes = original;
       if (round % 8 == 7) {
         bytes.resize(next() % bytes.size());
+      } else if (round % 8 >= 5 && base64 != std::string::npos) {
+        const std::size_t payload = base64 + 8;
+        const std::size_t end = std::min(bytes.find('"', payload), bytes.size());
+        for (int k = 0; k < 1 + round % 3 && end > payload; ++k)
+          bytes[payload + next() % (end - payload)] = kBase64[next() % 64];
       } else {
         const std::size_t at = next() % bytes.size();
         // Digits hit counts, offsets and indices far more often than random bytes do.
@@ -601,12 +612,19 @@ TEST(GltfLoaderRobustness, CorruptedValidFilesNeverCrash) {
       }
       std::ofstream(path, std::ios::binary) << bytes;
       try {
-        loadScene(path);
-      } catch (const Error&) {
+        const Scene scene = loadScene(path);
+        expectWellFormed(scene);
+        ++loaded;
+      } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
       }
       ++loads;
     }
   }
+  std::printf("%zu of %zu corrupted files loaded, the others were refused\n", loaded, loads);
+  // Both outcomes happen, so the pass reaches past the parser.
+  EXPECT_GT(loaded, loads / 20) << loaded << " of " << loads;
+  EXPECT_LT(loaded, loads) << loaded << " of " << loads;
   EXPECT_GT(loads, 0u);
   fs::remove_all(dir);
 }
