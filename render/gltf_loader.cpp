@@ -14,6 +14,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
+#include <map>
 #include <new>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -34,6 +35,8 @@ constexpr int kMaxNodeDepth = 64;
 constexpr int kMaxImageSide = 16384;
 // tinygltf takes sizes as unsigned int; stay well below that and below what a desktop can hold.
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 31;
+// Nodes with morph weights of their own each get a morphed copy of their mesh; this bounds the copies.
+constexpr std::size_t kMaxMorphedVertices = std::size_t(1) << 24;
 // An accessor without a bufferView is all zeros, so nothing in the file bounds its count.
 constexpr std::uint64_t kMaxImplicitBytes = std::uint64_t(1) << 26;
 constexpr double kUnitTolerance = 1e-3;
@@ -1038,6 +1041,21 @@ class Converter {
       checkNumbers(node.translation, 3, label + " translation");
       checkNumbers(node.rotation, 4, label + " rotation");
       checkNumbers(node.scale, 3, label + " scale");
+      if (!node.weights.empty()) {
+        if (node.mesh < 0) fail(label + " has morph weights but no mesh");
+        const auto& prims = m_model.meshes[std::size_t(node.mesh)].primitives;
+        for (std::size_t p = 0; p < prims.size(); ++p) {
+          if (prims[p].targets.size() != node.weights.size()) {
+            fail(label + " has " + std::to_string(node.weights.size()) + " morph weights but mesh " +
+                 std::to_string(node.mesh) + " primitive " + std::to_string(p) + " has " +
+                 std::to_string(prims[p].targets.size()) + " morph targets");
+          }
+        }
+        for (std::size_t t = 0; t < node.weights.size(); ++t) {
+          if (!std::isfinite(node.weights[t]))
+            fail(label + " morph weight " + std::to_string(t) + " is not finite");
+        }
+      }
       for (int child : node.children) {
         checkIndex(child, n, label + " child", false);
         if (std::size_t(child) == i) fail(label + " lists itself as a child (node loop)");
@@ -1222,31 +1240,60 @@ class Converter {
 
   void convertMeshes() {
     m_firstMesh.assign(m_model.meshes.size(), {});
-    for (std::size_t m = 0; m < m_model.meshes.size(); ++m) {
-      const auto& mesh = m_model.meshes[m];
-      for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-        const auto& prim = mesh.primitives[p];
-        const std::string where = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
-        if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-            prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-          warn(where + ": " + modeName(prim.mode) + " skipped (only triangles are drawn)");
-          continue;
-        }
-        if (prim.attributes.find("POSITION") == prim.attributes.end()) {
-          warn(where + " has no POSITION; skipped");
-          continue;
-        }
-        Mesh out = convertPrimitive(mesh, prim, where);
-        out.name = mesh.name.empty()
-                       ? where
-                       : mesh.name + (mesh.primitives.size() > 1 ? "#" + std::to_string(p) : "");
-        m_firstMesh[m].push_back(int(m_scene.meshes.size()));
-        m_scene.meshes.push_back(std::move(out));
-      }
-    }
+    for (std::size_t m = 0; m < m_model.meshes.size(); ++m)
+      m_firstMesh[m] = convertMesh(m, m_model.meshes[m].weights, true);
   }
 
-  Mesh convertPrimitive(const tinygltf::Mesh& mesh, const tinygltf::Primitive& prim,
+  // Converts glTF mesh `m` with its morph targets at `weights` (missing ones count as 0) and returns the
+  // indices of the LightLab meshes made, one per drawn primitive.
+  std::vector<int> convertMesh(std::size_t m, const std::vector<double>& weights, bool warnSkipped) {
+    const auto& mesh = m_model.meshes[m];
+    std::vector<int> made;
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const auto& prim = mesh.primitives[p];
+      const std::string where = "mesh " + std::to_string(m) + " primitive " + std::to_string(p);
+      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+          prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        if (warnSkipped) warn(where + ": " + modeName(prim.mode) + " skipped (only triangles are drawn)");
+        continue;
+      }
+      if (prim.attributes.find("POSITION") == prim.attributes.end()) {
+        if (warnSkipped) warn(where + " has no POSITION; skipped");
+        continue;
+      }
+      Mesh out = convertPrimitive(prim, weights, where);
+      out.name = mesh.name.empty() ? where
+                                   : mesh.name + (mesh.primitives.size() > 1 ? "#" + std::to_string(p) : "");
+      made.push_back(int(m_scene.meshes.size()));
+      m_scene.meshes.push_back(std::move(out));
+    }
+    return made;
+  }
+
+  // The LightLab meshes of glTF mesh `m` as node `node` shows them: the node's own morph weights, when
+  // it has some that differ from the mesh's, make a morphed copy (shared by nodes with the same weights).
+  const std::vector<int>& meshesForNode(const tinygltf::Node& node) {
+    const auto m = std::size_t(node.mesh);
+    const std::vector<double>& defaults = m_model.meshes[m].weights;
+    bool same = true;
+    for (std::size_t t = 0; t < node.weights.size(); ++t)
+      same = same && node.weights[t] == (t < defaults.size() ? defaults[t] : 0.0);
+    if (same) return m_firstMesh[m];
+    auto& variants = m_weightedMeshes[m];
+    for (const auto& [weights, meshes] : variants)
+      if (weights == node.weights) return meshes;
+    // Each distinct set of weights costs a copy of the mesh; a file of many nodes must not multiply it
+    // without bound.
+    for (int made : m_firstMesh[m]) m_morphedVertices += m_scene.meshes[std::size_t(made)].positions.size();
+    if (m_morphedVertices > kMaxMorphedVertices) {
+      fail("the nodes' own morph weights need more than " + std::to_string(kMaxMorphedVertices) +
+           " morphed vertices in all (one copy of the mesh per distinct set of weights)");
+    }
+    variants.emplace_back(node.weights, convertMesh(m, node.weights, false));
+    return variants.back().second;
+  }
+
+  Mesh convertPrimitive(const tinygltf::Primitive& prim, const std::vector<double>& weights,
                         const std::string& where) {
     Mesh out;
     const auto attr = [&](const std::string& name) -> int {
@@ -1263,7 +1310,7 @@ class Converter {
       readFloatsInto(std::size_t(attr("NORMAL")), glm::value_ptr(out.normals[0]));
     }
     // POSITION itself was checked finite; only morphing can make it otherwise.
-    if (applyMorphTargets(mesh, prim, out, where)) {
+    if (applyMorphTargets(prim, weights, out, where)) {
       for (std::size_t v = 0; v < n; ++v) {
         const glm::vec3& p = out.positions[v];
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
@@ -1305,11 +1352,11 @@ class Converter {
   }
 
   // Returns whether any target had a non-zero weight.
-  bool applyMorphTargets(const tinygltf::Mesh& mesh, const tinygltf::Primitive& prim, Mesh& out,
+  bool applyMorphTargets(const tinygltf::Primitive& prim, const std::vector<double>& weights, Mesh& out,
                          const std::string& where) {
     bool applied = false;
     for (std::size_t t = 0; t < prim.targets.size(); ++t) {
-      const float w = t < mesh.weights.size() ? float(mesh.weights[t]) : 0.0f;
+      const float w = t < weights.size() ? float(weights[t]) : 0.0f;
       if (w == 0.0f) continue;
       applied = true;
       if (!std::isfinite(w)) fail(where + " morph weight " + std::to_string(t) + " is not finite");
@@ -1415,8 +1462,7 @@ class Converter {
         }
       }
       if (node.mesh >= 0) {
-        for (int meshIndex : m_firstMesh[std::size_t(node.mesh)])
-          m_scene.instances.push_back({meshIndex, worldF});
+        for (int meshIndex : meshesForNode(node)) m_scene.instances.push_back({meshIndex, worldF});
       }
       for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.emplace_back(*it, world);
     }
@@ -1443,7 +1489,10 @@ class Converter {
   std::vector<bool> m_usedAsNormal;
   std::vector<bool> m_usedOtherwise;
   std::vector<int> m_parent;
-  std::vector<std::vector<int>> m_firstMesh;  // glTF mesh -> its lightlab meshes
+  std::size_t m_morphedVertices = 0;           // vertices in the copies made for node weights
+  std::vector<std::vector<int>> m_firstMesh;  // glTF mesh -> its lightlab meshes at the mesh's weights
+  // glTF mesh -> (node weights, its lightlab meshes at those weights), for nodes that set their own.
+  std::map<std::size_t, std::vector<std::pair<std::vector<double>, std::vector<int>>>> m_weightedMeshes;
   // Index lists read once: range-checked by checkIndexValues, then moved into the mesh.
   mutable std::unordered_map<std::size_t, std::vector<std::uint32_t>> m_checkedIndices;
 };

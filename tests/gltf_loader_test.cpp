@@ -305,6 +305,55 @@ TEST(GltfLoader, MorphTargetsAtDefaultWeights) {
   EXPECT_EQ(scene.instances.size(), 1u);
 }
 
+// SimpleMorph with its node list replaced by `nodes` (all in scene 0), written to this test's folder.
+std::string simpleMorphWithNodes(const nlohmann::json& nodes) {
+  std::ifstream in(valid("SimpleMorph.gltf"));
+  nlohmann::json gltf = nlohmann::json::parse(in);
+  gltf["nodes"] = nodes;
+  gltf["scenes"] = nlohmann::json::array({{{"nodes", nlohmann::json::array()}}});
+  for (std::size_t i = 0; i < nodes.size(); ++i) gltf["scenes"][0]["nodes"].push_back(i);
+  const std::string path = (scratchDir() / "morph.gltf").string();
+  std::ofstream(path) << gltf.dump();
+  return path;
+}
+
+TEST(GltfLoader, NodeMorphWeightsOverrideTheMeshs) {
+  // SimpleMorph's vertex 2 is (0.5, 0.5, 0) with targets (-1, 1, 0) and (1, 1, 0); the mesh's weights are
+  // 0.5 and 0.5. glTF: a node's own weights replace the mesh's for that node.
+  const std::string path = simpleMorphWithNodes(nlohmann::json::parse(R"([
+      {"mesh": 0, "weights": [1.0, 0.0]},
+      {"mesh": 0, "translation": [2, 0, 0]},
+      {"mesh": 0, "weights": [1.0, 0.0], "translation": [4, 0, 0]},
+      {"mesh": 0, "weights": [0.5, 0.5], "translation": [6, 0, 0]}])"));
+  Scene scene;
+  ASSERT_NO_THROW(scene = loadScene(path)) << loadError(path);
+  expectWellFormed(scene);
+  ASSERT_EQ(scene.instances.size(), 4u);
+  const auto vertex2 = [&](int instance) {
+    return scene.meshes[std::size_t(scene.instances[std::size_t(instance)].mesh)].positions[2];
+  };
+  expectVec3(vertex2(0), {0.5f - 1.0f, 0.5f + 1.0f, 0});  // weights (1, 0)
+  expectVec3(vertex2(1), {0.5f, 1.5f, 0});                // the mesh's (0.5, 0.5)
+  expectVec3(vertex2(3), {0.5f, 1.5f, 0});                // the same as the mesh's
+  // One copy per distinct set of weights: nodes 0 and 2 share one, nodes 1 and 3 use the mesh's.
+  EXPECT_EQ(scene.instances[0].mesh, scene.instances[2].mesh);
+  EXPECT_EQ(scene.instances[1].mesh, scene.instances[3].mesh);
+  EXPECT_NE(scene.instances[0].mesh, scene.instances[1].mesh);
+  EXPECT_EQ(scene.meshes.size(), 2u);
+}
+
+TEST(GltfLoader, NodeMorphWeightsMustMatchTheTargets) {
+  std::string path = simpleMorphWithNodes(nlohmann::json::parse(R"([{"mesh": 0, "weights": [1.0]}])"));
+  std::string message = loadError(path);
+  EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("node 0 has 1 morph weights but mesh 0 primitive 0 has 2 morph targets"),
+            std::string::npos)
+      << message;
+  path = simpleMorphWithNodes(nlohmann::json::parse(R"([{"weights": [1.0, 0.0]}])"));
+  message = loadError(path);
+  EXPECT_NE(message.find("node 0 has morph weights but no mesh"), std::string::npos) << message;
+}
+
 TEST(GltfLoader, TextureDecodedFromDataUri) {
   const Scene scene = loadScene(valid("BoxTextured.gltf"));
   ASSERT_EQ(scene.images.size(), 1u);
