@@ -235,7 +235,6 @@ float readComponent(const unsigned char* p, int componentType, bool normalized) 
 /// State shared with tinygltf's callbacks; they cannot throw through tinygltf, so they record.
 struct CallbackContext {
   std::string baseDir;  // absolute folder of the model, no trailing slash unless it is "/"
-  fs::path realBaseDir;  // the same with every symbolic link resolved (empty if that failed)
   bool allowExternalUris = false;
   std::vector<std::string> refusedUris;  // the reasons, naming each URI
   std::vector<std::string> warnings;
@@ -297,23 +296,12 @@ std::string fsExpandFilePath(const std::string& joined, void* user) {
     const fs::path normal = uriPath.lexically_normal();
     external = !normal.empty() && *normal.begin() == "..";
   }
-  std::string how = uriPath.is_absolute() ? "is an absolute path" : "leaves the model's folder";
-  if (!external && !ctx->allowExternalUris) {
-    // A path that stays inside by its text can still leave through a symbolic link on the way.
-    std::error_code ec;
-    const fs::path real = fs::weakly_canonical(fs::path(joined), ec);
-    const bool inside = !ec && !ctx->realBaseDir.empty() &&
-                        std::mismatch(ctx->realBaseDir.begin(), ctx->realBaseDir.end(), real.begin(), real.end())
-                                .first == ctx->realBaseDir.end();
-    if (!inside) {
-      external = true;
-      how = "leaves the model's folder through a symbolic link";
-    }
-  }
   if (external && !ctx->allowExternalUris) {
     if (ctx->refusedUris.empty()) {
-      ctx->refusedUris.push_back("URI '" + uri + "' " + how +
-                                 "; external files are refused unless allowExternalUris is set");
+      ctx->refusedUris.push_back(
+          "URI '" + uri + "' " +
+          (uriPath.is_absolute() ? "is an absolute path" : "leaves the model's folder") +
+          "; external files are refused unless allowExternalUris is set");
     }
     return std::string();
   }
@@ -1540,8 +1528,6 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options) {
   if (ec || dir.empty()) dir = fs::path(path).parent_path();
   ctx.baseDir = dir.empty() ? "." : dir.lexically_normal().string();
   if (ctx.baseDir.size() > 1 && ctx.baseDir.back() == '/') ctx.baseDir.pop_back();
-  ctx.realBaseDir = fs::weakly_canonical(fs::path(ctx.baseDir), ec);
-  if (ec) ctx.realBaseDir.clear();
 
   tinygltf::Model model;
   ctx.model = &model;

@@ -482,44 +482,6 @@ TEST(GltfLoaderFixtures, UriClimbingOutIsRefusedUnlessAllowed) {
   EXPECT_EQ(scene.triangleCount(), 1u);
 }
 
-TEST(GltfLoaderFixtures, SymbolicLinkOutOfTheFolderIsRefusedUnlessAllowed) {
-  // model/link.gltf names "data/triangle.bin", which stays inside by its text; model/data is a link to
-  // a folder beside the model's.
-  const fs::path dir = scratchDir();
-  fs::create_directories(dir / "outside");
-  fs::create_directories(dir / "model");
-  fs::copy_file(fixture("escape/triangle.bin"), dir / "outside" / "triangle.bin",
-                fs::copy_options::overwrite_existing);
-  fs::remove(dir / "model" / "data");
-  fs::create_directory_symlink(dir / "outside", dir / "model" / "data");
-  std::ifstream in(fixture("escape/model/climb.gltf"));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string climb = "../triangle.bin";
-  ASSERT_NE(text.find(climb), std::string::npos);
-  text.replace(text.find(climb), climb.size(), "data/triangle.bin");
-  const std::string path = (dir / "model" / "link.gltf").string();
-  std::ofstream(path) << text;
-
-  const std::string message = loadError(path);
-  EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
-  EXPECT_NE(message.find("'data/triangle.bin' leaves the model's folder through a symbolic link"),
-            std::string::npos)
-      << message;
-  LoadOptions options;
-  options.allowExternalUris = true;
-  Scene scene;
-  ASSERT_NO_THROW(scene = loadScene(path, options)) << loadError(path, options);
-  EXPECT_EQ(scene.triangleCount(), 1u);
-
-  // A link that stays inside the folder is fine.
-  fs::remove(dir / "model" / "data");
-  fs::create_directories(dir / "model" / "real");
-  fs::copy_file(fixture("escape/triangle.bin"), dir / "model" / "real" / "triangle.bin",
-                fs::copy_options::overwrite_existing);
-  fs::create_directory_symlink(dir / "model" / "real", dir / "model" / "data");
-  EXPECT_EQ(loadError(path), "");
-}
-
 TEST(GltfLoaderFixtures, AbsoluteUriIsRefused) {
   const std::string message = loadError(fixture("absolute_uri.gltf"));
   EXPECT_NE(message.find("'/etc/lightlab-absolute-uri-test.bin'"), std::string::npos) << message;
