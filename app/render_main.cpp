@@ -346,6 +346,8 @@ int main(int argc, char** argv) {
     }
   } catch (const Error& e) {
     return fail(e.what());
+  } catch (const std::exception& e) {  // e.g. no thread could be started for the load
+    return fail(e.what());
   }
   return 0;
 }

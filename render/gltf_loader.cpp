@@ -37,6 +37,7 @@ constexpr int kMaxImageSide = 16384;
 constexpr std::uint64_t kMaxFileBytes = std::uint64_t(1) << 31;
 // Nodes with morph weights of their own each get a morphed copy of their mesh; this bounds the copies.
 constexpr std::size_t kMaxMorphedVertices = std::size_t(1) << 24;
+constexpr std::size_t kMaxMorphedCopies = 4096;
 // An accessor without a bufferView is all zeros, so nothing in the file bounds its count.
 constexpr std::uint64_t kMaxImplicitBytes = std::uint64_t(1) << 26;
 constexpr double kUnitTolerance = 1e-3;
@@ -1268,17 +1269,21 @@ class Converter {
       same = same && node.weights[t] == (t < defaults.size() ? defaults[t] : 0.0);
     if (same) return m_firstMesh[m];
     auto& variants = m_weightedMeshes[m];
-    for (const auto& [weights, meshes] : variants)
-      if (weights == node.weights) return meshes;
+    const auto known = variants.find(node.weights);
+    if (known != variants.end()) return known->second;
     // Each distinct set of weights costs a copy of the mesh; a file of many nodes must not multiply it
     // without bound.
     for (int made : m_firstMesh[m]) m_morphedVertices += m_scene.meshes[std::size_t(made)].positions.size();
-    if (m_morphedVertices > kMaxMorphedVertices) {
-      fail("the nodes' own morph weights need more than " + std::to_string(kMaxMorphedVertices) +
+    if (++m_morphedCopies > kMaxMorphedCopies || m_morphedVertices > kMaxMorphedVertices) {
+      fail("the nodes' own morph weights need more than " + std::to_string(kMaxMorphedCopies) +
+           " morphed copies or " + std::to_string(kMaxMorphedVertices) +
            " morphed vertices in all (one copy of the mesh per distinct set of weights)");
     }
-    variants.emplace_back(node.weights, convertMesh(m, node.weights, false));
-    return variants.back().second;
+    // A copy repeats whatever the mesh's own conversion already warned about.
+    const std::size_t warnings = m_scene.warnings.size();
+    std::vector<int> made = convertMesh(m, node.weights, false);
+    m_scene.warnings.resize(warnings);
+    return variants.emplace(node.weights, std::move(made)).first->second;
   }
 
   Mesh convertPrimitive(const tinygltf::Primitive& prim, const std::vector<double>& weights,
@@ -1478,9 +1483,10 @@ class Converter {
   std::vector<bool> m_usedOtherwise;
   std::vector<int> m_parent;
   std::size_t m_morphedVertices = 0;           // vertices in the copies made for node weights
+  std::size_t m_morphedCopies = 0;             // and how many copies
   std::vector<std::vector<int>> m_firstMesh;  // glTF mesh -> its lightlab meshes at the mesh's weights
   // glTF mesh -> (node weights, its lightlab meshes at those weights), for nodes that set their own.
-  std::map<std::size_t, std::vector<std::pair<std::vector<double>, std::vector<int>>>> m_weightedMeshes;
+  std::map<std::size_t, std::map<std::vector<double>, std::vector<int>>> m_weightedMeshes;
   // Index lists read once: range-checked by checkIndexValues, then moved into the mesh.
   mutable std::unordered_map<std::size_t, std::vector<std::uint32_t>> m_checkedIndices;
 };

@@ -302,7 +302,8 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
   // culling, texture format), not at link time. A small triangle per need, drawn through the same path
   // as the real frame, pays that here instead.
   Scene standIn;
-  standIn.images.push_back(Image{"stand-in", 1, 1, {255, 255, 255, 255}, true});
+  // 2x2, so it has a mip chain like a real texture (llvmpipe compiles a separate variant for one level).
+  standIn.images.push_back(Image{"stand-in", 2, 2, std::vector<std::uint8_t>(16, 255), true});
   for (const ShadingNeeds& n : needs) {
     Mesh mesh;
     mesh.positions = {{-1.0f, -1.0f, 0.0f}, {1.0f, -1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}};
@@ -324,7 +325,12 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
   s.normals.mode = NormalMode::File;
   s.arrows.show = false;
   setScene(&standIn);
-  draw(s, width, height);
+  try {
+    draw(s, width, height);
+  } catch (...) {
+    setScene(nullptr);  // never left pointing at the stand-in
+    throw;
+  }
   setScene(nullptr);
   m_stats = {};
 }

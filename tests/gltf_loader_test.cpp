@@ -342,6 +342,28 @@ TEST(GltfLoader, NodeMorphWeightsOverrideTheMeshs) {
   EXPECT_EQ(scene.meshes.size(), 2u);
 }
 
+TEST(GltfLoader, NodeMorphWeightsOnEveryNodeLeaveOnlyTheMorphedCopy) {
+  const std::string path =
+      simpleMorphWithNodes(nlohmann::json::parse(R"([{"mesh": 0, "weights": [0.0, 1.0]}])"));
+  Scene scene;
+  ASSERT_NO_THROW(scene = loadScene(path)) << loadError(path);
+  expectWellFormed(scene);
+  // The conversion at the mesh's own weights is used by no node and dropped.
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  ASSERT_EQ(scene.instances.size(), 1u);
+  EXPECT_EQ(scene.instances[0].mesh, 0);
+  expectVec3(scene.meshes[0].positions[2], {0.5f + 1.0f, 0.5f + 1.0f, 0});  // weights (0, 1)
+}
+
+TEST(GltfLoader, ManyDistinctNodeMorphWeightsAreRefusedNotMultipliedWithoutBound) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (int i = 0; i < 5000; ++i) nodes.push_back({{"mesh", 0}, {"weights", {i * 1e-4, 0.0}}});
+  const std::string path = simpleMorphWithNodes(nodes);
+  const std::string message = loadError(path);
+  EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find("more than 4096 morphed copies"), std::string::npos) << message;
+}
+
 TEST(GltfLoader, NodeMorphWeightsMustMatchTheTargets) {
   std::string path = simpleMorphWithNodes(nlohmann::json::parse(R"([{"mesh": 0, "weights": [1.0]}])"));
   std::string message = loadError(path);
@@ -661,7 +683,9 @@ TEST(GltfLoaderRobustness, CorruptedValidFilesNeverCrash) {
       }
       std::ofstream(path, std::ios::binary) << bytes;
       try {
-        const Scene scene = loadScene(path);
+        LoadOptions options;  // the early shading prediction reads the file before validation: fuzz it too
+        options.onParsed = [](const std::vector<ShadingNeeds>&) {};
+        const Scene scene = loadScene(path, options);
         expectWellFormed(scene);
         ++loaded;
       } catch (const Error& e) {

@@ -214,9 +214,15 @@ class HelperThread {
       m_job = &theirs;
     }
     m_wake.notify_one();
+    // Wait for the helper even if `mine` throws: it still uses `theirs`.
+    struct Join {
+      HelperThread& h;
+      ~Join() {
+        std::unique_lock<std::mutex> lock(h.m_mutex);
+        h.m_done.wait(lock, [this] { return h.m_job == nullptr; });
+      }
+    } join{*this};
     mine();
-    std::unique_lock<std::mutex> lock(m_mutex);
-    m_done.wait(lock, [this] { return m_job == nullptr; });
   }
 
  private:
