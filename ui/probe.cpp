@@ -122,18 +122,42 @@ glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback) {
   return normalizedDirection(v, out) ? out : fallback;
 }
 
-glm::vec4 sampleImage(const Image& img, glm::vec2 uv) {
+float srgbToLinear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+float linearToSrgb(float c) {
+  return c < 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+// The texture as GL_LINEAR with GL_REPEAT samples its full-size level: bilinear between the four nearest
+// texel centres, wrapping at the edges; sRGB texels are decoded before they are blended, as an
+// SRGB8_ALPHA8 texture is. (The renderer's minified draws blend mip levels too; at the size a probed
+// pixel shows, level 0 is what it reads.)
+glm::vec4 sampleImage(const Image& img, glm::vec2 uv, bool decodeSrgb) {
   if (img.width <= 0 || img.height <= 0 ||
       img.rgba.size() < static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4)
     return glm::vec4(1.0f);
-  auto wrap = [](float f, int n) {
-    if (!std::isfinite(f)) return 0;
-    const float w = f - std::floor(f);
-    return std::clamp(static_cast<int>(w * static_cast<float>(n)), 0, n - 1);
+  if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) uv = glm::vec2(0.0f);
+  const auto texel = [&](int x, int y) {
+    const std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4];
+    glm::vec4 c = glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
+    if (decodeSrgb) c = glm::vec4(srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), c.a);
+    return c;
   };
-  const int x = wrap(uv.x, img.width), y = wrap(uv.y, img.height);
-  const std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4];
-  return glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
+  // Texel i's centre is at (i + 0.5) / n; u - floor(u) keeps the position in one period.
+  const auto split = [](float f, int n, int& i0, int& i1, float& t) {
+    const float x = (f - std::floor(f)) * static_cast<float>(n) - 0.5f;
+    const float fl = std::floor(x);
+    t = x - fl;
+    i0 = (static_cast<int>(fl) % n + n) % n;
+    i1 = (i0 + 1) % n;
+  };
+  int x0, x1, y0, y1;
+  float tx, ty;
+  split(uv.x, img.width, x0, x1, tx);
+  split(uv.y, img.height, y0, y1, ty);
+  return glm::mix(glm::mix(texel(x0, y0), texel(x1, y0), tx), glm::mix(texel(x0, y1), texel(x1, y1), tx), ty);
 }
 
 }  // namespace
@@ -181,7 +205,8 @@ ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const Shaded
     if (m.baseColorTexture >= 0 && static_cast<std::size_t>(m.baseColorTexture) < scene.images.size()) {
       const glm::vec2 uv = w.x * shaded.vertices[idx[0]].m_tex + w.y * shaded.vertices[idx[1]].m_tex +
                            w.z * shaded.vertices[idx[2]].m_tex;
-      surface *= sampleImage(scene.images[m.baseColorTexture], uv);
+      const Image& image = scene.images[m.baseColorTexture];
+      surface *= sampleImage(image, uv, settings.output.srgb && image.srgb);
     }
   }
   if (shaded.colors.size() == shaded.vertices.size()) {
@@ -192,6 +217,8 @@ ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const Shaded
   s.ambient = s.surface * light * L.ambientIntensity;
   s.diffuse = s.surface * light * L.diffuseIntensity * s.cosTheta;
   s.result = glm::clamp(s.ambient + s.diffuse, 0.0f, 1.0f);
+  if (settings.output.srgb)
+    s.result = glm::vec3(linearToSrgb(s.result.r), linearToSrgb(s.result.g), linearToSrgb(s.result.b));
   s.position = hit.position;
   s.valid = true;
   return s;

@@ -51,10 +51,10 @@ struct ProbeSample {
   glm::vec3 toLight{0.0f};             ///< -direction, unit
   float angleDeg = 0.0f;               ///< between normal and toLight
   float cosTheta = 0.0f;    ///< max(0, N·L) as the pixel uses it (interpolated for vertex shading)
-  glm::vec3 surface{1.0f};  ///< texture × factor × vertex colour
+  glm::vec3 surface{1.0f};  ///< texture × factor × vertex colour (linear under output.srgb)
   glm::vec3 ambient{0.0f};  ///< surface × colour × ambient
   glm::vec3 diffuse{0.0f};  ///< surface × colour × diffuse × cos θ
-  glm::vec3 result{0.0f};   ///< clamp(ambient + diffuse)
+  glm::vec3 result{0.0f};   ///< clamp(ambient + diffuse), sRGB-encoded under output.srgb: the pixel
 };
 
 /// Evaluates the lighting at `hit` as the shaders do for `settings` (fragment or vertex shading).

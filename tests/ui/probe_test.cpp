@@ -66,6 +66,55 @@ TEST(Probe, PicksTheQuadAndSplitsTheColourByTheSeedsEquation) {
   EXPECT_NEAR(p.result.r, std::min(1.0f, 0.2f + 0.8f * std::sqrt(0.5f)), 1e-5f);
 }
 
+// The quad with u = (x + 1) / 2, v = (y + 1) / 2, textured with `image`, lit by ambient alone so the
+// probed pixel is the surface colour.
+ProbeSample probeTextured(const Image& image, float x, bool srgb, float ambient = 1.0f) {
+  QuadScene q;
+  Mesh& m = q.scene.meshes[0];
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const glm::vec2 uv = (glm::vec2(m.positions[v]) + 1.0f) * 0.5f;
+    m.texcoords.push_back(uv);
+    q.shaded.vertices[v].m_tex = uv;
+  }
+  m.material = 0;
+  Material material;
+  material.baseColorTexture = 0;
+  q.scene.materials.push_back(material);
+  q.scene.images.push_back(image);
+  Settings s;
+  s.light.ambientIntensity = ambient;
+  s.light.diffuseIntensity = 0.0f;
+  s.output.srgb = srgb;
+  const SurfaceHit hit = pickSurface({{x, 0.1f, 5.0f}, {0.0f, 0.0f, -1.0f}}, q.scene, q.source());
+  return probeSurface(hit, q.scene, q.shaded, s);
+}
+
+TEST(Probe, TextureIsSampledBilinearlyWithRepeatAsGlLinearDoes) {
+  // Two texels, black and white, their centres at u = 0.25 and 0.75.
+  const Image image{"ramp", 2, 1, {0, 0, 0, 255, 255, 255, 255, 255}, true};
+  EXPECT_NEAR(probeTextured(image, -0.5f, false).result.r, 0.0f, 1e-5f);  // u = 0.25: the black centre
+  EXPECT_NEAR(probeTextured(image, 0.5f, false).result.r, 1.0f, 1e-5f);   // u = 0.75: the white centre
+  EXPECT_NEAR(probeTextured(image, 0.0f, false).result.r, 0.5f, 1e-5f);   // u = 0.5: halfway
+  EXPECT_NEAR(probeTextured(image, -0.25f, false).result.r, 0.25f, 1e-5f);
+  // Near u = 0 the texture repeats: halfway between the white texel (at -0.25) and the black one.
+  EXPECT_NEAR(probeTextured(image, -0.998f, false).result.r, 0.5f, 0.01f);
+}
+
+TEST(Probe, SrgbTexturesAreDecodedAndThePixelEncoded) {
+  const auto decode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+  const auto encode = [](double c) { return c < 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+  const Image grey{"grey", 1, 1, {128, 128, 128, 255}, true};
+  const double linear = decode(128.0 / 255.0);
+  const ProbeSample full = probeTextured(grey, 0.0f, true);
+  EXPECT_NEAR(full.surface.r, linear, 1e-5);
+  EXPECT_NEAR(full.result.r, 128.0 / 255.0, 1e-5);  // decoded, lit by 1, encoded: the texel again
+  const ProbeSample half = probeTextured(grey, 0.0f, true, 0.5f);
+  EXPECT_NEAR(half.ambient.r, 0.5 * linear, 1e-5);
+  EXPECT_NEAR(half.result.r, encode(0.5 * linear), 1e-5);
+  // Without --srgb the texel is used as it is, as the seed does.
+  EXPECT_NEAR(probeTextured(grey, 0.0f, false, 0.5f).result.r, 0.5 * 128.0 / 255.0, 1e-5);
+}
+
 TEST(Probe, MissesAndBackFacesOfSingleSidedMeshes) {
   QuadScene q;
   EXPECT_FALSE(pickSurface({{3.0f, 0.0f, 5.0f}, {0.0f, 0.0f, -1.0f}}, q.scene, q.source()).hit);
