@@ -33,17 +33,21 @@ double msSince(Clock::time_point start) {
 // A model loading on a second thread. `needs` becomes ready as soon as the file is parsed, with what its
 // meshes need from the shader (empty for a built-in or a file that fails before that), so the main
 // thread can set GL up and build those shaders while the geometry is still validated and converted.
+struct Loaded {
+  Scene scene;
+  double ms = 0.0;  ///< the load's own time
+};
+
 struct Loading {
   std::future<std::vector<ShadingNeeds>> needs;
-  std::future<Scene> scene;
-  std::shared_ptr<double> ms = std::make_shared<double>(0.0);  ///< the load's own time, once `scene` is ready
+  std::future<Loaded> loaded;
 };
 
 Loading startLoading(const std::string& model, LoadOptions options) {
   auto needs = std::make_shared<std::promise<std::vector<ShadingNeeds>>>();
   Loading loading;
   loading.needs = needs->get_future();
-  loading.scene = std::async(std::launch::async, [model, options, needs, ms = loading.ms]() mutable {
+  loading.loaded = std::async(std::launch::async, [model, options, needs]() mutable {
     bool told = false;
     options.onParsed = [&](const std::vector<ShadingNeeds>& n) {
       needs->set_value(n);
@@ -51,10 +55,10 @@ Loading startLoading(const std::string& model, LoadOptions options) {
     };
     const auto start = Clock::now();
     try {
-      Scene scene = loadScene(model, options);
-      *ms = msSince(start);
+      Loaded loaded{loadScene(model, options), 0.0};
+      loaded.ms = msSince(start);
       if (!told) needs->set_value({});
-      return scene;
+      return loaded;
     } catch (...) {
       if (!told) needs->set_value({});
       throw;
@@ -301,8 +305,9 @@ int main(int argc, char** argv) {
     renderer.prepare(settings, needs, target.width(), target.height());
     ms["shaders"] = msSince(start);
     start = Clock::now();
-    Scene scene = loading.scene.get();
-    ms["load"] = *loading.ms;
+    Loaded loaded = loading.loaded.get();
+    const Scene& scene = loaded.scene;
+    ms["load"] = loaded.ms;
     ms["load_wait"] = msSince(start);
     for (const std::string& w : scene.warnings)
       std::cerr << "lightlab-render: warning: " << model << ": " << w << "\n";

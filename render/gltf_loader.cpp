@@ -1040,10 +1040,7 @@ class Converter {
                  std::to_string(prims[p].targets.size()) + " morph targets");
           }
         }
-        for (std::size_t t = 0; t < node.weights.size(); ++t) {
-          if (!std::isfinite(node.weights[t]))
-            fail(label + " morph weight " + std::to_string(t) + " is not finite");
-        }
+        checkNumbers(node.weights, node.weights.size(), label + " morph weights");
       }
       for (int child : node.children) {
         checkIndex(child, n, label + " child", false);
