@@ -5,7 +5,10 @@
 namespace lightlab {
 namespace {
 
-GLuint compile(GLenum stage, const std::vector<std::string_view>& sources, const std::string& defines) {
+// Owned from its creation, so a failed compile frees it, and a failure later (the other stage, the
+// link) frees it too as the exception unwinds.
+template <GLenum kStage>
+gl::Shader<kStage> compile(const std::vector<std::string_view>& sources, const std::string& defines) {
   std::vector<const char*> parts;
   std::vector<GLint> lengths;
   static const std::string_view kHeader = "#version 330 core\n";
@@ -17,16 +20,15 @@ GLuint compile(GLenum stage, const std::vector<std::string_view>& sources, const
     parts.push_back(s.data());
     lengths.push_back(GLint(s.size()));
   }
-  const GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, GLsizei(parts.size()), parts.data(), lengths.data());
-  glCompileShader(shader);
+  gl::Shader<kStage> shader;
+  glShaderSource(shader.id(), GLsizei(parts.size()), parts.data(), lengths.data());
+  glCompileShader(shader.id());
   GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[4096] = {0};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    throw std::logic_error(std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+    glGetShaderInfoLog(shader.id(), sizeof log, nullptr, log);
+    throw std::logic_error(std::string(kStage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
                            " shader failed to compile:\n" + log + "\ndefines:\n" + defines);
   }
   return shader;
@@ -35,15 +37,18 @@ GLuint compile(GLenum stage, const std::vector<std::string_view>& sources, const
 }  // namespace
 
 ShaderProgram::ShaderProgram(const std::vector<std::string_view>& vertexSources,
-                             const std::vector<std::string_view>& fragmentSources,
-                             const std::string& defines) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertexSources, defines);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragmentSources, defines);
-  glAttachShader(m_program.id(), vs);
-  glAttachShader(m_program.id(), fs);
+                             const std::vector<std::string_view>& fragmentSources, const std::string& defines)
+    : m_program(gl::NoCreate) {
+  const gl::VertexShader vs = compile<GL_VERTEX_SHADER>(vertexSources, defines);
+  const gl::FragmentShader fs = compile<GL_FRAGMENT_SHADER>(fragmentSources, defines);
+  m_program = gl::Program();  // only once both stages compiled: a failed compile creates no program
+  glAttachShader(m_program.id(), vs.id());
+  glAttachShader(m_program.id(), fs.id());
   glLinkProgram(m_program.id());
-  glDeleteShader(vs);  // flagged for deletion; freed with the program
-  glDeleteShader(fs);
+  // The linked program no longer needs them; detached, they are freed with vs and fs below instead of
+  // living as long as the program.
+  glDetachShader(m_program.id(), vs.id());
+  glDetachShader(m_program.id(), fs.id());
   GLint ok = 0;
   glGetProgramiv(m_program.id(), GL_LINK_STATUS, &ok);
   if (!ok) {

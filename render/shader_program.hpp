@@ -13,7 +13,8 @@ namespace lightlab {
 class ShaderProgram {
  public:
   /// Compiles `#version 330 core`, the defines, then each source of each stage in order.
-  /// Throws std::logic_error with GL's log: a shader failing to build is a bug, not bad input.
+  /// Throws std::logic_error with GL's log: a shader failing to build is a bug, not bad input. Every
+  /// GL object made on the way is freed, whichever step fails.
   ShaderProgram(const std::vector<std::string_view>& vertexSources,
                 const std::vector<std::string_view>& fragmentSources, const std::string& defines);
   void use() const { glUseProgram(m_program.id()); }
