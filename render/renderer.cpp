@@ -58,10 +58,8 @@ struct Variant {
            unsigned(doubleSided) << 3 | unsigned(srgb) << 4 | unsigned(view) << 5;
   }
   std::string defines() const {
-    std::string d =
-        "#define VIEW_COMBINED 0\n#define VIEW_AMBIENT 1\n#define VIEW_DIFFUSE 2\n#define VIEW_COSINE 3\n"
-        "#define VIEW_NORMALS 4\n#define VIEW_MODE " +
-        std::to_string(int(view)) + "\n";
+    // The VIEW_* values VIEW_MODE is compared with are ViewMode's, defined in lighting_common.glsl.
+    std::string d = "#define VIEW_MODE " + std::to_string(int(view)) + "\n";
     if (vertexShading) d += "#define SHADING_VERTEX 1\n";
     if (texture) d += "#define HAS_TEXTURE 1\n";
     if (color) d += "#define HAS_COLOR 1\n";

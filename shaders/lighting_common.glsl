@@ -1,3 +1,11 @@
+// The view modes, numbered as lightlab::ViewMode (render/settings.hpp) is; the renderer defines
+// VIEW_MODE as one of them. view_modes_test checks that the two lists agree.
+#define VIEW_COMBINED 0
+#define VIEW_AMBIENT 1
+#define VIEW_DIFFUSE 2
+#define VIEW_COSINE 3
+#define VIEW_NORMALS 4
+
 // The seed's directional light, shared by both stages. Direction is the way the light travels, in
 // world space, normalized on the CPU.
 struct DirectionalLight {

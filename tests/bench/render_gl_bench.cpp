@@ -94,9 +94,7 @@ void BM_RawDraw(benchmark::State& state) {
   const Mesh& mesh = sphere(state.range(0)).meshes[0];
   const ShadedMesh shaded = buildShadedMesh(mesh, NormalSettings{});
   OffscreenTarget target(kWidth, kHeight, 0);
-  const std::string defines =
-      "#define VIEW_COMBINED 0\n#define VIEW_AMBIENT 1\n#define VIEW_DIFFUSE 2\n#define VIEW_COSINE 3\n"
-      "#define VIEW_NORMALS 4\n#define VIEW_MODE 0\n";
+  const std::string defines = "#define VIEW_MODE VIEW_COMBINED\n";  // the VIEW_* come with lighting_common
   ShaderProgram program({embedded::k_lighting_common_glsl, embedded::k_lighting_vert},
                         {embedded::k_lighting_common_glsl, embedded::k_lighting_frag}, defines);
   gl::VertexArray vao;
