@@ -43,7 +43,7 @@ TEST(GlObjects, MovingARealObjectIntoANoCreateOneTransfersIt) {
   ASSERT_NE(id, 0u);
   target = std::move(source);
   EXPECT_EQ(target.id(), id);
-  EXPECT_EQ(source.id(), 0u);  // NOLINT(bugprone-use-after-move): the moved-from state is the contract
+  EXPECT_EQ(source.id(), 0u);  // the moved-from state is part of the contract
   EXPECT_TRUE(glIsShader(id));
   target.reset();
   EXPECT_FALSE(glIsShader(id));
@@ -76,7 +76,7 @@ TEST(GlObjects, MoveAssignmentFreesTheReplacedObjectOnly) {
   EXPECT_FALSE(glIsProgram(oldA));
   EXPECT_TRUE(glIsProgram(oldB));
   EXPECT_EQ(a.id(), oldB);
-  a = std::move(a);  // self-move keeps the object  NOLINT
+  a = std::move(a);  // a self-move must not free what it owns
   EXPECT_TRUE(glIsProgram(oldB));
   EXPECT_EQ(a.id(), oldB);
 }
