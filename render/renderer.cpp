@@ -122,26 +122,6 @@ struct ArrowKey {
 
 }  // namespace
 
-glm::mat3 normalMatrix(const glm::mat4& world, NormalMatrixMode mode) {
-  const glm::mat3 m(world);
-  // The inverse transpose equals cofactor(m) / det(m). The cofactor matrix alone points every normal
-  // the same way up to det's sign, stays finite for singular and extreme scales, and needs no division;
-  // the shader renormalizes, so only the direction matters.
-  glm::mat3 n = m;
-  if (mode == NormalMatrixMode::InverseTranspose) {
-    glm::mat3 c;
-    c[0] = glm::cross(m[1], m[2]);
-    c[1] = glm::cross(m[2], m[0]);
-    c[2] = glm::cross(m[0], m[1]);
-    const float det = glm::dot(m[0], c[0]);
-    n = det < 0.0f ? -c : c;
-  }
-  float largest = 0.0f;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) largest = std::max(largest, std::abs(n[i][j]));
-  return (largest > 0.0f && std::isfinite(largest)) ? n / largest : glm::mat3(1.0f);
-}
-
 struct Renderer::Impl {
   std::vector<GpuMesh> meshes;
   std::vector<GpuTexture> textures;

@@ -7,6 +7,7 @@
 
 #include "camera.hpp"
 #include "gl_objects.hpp"
+#include "normal_matrix.hpp"
 #include "normals.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
@@ -70,8 +71,5 @@ class Renderer {
   RenderStats m_stats;
   CameraMatrices m_camera;
 };
-
-/// The matrix that takes normals to world space in `mode` (the inverse transpose or the seed's world).
-glm::mat3 normalMatrix(const glm::mat4& world, NormalMatrixMode mode);
 
 }  // namespace lightlab

@@ -107,14 +107,6 @@ SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSourc
   return best;
 }
 
-glm::mat3 probeNormalMatrix(const glm::mat4& world, NormalMatrixMode mode) {
-  const glm::mat3 m(world);
-  if (mode == NormalMatrixMode::World) return m;
-  const float det = glm::determinant(m);
-  if (det == 0.0f || !std::isfinite(det)) return m;
-  return glm::transpose(glm::inverse(m));
-}
-
 namespace {
 
 glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback) {
@@ -175,7 +167,7 @@ ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const Shaded
   for (std::uint32_t i : idx)
     if (i >= shaded.vertices.size()) return s;
   const glm::vec3 w = hit.barycentric;
-  const glm::mat3 nm = probeNormalMatrix(inst.world, settings.normalMatrix);
+  const glm::mat3 nm = normalMatrix(inst.world, settings.normalMatrix);
   const float flip = hit.backFace ? -1.0f : 1.0f;
 
   glm::vec3 light;

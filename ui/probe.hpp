@@ -4,6 +4,7 @@
 #include <functional>
 #include <glm/glm.hpp>
 
+#include "normal_matrix.hpp"
 #include "normals.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
@@ -39,9 +40,6 @@ using ShadedMeshSource = std::function<const ShadedMesh&(int mesh)>;
 /// Casts `ray` against every instance. Back faces of single-sided materials are skipped, as the
 /// renderer culls them.
 SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSource& shaded);
-
-/// The normal matrix as the renderer builds it (the inverse transpose, or the world matrix itself).
-glm::mat3 probeNormalMatrix(const glm::mat4& world, NormalMatrixMode mode);
 
 /// What the probe shows for one pixel: the quantities of the seed's equation there.
 struct ProbeSample {

@@ -102,7 +102,9 @@ TEST(Probe, TextureIsSampledBilinearlyWithRepeatAsGlLinearDoes) {
 
 TEST(Probe, SrgbTexturesAreDecodedAndThePixelEncoded) {
   const auto decode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
-  const auto encode = [](double c) { return c < 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+  const auto encode = [](double c) {
+    return c < 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+  };
   const Image grey{"grey", 1, 1, {128, 128, 128, 255}, true};
   const double linear = decode(128.0 / 255.0);
   const ProbeSample full = probeTextured(grey, 0.0f, true);
@@ -136,11 +138,50 @@ TEST(Probe, MissesAndBackFacesOfSingleSidedMeshes) {
 TEST(Probe, NormalMatrixModesDifferUnderNonUniformScale) {
   const glm::mat4 world = glm::scale(glm::mat4(1.0f), glm::vec3(4.0f, 1.0f, 1.0f));
   const glm::vec3 n = glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));
-  const glm::vec3 it = glm::normalize(probeNormalMatrix(world, NormalMatrixMode::InverseTranspose) * n);
-  const glm::vec3 w = glm::normalize(probeNormalMatrix(world, NormalMatrixMode::World) * n);
+  const glm::vec3 it = glm::normalize(normalMatrix(world, NormalMatrixMode::InverseTranspose) * n);
+  const glm::vec3 w = glm::normalize(normalMatrix(world, NormalMatrixMode::World) * n);
   // The surface x + y = c becomes x/4 + y = c: its true normal is (1/4, 1, 0) normalized.
   EXPECT_NEAR(glm::dot(it, glm::normalize(glm::vec3(0.25f, 1.0f, 0.0f))), 1.0f, 1e-5f);
   EXPECT_LT(glm::dot(w, it), 0.8f);
+}
+
+// The probe's normal at the centre of the quad's first triangle when every vertex carries `normal` and
+// the instance sits under `world` (the hit is given, not picked: a singular world flattens the quad).
+glm::vec3 probedNormal(const glm::mat4& world, const glm::vec3& normal) {
+  QuadScene q;
+  q.scene.instances[0].world = world;
+  for (auto& v : q.shaded.vertices) v.m_normal = normal;
+  SurfaceHit hit;
+  hit.hit = true;
+  hit.instance = 0;
+  hit.triangle = 0;
+  hit.barycentric = glm::vec3(1.0f / 3.0f);
+  return probeSurface(hit, q.scene, q.shaded, Settings{}).normal;
+}
+
+TEST(Probe, NormalMatrixOfDiagonalScaleIsTheHandComputedInverseTranspose) {
+  const glm::mat4 world = glm::scale(glm::mat4(1.0f), glm::vec3(3.0f, 1.0f, 1.0f));
+  // inverse(diag(3,1,1))^T = diag(1/3,1,1); its largest entry is already 1, so no rescale.
+  const glm::mat3 expected(glm::vec3(1.0f / 3.0f, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
+  const glm::mat3 n = normalMatrix(world, NormalMatrixMode::InverseTranspose);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(n[c][r], expected[c][r], 1e-6f) << c << "," << r;
+  // The probe agrees: (1,0,1) goes to (1/3,0,1), i.e. (1,0,3)/sqrt(10).
+  const glm::vec3 p = probedNormal(world, glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f)));
+  const glm::vec3 want = glm::vec3(1.0f, 0.0f, 3.0f) / std::sqrt(10.0f);
+  EXPECT_NEAR(glm::distance(p, want), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::distance(p, glm::normalize(n * glm::normalize(glm::vec3(1, 0, 1)))), 0.0f, 1e-6f);
+}
+
+TEST(Probe, AgreesWithTheRendererOnASingularMatrix) {
+  // diag(0,1,1) collapses X. The renderer's cofactor matrix is diag(1,0,0): the limit of the inverse
+  // transpose's direction for diag(e,1,1) as e -> 0, which sends (1,0,1) to +X.
+  const glm::mat4 world = glm::scale(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 1.0f));
+  const glm::vec3 n = glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f));
+  const glm::mat3 nm = normalMatrix(world, NormalMatrixMode::InverseTranspose);
+  EXPECT_NEAR(glm::distance(glm::normalize(nm * n), glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
+  const glm::vec3 p = probedNormal(world, n);
+  EXPECT_NEAR(glm::distance(p, glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
 }
 
 TEST(Gizmo, HandleSitsOnTheSphereWhereTheLightComesFrom) {
