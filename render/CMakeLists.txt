@@ -11,6 +11,7 @@ add_library(lightlab_render STATIC
   png_io.cpp
   renderer.cpp
   scene.cpp
+  scene_source.cpp
   settings.cpp
   shader_program.cpp
 )

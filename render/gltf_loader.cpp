@@ -22,7 +22,6 @@
 #include <unordered_map>
 #include <vector>
 
-#include "builtin_models.hpp"
 #include "error.hpp"
 
 namespace lightlab {
@@ -1575,20 +1574,6 @@ Scene loadGltf(const std::string& path, const LoadOptions& options) {
   } catch (const std::exception& e) {
     throw Error(path, oneLine(e.what()));
   }
-}
-
-Scene loadScene(const std::string& source, const LoadOptions& options) {
-  static const std::string kBuiltin = "builtin:";
-  if (source.compare(0, kBuiltin.size(), kBuiltin) == 0) {
-    try {
-      return makeBuiltin(source.substr(kBuiltin.size()));
-    } catch (const Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw Error(source, oneLine(e.what()));
-    }
-  }
-  return loadGltf(source, options);
 }
 
 }  // namespace lightlab

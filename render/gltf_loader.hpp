@@ -1,27 +1,11 @@
 #pragma once
 // Loads glTF 2.0 (.gltf, .glb) through tinygltf into a Scene, after validating every index and range.
-#include <functional>
 #include <string>
-#include <vector>
 
 #include "scene.hpp"
+#include "scene_source.hpp"  // LoadOptions; and loadScene for this header's includers
 
 namespace lightlab {
-
-struct LoadOptions {
-  /// Allow buffer and image URIs that are absolute or climb out of the model's folder.
-  bool allowExternalUris = false;
-  /// Called once the file is parsed, before its geometry is validated and converted (the longer part
-  /// of a load), with what the meshes will need from the shader, one entry per distinct combination.
-  /// A prediction: the file may still fail validation. Lets a caller build shaders meanwhile on another
-  /// thread. Not called for built-ins or for files that fail to parse.
-  std::function<void(const std::vector<ShadingNeeds>&)> onParsed;
-};
-
-/// Loads `source`: a .gltf/.glb path or builtin:NAME. Throws Error("SOURCE: reason") on any invalid
-/// input; never crashes, hangs or allocates from an unchecked count. Skipped content (points, lines,
-/// undecodable textures) is reported in Scene::warnings.
-Scene loadScene(const std::string& source, const LoadOptions& options = {});
 
 /// Loads a .gltf or .glb file (see loadScene).
 Scene loadGltf(const std::string& path, const LoadOptions& options = {});

@@ -1,7 +1,6 @@
 #include "editor_files.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <system_error>
@@ -9,23 +8,6 @@
 namespace lightlab {
 
 namespace fs = std::filesystem;
-
-std::string modelStem(const std::string& source) {
-  std::string name;
-  const std::string builtin = "builtin:";
-  if (source.compare(0, builtin.size(), builtin) == 0) {
-    name = source.substr(builtin.size());
-    name = name.substr(0, name.find(':'));
-  } else {
-    name = fs::path(source).stem().string();
-  }
-  std::string out;
-  for (char c : name) {
-    const auto u = static_cast<unsigned char>(c);
-    out += (std::isalnum(u) || c == '-' || c == '_' || c == '.') ? c : '_';
-  }
-  return out.empty() ? std::string("scene") : out;
-}
 
 std::string nextScreenshotName(const std::string& stem, const std::vector<std::string>& existing) {
   const std::string prefix = stem + "_";
@@ -99,21 +81,6 @@ fs::path editorConfigDir() {
   std::error_code ec;
   fs::create_directories(dir, ec);
   return dir;
-}
-
-bool parseSize(const std::string& text, int maxSize, int& width, int& height) {
-  const auto x = text.find_first_of("xX");
-  if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return false;
-  const std::string a = text.substr(0, x), b = text.substr(x + 1);
-  auto digits = [](const std::string& s) {
-    return s.size() <= 6 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-  };
-  if (!digits(a) || !digits(b)) return false;
-  const int w = std::stoi(a), h = std::stoi(b);
-  if (w < 1 || h < 1 || w > maxSize || h > maxSize) return false;
-  width = w;
-  height = h;
-  return true;
 }
 
 }  // namespace lightlab

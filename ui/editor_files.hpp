@@ -1,13 +1,13 @@
 #pragma once
 // The editor's file conventions: screenshot names, the recent-files list, the per-user config folder.
+// (Model names and sizes, shared with lightlab-render, are in render/scene_source.hpp.)
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace lightlab {
+#include "scene_source.hpp"  // modelStem and parseSize, which the editor uses with these
 
-/// A short file-name-safe name for a model source: "builtin:pyramid" -> "pyramid", "a/Duck.glb" -> "Duck".
-std::string modelStem(const std::string& source);
+namespace lightlab {
 
 /// "<stem>_NNN.png" numbered one past the highest such name in `existing` (001 when there is none).
 std::string nextScreenshotName(const std::string& stem, const std::vector<std::string>& existing);
@@ -34,8 +34,5 @@ class RecentFiles {
 
 /// $XDG_CONFIG_HOME/lightlab, else $HOME/.config/lightlab, else ./.lightlab; created if missing.
 std::filesystem::path editorConfigDir();
-
-/// Parses "WxH" (both 1..maxSize). Returns false on anything else.
-bool parseSize(const std::string& text, int maxSize, int& width, int& height);
 
 }  // namespace lightlab

@@ -12,11 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(ScreenshotName, NamedAfterTheModelWithACounter) {
-  EXPECT_EQ(modelStem("builtin:pyramid"), "pyramid");
-  EXPECT_EQ(modelStem("builtin:sphere:1000"), "sphere");
-  EXPECT_EQ(modelStem("/models/Damaged Helmet.glb"), "Damaged_Helmet");
-  EXPECT_EQ(modelStem(""), "scene");
+TEST(ScreenshotName, NumberedOnePastTheHighest) {
   EXPECT_EQ(nextScreenshotName("pyramid", {}), "pyramid_001.png");
   EXPECT_EQ(nextScreenshotName("pyramid", {"pyramid_001.png", "pyramid_007.png", "cube_020.png",
                                            "pyramid_x.png", "pyramid_002.jpg"}),
@@ -60,18 +56,6 @@ TEST(ConfigDir, FollowsXdgConfigHome) {
   EXPECT_TRUE(fs::is_directory(dir));
   fs::remove_all(base);
   ::unsetenv("XDG_CONFIG_HOME");
-}
-
-TEST(ParseSize, AcceptsWxHWithinLimits) {
-  int w = 0, h = 0;
-  EXPECT_TRUE(parseSize("1280x720", 16384, w, h));
-  EXPECT_EQ(w, 1280);
-  EXPECT_EQ(h, 720);
-  EXPECT_FALSE(parseSize("0x720", 16384, w, h));
-  EXPECT_FALSE(parseSize("1280x", 16384, w, h));
-  EXPECT_FALSE(parseSize("99999x10", 16384, w, h));
-  EXPECT_FALSE(parseSize("-5x10", 16384, w, h));
-  EXPECT_FALSE(parseSize("12 x 10", 16384, w, h));
 }
 
 TEST(Intensity, KeyStepsAreExactAndClamped) {
