@@ -10,16 +10,21 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "accuracy.hpp"
 #include "error.hpp"
 #include "gltf_export.hpp"
-#include "gltf_loader.hpp"
 #include "headless_context.hpp"
 #include "offscreen.hpp"
 #include "png_io.hpp"
 #include "renderer.hpp"
+#include "scene_source.hpp"
 #include "settings.hpp"
+#include "settings_schema.hpp"
 
 namespace {
 
@@ -90,31 +95,65 @@ bool parseNumbers(const std::string& text, glm::vec<N, float>& out, bool lastOpt
   return true;
 }
 
-// A CLI11 option that fills a glm vector from "X,Y,Z".
+// A CLI11 option that fills a glm vector from "X,Y,Z" (or "R,G,B[,A]" with the last optional).
 template <int N>
 CLI::Option* addVector(CLI::App& app, const std::string& name, glm::vec<N, float>& target,
                        const std::string& help, bool lastOptional = false) {
-  return app
-      .add_option_function<std::string>(
-          name,
-          [&target, name, lastOptional](const std::string& text) {
-            if (!parseNumbers<N>(text, target, lastOptional))
-              throw CLI::ValidationError(name, "expected " + std::to_string(N) + " comma-separated numbers");
-          },
-          help)
-      ->type_name(N == 4 ? "R,G,B[,A]" : (name.find("color") != std::string::npos ? "R,G,B" : "X,Y,Z"));
+  return app.add_option_function<std::string>(
+      name,
+      [&target, name, lastOptional](const std::string& text) {
+        if (!parseNumbers<N>(text, target, lastOptional))
+          throw CLI::ValidationError(name, "expected " + std::to_string(N) + " comma-separated numbers");
+      },
+      help);
 }
 
-template <typename Enum>
-CLI::Option* addEnum(CLI::App& app, const std::string& name, Enum& target, const std::string& help) {
-  return app
-      .add_option_function<std::string>(
-          name,
-          [&target, name](const std::string& text) {
-            if (!fromString(text, target)) throw CLI::ValidationError(name, "unknown value '" + text + "'");
-          },
-          help)
-      ->type_name("NAME");
+// A setting's help: the row's text, its range and its default (from Settings{}, or the row's note).
+std::string helpFor(const SettingField& f) {
+  std::string help = f.help;
+  auto num = [](double v) { return shortestText(float(v)); };
+  if (f.check == Check::Between) help += ", " + num(f.min) + "-" + num(f.max);
+  if (f.check == Check::Open) help += ", between " + num(f.min) + " and " + num(f.max) + " " + f.unit;
+  const bool isFlag = std::holds_alternative<FieldRef<bool>>(f.value);
+  const std::string shown = f.defaultNote ? f.defaultNote : isFlag ? "" : fieldText(f, Settings{});
+  if (!shown.empty()) help += " (default " + shown + ")";
+  return help;
+}
+
+// One CLI11 option per schema row that has a flag, filling `cli`; paired with its row so main can copy
+// what was given.
+std::vector<std::pair<const SettingField*, CLI::Option*>> addSettingOptions(CLI::App& app, Settings& cli) {
+  std::vector<std::pair<const SettingField*, CLI::Option*>> options;
+  for (const SettingField& f : settingsSchema()) {
+    if (!f.flag) continue;
+    const std::string flag = f.flag, help = helpFor(f);
+    CLI::Option* o = std::visit(
+        [&](const auto& ref) -> CLI::Option* {
+          using R = std::decay_t<decltype(ref)>;
+          if constexpr (std::is_same_v<R, FieldRef<bool>>) {
+            return app.add_flag(flag, ref(cli), help);
+          } else if constexpr (std::is_same_v<R, FieldRef<int>> || std::is_same_v<R, FieldRef<float>>) {
+            return app.add_option(flag, ref(cli), help);
+          } else if constexpr (std::is_same_v<R, FieldRef<glm::vec3>>) {
+            return addVector<3>(app, flag, ref(cli), help)->type_name(f.typeName);
+          } else if constexpr (std::is_same_v<R, FieldRef<glm::vec4>>) {
+            return addVector<4>(app, flag, ref(cli), help, true)->type_name(f.typeName);
+          } else {
+            return app
+                .add_option_function<std::string>(
+                    flag,
+                    [ref, flag, &cli](const std::string& text) {
+                      if (!ref.set(cli, text))
+                        throw CLI::ValidationError(flag, "unknown value '" + text + "'");
+                    },
+                    help)
+                ->type_name("NAME");
+          }
+        },
+        f.value);
+    options.emplace_back(&f, o);
+  }
+  return options;
 }
 
 std::string statsJson(const std::map<std::string, double>& ms, std::size_t triangles,
@@ -164,50 +203,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("-o,--output", output, "the PNG to write (default: the model's name with .png)");
   app.add_option("--settings", settingsFile, "start from a settings .json, or a PNG written by LightLab");
-  auto* sizeOpt = app.add_option("--size", size, "image size (default 1280x720)")->type_name("WxH");
-  auto* msaaOpt = app.add_option("--msaa", cli.output.msaa, "multisample count: 0 (off), 2, 4, 8 or 16")
-                      ->capture_default_str();
-  auto* bgOpt = addVector<4>(app, "--background", cli.output.background,
-                             "background colour, 0..1 (alpha 0 = transparent; default 0,0,0,1)", true);
-  auto* pngLevelOpt = app.add_option("--png-level", cli.output.pngCompression,
-                                     "PNG compression level 0-9 (1: fast, 9: smallest)")
-                          ->capture_default_str();
-  auto* dirOpt = addVector<3>(app, "--light-dir", cli.light.direction,
-                              "the way the light travels, world space (default 1,0,0: left to right)");
-  auto* colorOpt = addVector<3>(app, "--light-color", cli.light.color, "light colour, 0..1 (default 1,1,1)");
-  auto* ambientOpt =
-      app.add_option("--ambient", cli.light.ambientIntensity, "ambient intensity")->capture_default_str();
-  auto* diffuseOpt =
-      app.add_option("--diffuse", cli.light.diffuseIntensity, "diffuse intensity")->capture_default_str();
-  auto* normalsOpt = addEnum(app, "--normals", cli.normals.mode,
-                             "file | face | vertex (default file, or vertex when the model has no normals)");
-  auto* weightOpt =
-      addEnum(app, "--weighting", cli.normals.weighting,
-              "vertex normal weights: uniform (the seed's) | area | angle | max (default uniform)");
-  auto* weldOpt =
-      app.add_flag("--weld", cli.normals.weld, "merge vertices at the same position before smoothing");
-  auto* creaseOpt = app.add_option("--crease", cli.normals.creaseDeg,
-                                   "keep edges sharper than DEG degrees sharp (default 180: off)");
-  auto* shadingOpt = addEnum(app, "--shading", cli.shading,
-                             "fragment (per pixel, the seed's) | vertex (Gouraud) (default fragment)");
-  auto* nmOpt = addEnum(app, "--normal-matrix", cli.normalMatrix,
-                        "inverse-transpose (right under any scale) | world (the seed's shortcut) "
-                        "(default inverse-transpose)");
-  auto* viewOpt =
-      addEnum(app, "--view", cli.view, "combined | ambient | diffuse | cosine | normals (default combined)");
-  auto* srgbOpt = app.add_flag("--srgb", cli.output.srgb, "decode sRGB textures and encode the output");
-  auto* eyeOpt =
-      addVector<3>(app, "--camera-eye", cli.camera.eye, "camera position (default: frames the scene)");
-  auto* targetOpt =
-      addVector<3>(app, "--camera-target", cli.camera.target, "point looked at (default: scene centre)");
-  auto* upOpt = addVector<3>(app, "--camera-up", cli.camera.up, "camera up (default 0,1,0)");
-  auto* fovOpt =
-      app.add_option("--fov", cli.camera.fovDeg, "vertical field of view in degrees")->capture_default_str();
-  auto* arrowsOpt =
-      app.add_option("--show-normals", cli.arrows.length,
-                     "draw normal arrows this long, as a fraction of the scene's bounding radius");
-  auto* arrowColorOpt =
-      addVector<3>(app, "--normals-color", cli.arrows.color, "normal arrow colour (default 1,0.85,0.1)");
+  auto* sizeOpt = app.add_option("--size", size,
+                                 "image size, 1-" + std::to_string(kMaxOutputSide) + " per side (default " +
+                                     std::to_string(defaults.output.width) + "x" +
+                                     std::to_string(defaults.output.height) + ")")
+                      ->type_name("WxH");
+  const auto settingOptions = addSettingOptions(app, cli);
   app.add_option("--export-gltf", exportPath,
                  "also write the scene with its normals and light as .gltf/.glb");
   app.add_flag("--allow-external-uris", loadOptions.allowExternalUris,
@@ -237,42 +238,16 @@ int main(int argc, char** argv) {
   }
   // Options given on the command line win over the settings file.
   auto given = [](const CLI::Option* o) { return o->count() > 0; };
-  if (given(sizeOpt)) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    std::istringstream in(size);
-    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra)) {
-      std::cerr << "lightlab-render: error: --size: expected WxH, e.g. 1920x1080\n";
-      return 2;
-    }
-    settings.output.width = w;
-    settings.output.height = h;
+  if (given(sizeOpt) && !parseSize(size, kMaxOutputSide, settings.output.width, settings.output.height)) {
+    std::cerr << "lightlab-render: error: --size: expected WxH, each side 1-" << kMaxOutputSide
+              << ", e.g. 1920x1080\n";
+    return 2;
   }
-  if (given(msaaOpt)) settings.output.msaa = cli.output.msaa;
-  if (given(bgOpt)) settings.output.background = cli.output.background;
-  if (given(pngLevelOpt)) settings.output.pngCompression = cli.output.pngCompression;
-  if (given(srgbOpt)) settings.output.srgb = cli.output.srgb;
-  if (given(dirOpt)) settings.light.direction = cli.light.direction;
-  if (given(colorOpt)) settings.light.color = cli.light.color;
-  if (given(ambientOpt)) settings.light.ambientIntensity = cli.light.ambientIntensity;
-  if (given(diffuseOpt)) settings.light.diffuseIntensity = cli.light.diffuseIntensity;
-  if (given(normalsOpt)) settings.normals.mode = cli.normals.mode;
-  if (given(weightOpt)) settings.normals.weighting = cli.normals.weighting;
-  if (given(weldOpt)) settings.normals.weld = cli.normals.weld;
-  if (given(creaseOpt)) settings.normals.creaseDeg = cli.normals.creaseDeg;
-  if (given(shadingOpt)) settings.shading = cli.shading;
-  if (given(nmOpt)) settings.normalMatrix = cli.normalMatrix;
-  if (given(viewOpt)) settings.view = cli.view;
-  if (given(eyeOpt) || given(targetOpt) || given(upOpt)) settings.camera.automatic = false;
-  if (given(eyeOpt)) settings.camera.eye = cli.camera.eye;
-  if (given(targetOpt)) settings.camera.target = cli.camera.target;
-  if (given(upOpt)) settings.camera.up = cli.camera.up;
-  if (given(fovOpt)) settings.camera.fovDeg = cli.camera.fovDeg;
-  if (given(arrowsOpt)) {
-    settings.arrows.show = true;
-    settings.arrows.length = cli.arrows.length;
+  for (const auto& [field, option] : settingOptions) {
+    if (!given(option)) continue;
+    copyField(*field, cli, settings);
+    if (field->alsoOnFlag) field->alsoOnFlag(settings);
   }
-  if (given(arrowColorOpt)) settings.arrows.color = cli.arrows.color;
   try {
     validateSettings(settings, "command line");
   } catch (const Error& e) {
@@ -282,13 +257,7 @@ int main(int argc, char** argv) {
 
   std::map<std::string, double> ms;
   try {
-    if (output.empty()) {
-      const std::string base = model.rfind("builtin:", 0) == 0 ? model.substr(8) : model;
-      const auto slash = base.find_last_of('/');
-      std::string stem = base.substr(slash == std::string::npos ? 0 : slash + 1);
-      stem = stem.substr(0, stem.find_first_of(".:"));
-      output = (stem.empty() ? "lightlab" : stem) + ".png";
-    }
+    if (output.empty()) output = modelStem(model) + ".png";
 
     // The model loads on the other core while this one creates the context, the target and the shaders.
     Loading loading = startLoading(model, loadOptions);

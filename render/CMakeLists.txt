@@ -13,6 +13,7 @@ add_library(lightlab_render STATIC
   scene.cpp
   scene_source.cpp
   settings.cpp
+  settings_schema.cpp
   shader_program.cpp
 )
 target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

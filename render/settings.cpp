@@ -7,14 +7,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "error.hpp"
 #include "png_io.hpp"
+#include "settings_schema.hpp"
 
 namespace lightlab {
 namespace {
@@ -23,52 +25,7 @@ using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;  // written in a reading order: version, light, ...
 
 constexpr int kSettingsVersion = 1;
-constexpr float kMaxIntensity = 10.0f;  // far past white; larger values are typos, not looks
-constexpr int kMaxOutputSide =
-    65536;  // a sanity bound; the context's GL_MAX_RENDERBUFFER_SIZE is checked at render time
 constexpr std::uintmax_t kMaxSettingsFileBytes = 16u << 20;
-
-// Enum tables: one place for the names used in JSON, on the command line and in the UI.
-constexpr std::pair<NormalMode, const char*> kNormalModes[] = {
-    {NormalMode::File, "file"}, {NormalMode::Face, "face"}, {NormalMode::Vertex, "vertex"}};
-constexpr std::pair<Weighting, const char*> kWeightings[] = {{Weighting::Uniform, "uniform"},
-                                                             {Weighting::Area, "area"},
-                                                             {Weighting::Angle, "angle"},
-                                                             {Weighting::Max, "max"}};
-constexpr std::pair<Shading, const char*> kShadings[] = {{Shading::Fragment, "fragment"},
-                                                         {Shading::Vertex, "vertex"}};
-constexpr std::pair<NormalMatrixMode, const char*> kNormalMatrixModes[] = {
-    {NormalMatrixMode::InverseTranspose, "inverse-transpose"}, {NormalMatrixMode::World, "world"}};
-constexpr std::pair<ViewMode, const char*> kViewModes[] = {{ViewMode::Combined, "combined"},
-                                                           {ViewMode::Ambient, "ambient"},
-                                                           {ViewMode::Diffuse, "diffuse"},
-                                                           {ViewMode::Cosine, "cosine"},
-                                                           {ViewMode::Normals, "normals"}};
-
-template <typename E, std::size_t N>
-const char* nameOf(const std::pair<E, const char*> (&table)[N], E v) {
-  for (const auto& [value, name] : table)
-    if (value == v) return name;
-  return "?";
-}
-
-template <typename E, std::size_t N>
-bool parseName(const std::pair<E, const char*> (&table)[N], const std::string& name, E& out) {
-  for (const auto& [value, n] : table) {
-    if (name == n) {
-      out = value;
-      return true;
-    }
-  }
-  return false;
-}
-
-template <typename E, std::size_t N>
-std::string nameList(const std::pair<E, const char*> (&table)[N]) {
-  std::string s;
-  for (const auto& entry : table) s += (s.empty() ? "" : ", ") + std::string(entry.second);
-  return s;
-}
 
 // The float's shortest round-trip digits as a double, so 0.1f is written "0.1", not
 // "0.10000000149011612", and reads back as the same float.
@@ -88,30 +45,35 @@ Json vec(const glm::vec<N, float>& v) {
   return a;
 }
 
+// The value of one schema field as the writer puts it.
+Json fieldJson(const SettingField& field, const Settings& settings) {
+  Settings& s = const_cast<Settings&>(settings);  // the accessors only read here
+  return std::visit(
+      [&s](const auto& ref) -> Json {
+        using R = std::decay_t<decltype(ref)>;
+        if constexpr (std::is_same_v<R, EnumRef>)
+          return ref.name(s);
+        else if constexpr (std::is_same_v<R, FieldRef<float>>)
+          return number(ref(s));
+        else if constexpr (std::is_same_v<R, FieldRef<glm::vec3>> || std::is_same_v<R, FieldRef<glm::vec4>>)
+          return vec(ref(s));
+        else
+          return ref(s);
+      },
+      field.value);
+}
+
+// The schema's rows nested by their dotted paths; ordered_json keeps the rows' order.
 OrderedJson toJson(const Settings& s) {
   OrderedJson j = OrderedJson::object();
   j["version"] = kSettingsVersion;
-  j["light"] = {{"color", vec(s.light.color)},
-                {"ambientIntensity", number(s.light.ambientIntensity)},
-                {"direction", vec(s.light.direction)},
-                {"diffuseIntensity", number(s.light.diffuseIntensity)}};
-  j["normals"] = {{"mode", toString(s.normals.mode)},
-                  {"weighting", toString(s.normals.weighting)},
-                  {"weld", s.normals.weld},
-                  {"creaseDeg", number(s.normals.creaseDeg)}};
-  j["shading"] = toString(s.shading);
-  j["normalMatrix"] = toString(s.normalMatrix);
-  j["view"] = toString(s.view);
-  j["arrows"] = {
-      {"show", s.arrows.show}, {"length", number(s.arrows.length)}, {"color", vec(s.arrows.color)}};
-  j["camera"] = {{"automatic", s.camera.automatic},
-                 {"eye", vec(s.camera.eye)},
-                 {"target", vec(s.camera.target)},
-                 {"up", vec(s.camera.up)},
-                 {"fovDeg", number(s.camera.fovDeg)}};
-  j["output"] = {{"width", s.output.width}, {"height", s.output.height},
-                 {"msaa", s.output.msaa},   {"background", vec(s.output.background)},
-                 {"srgb", s.output.srgb},   {"pngCompression", s.output.pngCompression}};
+  for (const SettingField& field : settingsSchema()) {
+    OrderedJson* node = &j;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = field.path.find('.', start)) != std::string::npos; start = dot + 1)
+      node = &(*node)[field.path.substr(start, dot - start)];
+    (*node)[field.path.substr(start)] = fieldJson(field, s);
+  }
   return j;
 }
 
@@ -157,28 +119,66 @@ class Reader {
     throw Error(m_source, path + ": " + reason);
   }
 
-  using Field = std::pair<const char*, std::function<void(const Json&, const std::string&)>>;
-
-  // Unknown keys are errors: a misspelt "ambientIntensty" silently keeping the default would be
-  // a wrong picture with no hint why.
-  void object(const Json& j, const std::string& path, const std::vector<Field>& fields) const {
+  // The object at `path` ("" for the top): its keys are the next components of the schema's paths
+  // under it. Unknown keys are errors: a misspelt "ambientIntensty" silently keeping the default would
+  // be a wrong picture with no hint why.
+  void object(const Json& j, const std::string& path, Settings& s) const {
     if (!j.is_object()) fail(path, "expected an object");
+    const std::string prefix = path.empty() ? "" : path + ".";
+    std::vector<std::string> keys;
+    if (path.empty()) keys.push_back("version");
+    for (const SettingField& f : settingsSchema()) {
+      if (f.path.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string key = f.path.substr(prefix.size(), f.path.find('.', prefix.size()) - prefix.size());
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+    }
     for (const auto& [key, value] : j.items()) {
-      const std::string sub = path.empty() ? key : path + "." + key;
-      bool known = false;
-      for (const auto& f : fields) {
-        if (key == f.first) {
-          f.second(value, sub);
-          known = true;
-          break;
-        }
-      }
-      if (!known) {
+      const std::string sub = prefix + key;
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
         std::string list;
-        for (const auto& f : fields) list += (list.empty() ? "" : ", ") + std::string(f.first);
+        for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
         fail(sub, "unknown key (expected one of " + list + ")");
       }
+      if (sub == "version") {
+        version(value, sub);
+        continue;
+      }
+      const auto& schema = settingsSchema();
+      const auto leaf =
+          std::find_if(schema.begin(), schema.end(), [&sub](const SettingField& f) { return f.path == sub; });
+      if (leaf != schema.end())
+        field(*leaf, value, sub, s);
+      else
+        object(value, sub, s);
     }
+  }
+
+ private:
+  void version(const Json& j, const std::string& path) const {
+    const int v = readInt(j, path);
+    if (v != kSettingsVersion)
+      fail(path, "unsupported version " + std::to_string(v) + " (this LightLab reads " +
+                     std::to_string(kSettingsVersion) + ")");
+  }
+
+  void field(const SettingField& f, const Json& j, const std::string& path, Settings& s) const {
+    std::visit(
+        [&](const auto& ref) {
+          using R = std::decay_t<decltype(ref)>;
+          if constexpr (std::is_same_v<R, FieldRef<bool>>)
+            ref(s) = readBool(j, path);
+          else if constexpr (std::is_same_v<R, FieldRef<int>>)
+            ref(s) = readInt(j, path);
+          else if constexpr (std::is_same_v<R, FieldRef<float>>)
+            ref(s) = readFloat(j, path);
+          else if constexpr (std::is_same_v<R, FieldRef<glm::vec3>>)
+            ref(s) = readVec<3>(j, path);
+          else if constexpr (std::is_same_v<R, FieldRef<glm::vec4>>)
+            ref(s) = readVec<4>(j, path);
+          else
+            readEnum(ref, j, path, s);
+        },
+        f.value);
   }
 
   float readFloat(const Json& j, const std::string& path) const {
@@ -218,86 +218,16 @@ class Reader {
     return v;
   }
 
-  template <typename E, std::size_t N>
-  E readEnum(const Json& j, const std::string& path, const std::pair<E, const char*> (&table)[N]) const {
-    if (!j.is_string()) fail(path, "expected a string (one of " + nameList(table) + ")");
-    E v{};
-    if (!parseName(table, j.get<std::string>(), v))
-      fail(path, "unknown value \"" + j.get<std::string>() + "\" (expected one of " + nameList(table) + ")");
-    return v;
+  void readEnum(const EnumRef& e, const Json& j, const std::string& path, Settings& s) const {
+    std::string list;
+    for (const std::string& n : e.names) list += (list.empty() ? "" : ", ") + n;
+    if (!j.is_string()) fail(path, "expected a string (one of " + list + ")");
+    if (!e.set(s, j.get<std::string>()))
+      fail(path, "unknown value \"" + j.get<std::string>() + "\" (expected one of " + list + ")");
   }
 
- private:
   const std::string& m_source;
 };
-
-void readSettings(const Reader& r, const Json& j, Settings& s) {
-  using F = Reader::Field;
-  auto num = [&r](float& out) {
-    return [&r, &out](const Json& v, const std::string& p) { out = r.readFloat(v, p); };
-  };
-  auto integer = [&r](int& out) {
-    return [&r, &out](const Json& v, const std::string& p) { out = r.readInt(v, p); };
-  };
-  auto flag = [&r](bool& out) {
-    return [&r, &out](const Json& v, const std::string& p) { out = r.readBool(v, p); };
-  };
-  auto v3 = [&r](glm::vec3& out) {
-    return [&r, &out](const Json& v, const std::string& p) { out = r.readVec<3>(v, p); };
-  };
-  auto v4 = [&r](glm::vec4& out) {
-    return [&r, &out](const Json& v, const std::string& p) { out = r.readVec<4>(v, p); };
-  };
-  auto enumeration = [&r](auto& out, const auto& table) {
-    return [&r, &out, &table](const Json& v, const std::string& p) { out = r.readEnum(v, p, table); };
-  };
-
-  r.object(
-      j, "",
-      {F{"version",
-         [&r](const Json& v, const std::string& p) {
-           const int version = r.readInt(v, p);
-           if (version != kSettingsVersion)
-             r.fail(p, "unsupported version " + std::to_string(version) + " (this LightLab reads " +
-                           std::to_string(kSettingsVersion) + ")");
-         }},
-       F{"light",
-         [&](const Json& v, const std::string& p) {
-           r.object(
-               v, p,
-               {F{"color", v3(s.light.color)}, F{"ambientIntensity", num(s.light.ambientIntensity)},
-                F{"direction", v3(s.light.direction)}, F{"diffuseIntensity", num(s.light.diffuseIntensity)}});
-         }},
-       F{"normals",
-         [&](const Json& v, const std::string& p) {
-           r.object(v, p,
-                    {F{"mode", enumeration(s.normals.mode, kNormalModes)},
-                     F{"weighting", enumeration(s.normals.weighting, kWeightings)},
-                     F{"weld", flag(s.normals.weld)}, F{"creaseDeg", num(s.normals.creaseDeg)}});
-         }},
-       F{"shading", enumeration(s.shading, kShadings)},
-       F{"normalMatrix", enumeration(s.normalMatrix, kNormalMatrixModes)},
-       F{"view", enumeration(s.view, kViewModes)},
-       F{"arrows",
-         [&](const Json& v, const std::string& p) {
-           r.object(v, p,
-                    {F{"show", flag(s.arrows.show)}, F{"length", num(s.arrows.length)},
-                     F{"color", v3(s.arrows.color)}});
-         }},
-       F{"camera",
-         [&](const Json& v, const std::string& p) {
-           r.object(v, p,
-                    {F{"automatic", flag(s.camera.automatic)}, F{"eye", v3(s.camera.eye)},
-                     F{"target", v3(s.camera.target)}, F{"up", v3(s.camera.up)},
-                     F{"fovDeg", num(s.camera.fovDeg)}});
-         }},
-       F{"output", [&](const Json& v, const std::string& p) {
-           r.object(v, p,
-                    {F{"width", integer(s.output.width)}, F{"height", integer(s.output.height)},
-                     F{"msaa", integer(s.output.msaa)}, F{"background", v4(s.output.background)},
-                     F{"srgb", flag(s.output.srgb)}, F{"pngCompression", integer(s.output.pngCompression)}});
-         }}});
-}
 
 template <int N>
 bool finite(const glm::vec<N, float>& v) {
@@ -320,43 +250,83 @@ bool usableDirection(const glm::vec3& v) {
   return std::isfinite(len2) && len2 > std::numeric_limits<float>::min();
 }
 
-std::string str(float v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+std::string str(double v) {
+  return shortestText(float(v));
+}
+
+// Why `v` fails `f`'s check, or "" if it passes.
+template <typename T>
+std::string scalarProblem(const SettingField& f, T v, const Settings& s) {
+  const std::string unit = *f.unit ? std::string(" ") + f.unit : "";
+  const std::string got = std::is_same_v<T, int> ? std::to_string(int(v)) : str(double(v));
+  switch (f.check) {
+    case Check::Between:
+      if (v >= f.min && v <= f.max) return "";
+      if (std::is_same_v<T, int>)
+        return f.path + " must be " + std::to_string(int(f.min)) + "-" + std::to_string(int(f.max)) +
+               " (got " + got + ")";
+      return f.path + " must be between " + str(f.min) + " and " + str(f.max) + unit + " (got " + got + ")";
+    case Check::Open:
+      if (v > f.min && v < f.max) return "";
+      return f.path + " must be between " + str(f.min) + " and " + str(f.max) + unit + " (got " + got + ")";
+    case Check::Positive:
+      if (std::isfinite(double(v)) && v > 0) return "";
+      return f.path + " must be a positive finite number (got " + got + ")";
+    case Check::OneOf: {
+      if (std::find(f.allowed.begin(), f.allowed.end(), int(v)) != f.allowed.end()) return "";
+      std::string list;
+      for (std::size_t i = 0; i < f.allowed.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == f.allowed.size() ? " or " : ", ") + std::to_string(f.allowed[i]);
+      return f.path + " must be " + list + " (got " + got + ")";
+    }
+    case Check::Side:
+      if (v >= f.min && v <= f.max) return "";
+      return "output size must be 1.." + std::to_string(int(f.max)) + " per side (got " +
+             std::to_string(s.output.width) + "x" + std::to_string(s.output.height) + ")";
+    default:
+      return "";
+  }
+}
+
+template <int N>
+std::string vectorProblem(const SettingField& f, const glm::vec<N, float>& v) {
+  switch (f.check) {
+    case Check::Colour:
+      return finite(v) && nonNegative(v) ? "" : f.path + " must be finite and not negative";
+    case Check::ColourAlpha:
+      return finite(v) && nonNegative(v) && v[N - 1] <= 1.0f
+                 ? ""
+                 : f.path + " must be finite, not negative, with alpha at most 1";
+    case Check::Finite:
+      return finite(v) ? "" : f.path + " must be finite";
+    case Check::Direction: {
+      if constexpr (N == 3)
+        if (usableDirection(v)) return "";
+      std::string name = f.path;
+      std::replace(name.begin(), name.end(), '.', ' ');
+      return name + " must be a non-zero finite vector";
+    }
+    default:
+      return "";
+  }
+}
+
+std::string fieldProblem(const SettingField& f, const Settings& settings) {
+  Settings& s = const_cast<Settings&>(settings);  // the accessors only read here
+  return std::visit(
+      [&](const auto& ref) -> std::string {
+        using R = std::decay_t<decltype(ref)>;
+        if constexpr (std::is_same_v<R, FieldRef<int>> || std::is_same_v<R, FieldRef<float>>)
+          return scalarProblem(f, ref(s), settings);
+        else if constexpr (std::is_same_v<R, FieldRef<glm::vec3>> || std::is_same_v<R, FieldRef<glm::vec4>>)
+          return vectorProblem(f, ref(s));
+        else
+          return "";  // bools and enum names have nothing to check
+      },
+      f.value);
 }
 
 }  // namespace
-
-const char* toString(NormalMode v) {
-  return nameOf(kNormalModes, v);
-}
-const char* toString(Weighting v) {
-  return nameOf(kWeightings, v);
-}
-const char* toString(Shading v) {
-  return nameOf(kShadings, v);
-}
-const char* toString(NormalMatrixMode v) {
-  return nameOf(kNormalMatrixModes, v);
-}
-const char* toString(ViewMode v) {
-  return nameOf(kViewModes, v);
-}
-bool fromString(const std::string& name, NormalMode& out) {
-  return parseName(kNormalModes, name, out);
-}
-bool fromString(const std::string& name, Weighting& out) {
-  return parseName(kWeightings, name, out);
-}
-bool fromString(const std::string& name, Shading& out) {
-  return parseName(kShadings, name, out);
-}
-bool fromString(const std::string& name, NormalMatrixMode& out) {
-  return parseName(kNormalMatrixModes, name, out);
-}
-bool fromString(const std::string& name, ViewMode& out) {
-  return parseName(kViewModes, name, out);
-}
 
 std::string settingsToJson(const Settings& settings) {
   // ASCII only, so the text fits a PNG tEXt chunk (Latin-1) unchanged.
@@ -376,55 +346,25 @@ Settings settingsFromJson(const std::string& json, const std::string& source, co
   }
   if (!j.is_object()) throw Error(source, "expected a JSON object");
   Settings s = base;
-  readSettings(Reader(source), j, s);
+  Reader(source).object(j, "", s);
   validateSettings(s, source);
   return s;
 }
 
 void validateSettings(const Settings& s, const std::string& source) {
   auto fail = [&source](const std::string& reason) { throw Error(source, reason); };
-  auto intensity = [&](float v, const char* name) {
-    if (!(std::isfinite(v) && v >= 0.0f && v <= kMaxIntensity))
-      fail(std::string(name) + " must be between 0 and " + str(kMaxIntensity) + " (got " + str(v) + ")");
-  };
-  auto colour = [&](const auto& c, const char* name) {
-    if (!finite(c) || !nonNegative(c)) fail(std::string(name) + " must be finite and not negative");
-  };
-
-  if (!usableDirection(s.light.direction)) fail("light direction must be a non-zero finite vector");
-  colour(s.light.color, "light.color");
-  intensity(s.light.ambientIntensity, "light.ambientIntensity");
-  intensity(s.light.diffuseIntensity, "light.diffuseIntensity");
-
-  if (!(s.normals.creaseDeg >= 0.0f && s.normals.creaseDeg <= 180.0f))
-    fail("normals.creaseDeg must be between 0 and 180 (got " + str(s.normals.creaseDeg) + ")");
-
-  if (!(std::isfinite(s.arrows.length) && s.arrows.length > 0.0f))
-    fail("arrows.length must be a positive finite number (got " + str(s.arrows.length) + ")");
-  colour(s.arrows.color, "arrows.color");
-
+  for (const SettingField& f : settingsSchema()) {
+    const std::string problem = fieldProblem(f, s);
+    if (!problem.empty()) fail(problem);
+  }
+  // What no single field can say: a manual camera's geometry.
   const CameraSettings& c = s.camera;
-  if (!finite(c.eye) || !finite(c.target) || !finite(c.up)) fail("camera eye, target and up must be finite");
-  if (!(c.fovDeg > 1.0f && c.fovDeg < 179.0f))
-    fail("camera.fovDeg must be between 1 and 179 degrees (got " + str(c.fovDeg) + ")");
   if (!c.automatic) {
     if (!usableDirection(c.target - c.eye)) fail("camera.eye and camera.target must differ");
     if (!usableDirection(c.up)) fail("camera.up must be a non-zero vector");
     const glm::vec3 axis = glm::cross(glm::normalize(c.target - c.eye), glm::normalize(c.up));
     if (glm::length(axis) < 1e-4f) fail("camera.up must not be parallel to the view direction");
   }
-
-  const OutputSettings& o = s.output;
-  if (o.width < 1 || o.width > kMaxOutputSide || o.height < 1 || o.height > kMaxOutputSide)
-    fail("output size must be 1.." + std::to_string(kMaxOutputSide) + " per side (got " +
-         std::to_string(o.width) + "x" + std::to_string(o.height) + ")");
-  static constexpr int kMsaa[] = {0, 1, 2, 4, 8, 16};
-  if (std::find(std::begin(kMsaa), std::end(kMsaa), o.msaa) == std::end(kMsaa))
-    fail("output.msaa must be 0, 1, 2, 4, 8 or 16 (got " + std::to_string(o.msaa) + ")");
-  if (!finite(o.background) || !nonNegative(o.background) || o.background.w > 1.0f)
-    fail("output.background must be finite, not negative, with alpha at most 1");
-  if (o.pngCompression < 0 || o.pngCompression > 9)
-    fail("output.pngCompression must be 0-9 (got " + std::to_string(o.pngCompression) + ")");
 }
 
 Settings loadSettingsFile(const std::string& path, const Settings& base) {

@@ -79,7 +79,11 @@ struct Settings {
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };
 
-/// The settings as pretty-printed JSON; every field is written.
+/// The largest output side the settings accept; the context's GL_MAX_RENDERBUFFER_SIZE is checked at
+/// render time.
+constexpr int kMaxOutputSide = 65536;
+
+/// The settings as pretty-printed JSON; every field is written (settings_schema.hpp lists them).
 std::string settingsToJson(const Settings& settings);
 
 /// Reads settings JSON over `base` (missing fields keep base's values). Throws Error naming `source`
@@ -92,7 +96,8 @@ Settings loadSettingsFile(const std::string& path, const Settings& base = {});
 /// Throws Error(source, ...) if the light direction is zero or non-finite, or a value is out of range.
 void validateSettings(const Settings& settings, const std::string& source);
 
-/// Enum names as used in JSON and on the command line ("fragment", "inverse-transpose", ...).
+/// Enum names as used in JSON and on the command line ("fragment", "inverse-transpose", ...); the tables
+/// live with the schema (settings_schema.cpp).
 const char* toString(NormalMode v);
 const char* toString(Weighting v);
 const char* toString(Shading v);

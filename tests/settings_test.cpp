@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -10,6 +11,7 @@
 
 #include "error.hpp"
 #include "png_io.hpp"
+#include "settings_schema.hpp"
 #include "test_output.hpp"
 
 namespace lightlab {
@@ -164,6 +166,140 @@ TEST(Settings, CameraGeometryOnlyCheckedWhenManual) {
   expectError(R"({"camera": {"automatic": false, "eye": [0, 5, 0], "target": [0, 0, 0]}})",
               "camera.up must not be parallel");
   expectError(R"({"camera": {"automatic": false, "up": [0, 0, 0]}})", "camera.up");
+}
+
+// What LightLab wrote for the defaults before the schema drove the writer: key order, number forms and
+// layout are part of every PNG's settings chunk.
+TEST(Settings, DefaultJsonTextIsUnchanged) {
+  const std::string expected = R"({
+  "version": 1,
+  "light": {
+    "color": [1.0, 1.0, 1.0],
+    "ambientIntensity": 0.1,
+    "direction": [1.0, 0.0, 0.0],
+    "diffuseIntensity": 0.8
+  },
+  "normals": {
+    "mode": "file",
+    "weighting": "uniform",
+    "weld": false,
+    "creaseDeg": 180.0
+  },
+  "shading": "fragment",
+  "normalMatrix": "inverse-transpose",
+  "view": "combined",
+  "arrows": {
+    "show": false,
+    "length": 0.1,
+    "color": [1.0, 0.85, 0.1]
+  },
+  "camera": {
+    "automatic": true,
+    "eye": [0.0, 0.0, 3.0],
+    "target": [0.0, 0.0, 0.0],
+    "up": [0.0, 1.0, 0.0],
+    "fovDeg": 45.0
+  },
+  "output": {
+    "width": 1280,
+    "height": 720,
+    "msaa": 0,
+    "background": [0.0, 0.0, 0.0, 1.0],
+    "srgb": false,
+    "pngCompression": 1
+  }
+}
+)";
+  EXPECT_EQ(settingsToJson(Settings{}), expected);
+}
+
+// The golden PNGs were written before the schema; reading their chunks and writing them again must give
+// the very same text, so they re-render from their own settings.
+TEST(Settings, GoldenPngChunksAreWrittenBackIdentically) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(LIGHTLAB_GOLDEN_DIR)) {
+    if (entry.path().extension() != ".png") continue;
+    const std::string json = readPngSettings(entry.path().string());
+    ASSERT_FALSE(json.empty()) << entry.path();
+    EXPECT_EQ(settingsToJson(settingsFromJson(json, entry.path().string())), json) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
+// Copying every row from one Settings to another copies all of it: no field is missing from the schema
+// and no two rows reach the same member.
+TEST(SettingsSchema, CoversEveryField) {
+  const Settings from = nonDefault();
+  Settings to;
+  for (const SettingField& f : settingsSchema()) copyField(f, from, to);
+  EXPECT_EQ(to, from);
+  for (const SettingField& f : settingsSchema()) {
+    Settings one;
+    copyField(f, from, one);
+    EXPECT_NE(one, Settings{}) << f.path << " copies nothing";
+    EXPECT_NE(fieldText(f, one), fieldText(f, Settings{})) << f.path;
+  }
+}
+
+TEST(SettingsSchema, FlagsAreUniqueAndTextsReadBack) {
+  std::vector<std::string> flags;
+  for (const SettingField& f : settingsSchema()) {
+    if (!f.flag) continue;
+    EXPECT_EQ(std::string(f.flag).rfind("--", 0), 0u) << f.path;
+    EXPECT_EQ(std::count(flags.begin(), flags.end(), f.flag), 0) << f.flag;
+    flags.push_back(f.flag);
+  }
+  const auto& schema = settingsSchema();
+  auto row = [&schema](const std::string& path) {
+    return *std::find_if(schema.begin(), schema.end(), [&](const SettingField& f) { return f.path == path; });
+  };
+  EXPECT_EQ(fieldText(row("light.direction"), Settings{}), "1,0,0");
+  EXPECT_EQ(fieldText(row("arrows.color"), Settings{}), "1,0.85,0.1");
+  EXPECT_EQ(fieldText(row("light.ambientIntensity"), Settings{}), "0.1");
+  EXPECT_EQ(fieldText(row("normalMatrix"), Settings{}), "inverse-transpose");
+  EXPECT_EQ(fieldText(row("output.msaa"), nonDefault()), "8");
+  EXPECT_EQ(std::string(row("light.ambientIntensity").flag), "--ambient");
+}
+
+// The messages as they were before validation was driven by the schema.
+TEST(Settings, ValidationMessagesAreUnchanged) {
+  auto message = [](const std::string& json) {
+    try {
+      settingsFromJson(json, "m");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(R"({"light": {"ambientIntensity": -0.5}})"),
+            "m: light.ambientIntensity must be between 0 and 10 (got -0.5)");
+  EXPECT_EQ(message(R"({"light": {"color": [1, -1, 1]}})"), "m: light.color must be finite and not negative");
+  EXPECT_EQ(message(R"({"light": {"direction": [0, 0, 0]}})"),
+            "m: light direction must be a non-zero finite vector");
+  EXPECT_EQ(message(R"({"normals": {"creaseDeg": 181}})"),
+            "m: normals.creaseDeg must be between 0 and 180 (got 181)");
+  EXPECT_EQ(message(R"({"arrows": {"length": 0}})"),
+            "m: arrows.length must be a positive finite number (got 0)");
+  EXPECT_EQ(message(R"({"camera": {"fovDeg": 179}})"),
+            "m: camera.fovDeg must be between 1 and 179 degrees (got 179)");
+  EXPECT_EQ(message(R"({"output": {"width": 0}})"), "m: output size must be 1..65536 per side (got 0x720)");
+  EXPECT_EQ(message(R"({"output": {"height": 65537}})"),
+            "m: output size must be 1..65536 per side (got 1280x65537)");
+  EXPECT_EQ(message(R"({"output": {"msaa": 3}})"), "m: output.msaa must be 0, 1, 2, 4, 8 or 16 (got 3)");
+  EXPECT_EQ(message(R"({"output": {"background": [0, 0, 0, 2]}})"),
+            "m: output.background must be finite, not negative, with alpha at most 1");
+  EXPECT_EQ(message(R"({"output": {"pngCompression": 10}})"),
+            "m: output.pngCompression must be 0-9 (got 10)");
+  EXPECT_EQ(message(R"({"lights": {}})"),
+            "m: lights: unknown key (expected one of version, light, normals, shading, normalMatrix, view, "
+            "arrows, camera, output)");
+  EXPECT_EQ(message(R"({"light": {"colour": [1, 1, 1]}})"),
+            "m: light.colour: unknown key (expected one of color, ambientIntensity, direction, "
+            "diffuseIntensity)");
+  EXPECT_EQ(message(R"({"shading": 1})"), "m: shading: expected a string (one of fragment, vertex)");
+  EXPECT_EQ(message(R"({"view": "depth"})"),
+            "m: view: unknown value \"depth\" (expected one of combined, ambient, diffuse, cosine, normals)");
 }
 
 TEST(Settings, EveryTruncationIsAnError) {

@@ -1,0 +1,230 @@
+#include "settings_schema.hpp"
+
+#include <charconv>
+#include <utility>
+
+namespace lightlab {
+namespace {
+
+constexpr double kMaxIntensity = 10.0;  // far past white; larger values are typos, not looks
+
+// Enum tables: one place for the names used in JSON, on the command line and in the UI.
+constexpr std::pair<NormalMode, const char*> kNormalModes[] = {
+    {NormalMode::File, "file"}, {NormalMode::Face, "face"}, {NormalMode::Vertex, "vertex"}};
+constexpr std::pair<Weighting, const char*> kWeightings[] = {{Weighting::Uniform, "uniform"},
+                                                             {Weighting::Area, "area"},
+                                                             {Weighting::Angle, "angle"},
+                                                             {Weighting::Max, "max"}};
+constexpr std::pair<Shading, const char*> kShadings[] = {{Shading::Fragment, "fragment"},
+                                                         {Shading::Vertex, "vertex"}};
+constexpr std::pair<NormalMatrixMode, const char*> kNormalMatrixModes[] = {
+    {NormalMatrixMode::InverseTranspose, "inverse-transpose"}, {NormalMatrixMode::World, "world"}};
+constexpr std::pair<ViewMode, const char*> kViewModes[] = {{ViewMode::Combined, "combined"},
+                                                           {ViewMode::Ambient, "ambient"},
+                                                           {ViewMode::Diffuse, "diffuse"},
+                                                           {ViewMode::Cosine, "cosine"},
+                                                           {ViewMode::Normals, "normals"}};
+
+template <typename E, std::size_t N>
+const char* nameOf(const std::pair<E, const char*> (&table)[N], E v) {
+  for (const auto& [value, name] : table)
+    if (value == v) return name;
+  return "?";
+}
+
+template <typename E, std::size_t N>
+bool parseName(const std::pair<E, const char*> (&table)[N], const std::string& name, E& out) {
+  for (const auto& [value, n] : table) {
+    if (name == n) {
+      out = value;
+      return true;
+    }
+  }
+  return false;
+}
+
+// A member of one of Settings' groups, or of Settings itself.
+template <typename G, typename T>
+FieldRef<T> at(G Settings::*group, T G::*member) {
+  return [group, member](Settings& s) -> T& { return (s.*group).*member; };
+}
+template <typename T>
+FieldRef<T> at(T Settings::*member) {
+  return [member](Settings& s) -> T& { return s.*member; };
+}
+
+template <typename E, std::size_t N>
+EnumRef named(FieldRef<E> ref, const std::pair<E, const char*> (&table)[N]) {
+  EnumRef e;
+  for (const auto& entry : table) e.names.emplace_back(entry.second);
+  // Reading through a non-const reference only: the accessor has one signature for both uses.
+  e.name = [ref, &table](const Settings& s) { return nameOf(table, ref(const_cast<Settings&>(s))); };
+  e.set = [ref, &table](Settings& s, const std::string& name) { return parseName(table, name, ref(s)); };
+  return e;
+}
+
+void manualCamera(Settings& s) {
+  s.camera.automatic = false;
+}
+
+// The rows, in the JSON's order. Width and height have no option of their own: --size sets both.
+// Longer than 80 lines because it is the table itself, one row per setting.
+std::vector<SettingField> makeSchema() {
+  using S = Settings;
+  using L = DirectionalLight;
+  using C = CameraSettings;
+  using O = OutputSettings;
+  using F = SettingField;
+  return {
+      F("light.color", at(&S::light, &L::color))
+          .checked(Check::Colour)
+          .cli("--light-color", "light colour, 0..1", "R,G,B"),
+      F("light.ambientIntensity", at(&S::light, &L::ambientIntensity))
+          .between(0.0, kMaxIntensity)
+          .cli("--ambient", "ambient intensity"),
+      F("light.direction", at(&S::light, &L::direction))
+          .checked(Check::Direction)
+          .cli("--light-dir", "the way the light travels, world space", "X,Y,Z")
+          .shownDefault("1,0,0: left to right"),
+      F("light.diffuseIntensity", at(&S::light, &L::diffuseIntensity))
+          .between(0.0, kMaxIntensity)
+          .cli("--diffuse", "diffuse intensity"),
+      F("normals.mode", named(at(&S::normals, &NormalSettings::mode), kNormalModes))
+          .cli("--normals", "file | face | vertex")
+          .shownDefault("file, or vertex when the model has no normals"),
+      F("normals.weighting", named(at(&S::normals, &NormalSettings::weighting), kWeightings))
+          .cli("--weighting", "vertex normal weights: uniform (the seed's) | area | angle | max"),
+      F("normals.weld", at(&S::normals, &NormalSettings::weld))
+          .cli("--weld", "merge vertices at the same position before smoothing"),
+      F("normals.creaseDeg", at(&S::normals, &NormalSettings::creaseDeg))
+          .between(0.0, 180.0)
+          .cli("--crease", "keep edges sharper than this many degrees sharp")
+          .shownDefault("180: off"),
+      F("shading", named(at(&S::shading), kShadings))
+          .cli("--shading", "fragment (per pixel, the seed's) | vertex (Gouraud)"),
+      F("normalMatrix", named(at(&S::normalMatrix), kNormalMatrixModes))
+          .cli("--normal-matrix", "inverse-transpose (right under any scale) | world (the seed's shortcut)"),
+      F("view", named(at(&S::view), kViewModes))
+          .cli("--view", "combined | ambient | diffuse | cosine | normals"),
+      // No option: --show-normals turns the arrows on.
+      F("arrows.show", at(&S::arrows, &ArrowSettings::show)),
+      F("arrows.length", at(&S::arrows, &ArrowSettings::length))
+          .checked(Check::Positive)
+          .cli("--show-normals", "draw normal arrows this long, as a fraction of the scene's bounding radius")
+          .shownDefault("")
+          .alsoSets([](Settings& s) { s.arrows.show = true; }),
+      F("arrows.color", at(&S::arrows, &ArrowSettings::color))
+          .checked(Check::Colour)
+          .cli("--normals-color", "normal arrow colour", "R,G,B"),
+      // No option: giving an eye, target or up turns it off.
+      F("camera.automatic", at(&S::camera, &C::automatic)),
+      F("camera.eye", at(&S::camera, &C::eye))
+          .checked(Check::Finite)
+          .cli("--camera-eye", "camera position", "X,Y,Z")
+          .shownDefault("frames the scene")
+          .alsoSets(manualCamera),
+      F("camera.target", at(&S::camera, &C::target))
+          .checked(Check::Finite)
+          .cli("--camera-target", "point looked at", "X,Y,Z")
+          .shownDefault("scene centre")
+          .alsoSets(manualCamera),
+      F("camera.up", at(&S::camera, &C::up))
+          .checked(Check::Finite)
+          .cli("--camera-up", "camera up", "X,Y,Z")
+          .alsoSets(manualCamera),
+      F("camera.fovDeg", at(&S::camera, &C::fovDeg))
+          .open(1.0, 179.0, "degrees")
+          .cli("--fov", "vertical field of view"),
+      F("output.width", at(&S::output, &O::width)).side(kMaxOutputSide),
+      F("output.height", at(&S::output, &O::height)).side(kMaxOutputSide),
+      F("output.msaa", at(&S::output, &O::msaa))
+          .oneOf({0, 1, 2, 4, 8, 16})
+          .cli("--msaa", "multisample count: 0 (off), 2, 4, 8 or 16"),
+      F("output.background", at(&S::output, &O::background))
+          .checked(Check::ColourAlpha)
+          .cli("--background", "background colour, 0..1 (alpha 0 = transparent)", "R,G,B[,A]"),
+      F("output.srgb", at(&S::output, &O::srgb)).cli("--srgb", "decode sRGB textures and encode the output"),
+      F("output.pngCompression", at(&S::output, &O::pngCompression))
+          .between(0, 9)
+          .cli("--png-level", "PNG compression level (1: fast, 9: smallest)"),
+  };
+}
+
+template <int N>
+std::string vecText(const glm::vec<N, float>& v) {
+  std::string s;
+  for (int i = 0; i < N; ++i) s += (i ? "," : "") + shortestText(v[i]);
+  return s;
+}
+
+}  // namespace
+
+const std::vector<SettingField>& settingsSchema() {
+  static const std::vector<SettingField> schema = makeSchema();
+  return schema;
+}
+
+std::string shortestText(float v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+std::string fieldText(const SettingField& field, const Settings& settings) {
+  Settings& s = const_cast<Settings&>(settings);  // read only; see named()
+  struct Visitor {
+    Settings& s;
+    std::string operator()(const FieldRef<bool>& r) const { return r(s) ? "true" : "false"; }
+    std::string operator()(const FieldRef<int>& r) const { return std::to_string(r(s)); }
+    std::string operator()(const FieldRef<float>& r) const { return shortestText(r(s)); }
+    std::string operator()(const FieldRef<glm::vec3>& r) const { return vecText(r(s)); }
+    std::string operator()(const FieldRef<glm::vec4>& r) const { return vecText(r(s)); }
+    std::string operator()(const EnumRef& e) const { return e.name(s); }
+  };
+  return std::visit(Visitor{s}, field.value);
+}
+
+void copyField(const SettingField& field, const Settings& from, Settings& to) {
+  Settings& src = const_cast<Settings&>(from);  // read only; see named()
+  std::visit(
+      [&](const auto& ref) {
+        using R = std::decay_t<decltype(ref)>;
+        if constexpr (std::is_same_v<R, EnumRef>)
+          ref.set(to, ref.name(src));
+        else
+          ref(to) = ref(src);
+      },
+      field.value);
+}
+
+const char* toString(NormalMode v) {
+  return nameOf(kNormalModes, v);
+}
+const char* toString(Weighting v) {
+  return nameOf(kWeightings, v);
+}
+const char* toString(Shading v) {
+  return nameOf(kShadings, v);
+}
+const char* toString(NormalMatrixMode v) {
+  return nameOf(kNormalMatrixModes, v);
+}
+const char* toString(ViewMode v) {
+  return nameOf(kViewModes, v);
+}
+bool fromString(const std::string& name, NormalMode& out) {
+  return parseName(kNormalModes, name, out);
+}
+bool fromString(const std::string& name, Weighting& out) {
+  return parseName(kWeightings, name, out);
+}
+bool fromString(const std::string& name, Shading& out) {
+  return parseName(kShadings, name, out);
+}
+bool fromString(const std::string& name, NormalMatrixMode& out) {
+  return parseName(kNormalMatrixModes, name, out);
+}
+bool fromString(const std::string& name, ViewMode& out) {
+  return parseName(kViewModes, name, out);
+}
+
+}  // namespace lightlab
