@@ -113,7 +113,8 @@ std::string helpFor(const SettingField& f) {
   std::string help = f.help;
   auto num = [](double v) { return shortestText(float(v)); };
   if (f.check == Check::Between) help += ", " + num(f.min) + "-" + num(f.max);
-  if (f.check == Check::Open) help += ", between " + num(f.min) + " and " + num(f.max) + " " + f.unit;
+  if (f.check == Check::Open)
+    help += ", between " + num(f.min) + " and " + num(f.max) + (*f.unit ? std::string(" ") + f.unit : "");
   const bool isFlag = std::holds_alternative<FieldRef<bool>>(f.value);
   const std::string shown = f.defaultNote ? f.defaultNote : isFlag ? "" : fieldText(f, Settings{});
   if (!shown.empty()) help += " (default " + shown + ")";
