@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "error.hpp"
 #include "normals.hpp"
 
@@ -292,14 +293,7 @@ void exportGltf(const std::string& path, const Scene& scene, const Settings& set
   if (!gltf.WriteGltfSceneToStream(&m, text, /*prettyPrint=*/true, binary))
     throw Error(path, "cannot serialize the glTF model");
   const std::string bytes = text.str();
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path, std::string("cannot create: ") + std::strerror(errno));
-  out.write(bytes.data(), std::streamsize(bytes.size()));
-  out.close();
-  if (!out) {
-    std::remove(path.c_str());
-    throw Error(path, "write failed");
-  }
+  writeFileAtomically(path, bytes);
 }
 
 }  // namespace lightlab

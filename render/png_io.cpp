@@ -9,6 +9,7 @@
 #include <limits>
 #include <new>
 
+#include "atomic_file.hpp"
 #include "error.hpp"
 
 // libpng reports errors by longjmp. The functions that call setjmp below keep no automatic objects
@@ -218,10 +219,9 @@ void writePng(const std::string& path, int width, int height, const std::vector<
   auto* base = const_cast<png_bytep>(rgba.data());  // libpng's row type is non-const; it only reads
   for (int y = 0; y < height; ++y) rows[std::size_t(y)] = base + std::size_t(y) * std::size_t(width) * 4;
 
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw Error(path, std::string("cannot create: ") + std::strerror(errno));
+  AtomicFile out(path);
   WriteJob job;
-  job.io.file = f;
+  job.io.file = out.file();
   job.width = width;
   job.height = height;
   job.rows = rows.data();
@@ -236,14 +236,9 @@ void writePng(const std::string& path, int width, int height, const std::vector<
   else
     setError(job.io, "out of memory");
   png_destroy_write_struct(&png, info ? &info : nullptr);
-  if (std::fclose(f) != 0 && ok) {
-    ok = false;
-    setError(job.io, std::strerror(errno));
-  }
-  if (!ok) {
-    std::remove(path.c_str());  // a half-written PNG is worse than none
-    throw Error(path, std::string("cannot write PNG: ") + job.io.error);
-  }
+  // On failure the temporary file goes and the previous PNG stays; never a half-written one.
+  if (!ok) throw Error(path, std::string("cannot write PNG: ") + job.io.error);
+  out.commit();
 }
 
 PngImage readPng(const std::string& path) {
