@@ -9,6 +9,7 @@ add_library(lightlab_ui STATIC
   orbit_camera.cpp
   panels.cpp
   probe.cpp
+  session_recovery.cpp
 )
 target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_ui

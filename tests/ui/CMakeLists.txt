@@ -5,6 +5,7 @@ add_executable(ui_logic_test
   editor_files_test.cpp
   orbit_camera_test.cpp
   probe_test.cpp
+  session_recovery_test.cpp
   undo_history_test.cpp
 )
 target_link_libraries(ui_logic_test PRIVATE lightlab_ui GTest::gtest_main lightlab_warnings)
