@@ -6,6 +6,16 @@ add_library(lightlab_render STATIC
   camera.cpp
   gltf_export.cpp
   gltf_loader.cpp
+  gltf/accessors.cpp
+  gltf/common.cpp
+  gltf/container.cpp
+  gltf/conversion.cpp
+  gltf/file_access.cpp
+  gltf/image_decoding.cpp
+  gltf/primitive_conversion.cpp
+  gltf/validation.cpp
+  gltf/validation_data.cpp
+  gltf/validation_structure.cpp
   normals.cpp
   offscreen.cpp
   png_io.cpp
