@@ -26,6 +26,8 @@ add_library(lightlab_render STATIC
 )
 target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lightlab_render PUBLIC LIGHTLAB_VERSION="${PROJECT_VERSION}")
+# Lets the library, and only the library, include the headers of its loader's steps (render/gltf/).
+target_compile_definitions(lightlab_render PRIVATE LIGHTLAB_RENDER_INTERNAL)
 target_link_libraries(lightlab_render
   PUBLIC glm::glm Threads::Threads
   PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "gltf/internal.hpp"
+
 namespace lightlab::gltf {
 
 /// An accessor resolved to bytes, every range of it checked to lie inside its buffer.

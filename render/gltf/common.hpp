@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "gltf/internal.hpp"
+
 namespace lightlab::gltf {
 
 constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "gltf/internal.hpp"
+
 namespace lightlab::gltf {
 
 /// Whether `bytes` are to be read as GLB: by extension or by magic.

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "gltf/internal.hpp"
+
 namespace lightlab::gltf {
 
 // tinygltf takes sizes as unsigned int; stay well below that and below what a desktop can hold.

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "gltf/internal.hpp"
+
 namespace lightlab::gltf {
 
 constexpr int kMaxImageSide = 16384;

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "gltf/internal.hpp"
 #include "gltf/validation.hpp"
 #include "scene.hpp"
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gltf/accessors.hpp"
+#include "gltf/internal.hpp"
 
 namespace lightlab::gltf {
 

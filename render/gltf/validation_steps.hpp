@@ -4,6 +4,7 @@
 #include <string>
 
 #include "error.hpp"
+#include "gltf/internal.hpp"
 #include "gltf/validation.hpp"
 
 namespace lightlab::gltf {
