@@ -16,6 +16,7 @@ namespace lightlab::gltf {
 /// buffer (read them through `accessors`), the node graph is a forest of bounded depth, and every float
 /// is finite except NORMALs (which conversion warns about). Conversion may still fail on what only its
 /// arithmetic shows: morphed positions, node transforms, the number of morphed copies.
+/// Points into `model`, which must outlive it.
 struct ValidatedModel {
   const tinygltf::Model* model = nullptr;
   std::vector<AccessorView> accessors;   // one per model accessor
