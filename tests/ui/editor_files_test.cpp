@@ -1,6 +1,7 @@
 #include "editor_files.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -49,7 +50,8 @@ TEST(RecentFiles, MostRecentFirstWithoutDuplicatesAndPersisted) {
 }
 
 TEST(ConfigDir, FollowsXdgConfigHome) {
-  const fs::path base = fs::temp_directory_path() / "lightlab_ui_xdg_test";
+  // Per process: test runs of other build trees may use the same temporary folder at the same time.
+  const fs::path base = fs::temp_directory_path() / ("lightlab_ui_xdg_test_" + std::to_string(::getpid()));
   ::setenv("XDG_CONFIG_HOME", base.c_str(), 1);
   const fs::path dir = editorConfigDir();
   EXPECT_EQ(dir, base / "lightlab");
