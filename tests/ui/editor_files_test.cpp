@@ -22,7 +22,7 @@ TEST(ScreenshotName, NumberedOnePastTheHighest) {
 }
 
 TEST(ScreenshotName, CountsTheFilesInTheFolder) {
-  const fs::path dir = fs::temp_directory_path() / "lightlab_ui_naming_test";
+  const fs::path dir = fs::temp_directory_path() / ("lightlab_ui_naming_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   EXPECT_EQ(nextScreenshotPath(dir, "duck").filename(), "duck_001.png");
@@ -39,7 +39,7 @@ TEST(RecentFiles, MostRecentFirstWithoutDuplicatesAndPersisted) {
   r.add("c.glb");
   r.add("d.glb");
   ASSERT_EQ(r.items(), (std::vector<std::string>{"d.glb", "c.glb", "a.glb"}));
-  const fs::path file = fs::temp_directory_path() / "lightlab_ui_recent_test.txt";
+  const fs::path file = fs::temp_directory_path() / ("lightlab_ui_recent_test_" + std::to_string(::getpid()) + ".txt");
   ASSERT_TRUE(r.save(file));
   RecentFiles back(3);
   back.load(file);
