@@ -392,12 +392,35 @@ TEST(Invariance, ScaleAndOffset) {
   for (std::size_t f = 0; f < fs.size(); ++f) ASSERT_LE(angleRad(fs[f], ff[f]), farTol) << f;
 }
 
-TEST(Invariance, BelowFloatResolutionIsStillFinite) {
-  // A 1e-3 sphere at 1e5 is below float resolution there (the spacing is 2^-7): triangles collapse,
-  // and the result must still be unit and finite.
+TEST(Invariance, BelowFloatResolutionEveryNormalIsTheFallback) {
+  // A 1e-3 sphere at 1e5 is below float resolution there: the spacing is 2^-7 and 1e5 is on the grid, so
+  // every vertex rounds to the same point and every triangle is degenerate. Each normal must then be the
+  // defined fallback, not merely some unit vector.
   const Mesh tiny = transformed(makeUvSphere(16, 32), 1e-3f, 1e5f);
+  for (const glm::vec3& p : tiny.positions) ASSERT_EQ(p, glm::vec3(1e5f));
   for (Weighting w : {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max}) {
-    for (const glm::vec3& n : vertexNormals(tiny.positions, tiny.indices, w)) ASSERT_TRUE(isUnitFinite(n));
+    for (const glm::vec3& n : vertexNormals(tiny.positions, tiny.indices, w))
+      ASSERT_EQ(n, kFallbackNormal) << name(w);
+  }
+}
+
+TEST(Invariance, CoarselyQuantizedSphereStillFollowsTheAnalyticNormals) {
+  // Radius 0.25 at 1e5: 32 grid steps of 2^-7, so each vertex moves by up to sqrt(3) * 2^-8 against edges
+  // about 6 steps long. The normals turn by that rounding, a few degrees, and no further (all +Z would be
+  // 90 degrees off on average): bounds 1.5x those measured.
+  const Mesh unit = makeUvSphere(16, 32);
+  const Mesh coarse = transformed(unit, 0.25f, 1e5f);
+  const Bound bounds[4] = {
+      {Weighting::Uniform, 7.5, 3.6},  // measured 4.9394, 2.3550
+      {Weighting::Area, 6.7, 3.3},     // 4.4094, 2.1928
+      {Weighting::Angle, 7.4, 3.6},    // 4.9265, 2.3929
+      {Weighting::Max, 7.7, 3.8},      // 5.0823, 2.4793
+  };
+  for (const Bound& b : bounds) {
+    const ErrorStats e = errors(vertexNormals(coarse.positions, coarse.indices, b.w), unit.normals);
+    std::printf("quantized %-7s max %.4f deg  mean %.4f deg\n", name(b.w), e.maxDeg, e.meanDeg);
+    EXPECT_LE(e.maxDeg, b.maxDeg) << name(b.w);
+    EXPECT_LE(e.meanDeg, b.meanDeg) << name(b.w);
   }
 }
 
