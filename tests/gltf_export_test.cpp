@@ -258,8 +258,18 @@ TEST(GltfExport, VertexModeKeepsVertexOrder) {
   EXPECT_EQ(readIndices(m, p.indices), scene.meshes[0].indices);
   const tinygltf::Accessor& pa = m.accessors[std::size_t(p.attributes.at("POSITION"))];
   EXPECT_EQ(pa.maxValues, (std::vector<double>{1, 1, 1}));
-  for (const auto& n : readAccessor<float, 3>(m, p.attributes.at("NORMAL")))
-    EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+  // The normals in use, computed here: uniform weighting (the default) averages the unit face normals
+  // of the triangles at each vertex, so 0 and 2 (on the fold) take both faces', 1 and 3 their own face's.
+  const std::vector<glm::vec3>& q = scene.meshes[0].positions;
+  const glm::vec3 flat = glm::normalize(glm::cross(q[1] - q[0], q[2] - q[0]));    // (0, 0, 1)
+  const glm::vec3 folded = glm::normalize(glm::cross(q[2] - q[0], q[3] - q[0]));  // (1, -1, 1) / sqrt 3
+  const glm::vec3 both = glm::normalize(flat + folded);
+  const glm::vec3 want[4] = {both, flat, both, folded};
+  const auto normals = readAccessor<float, 3>(m, p.attributes.at("NORMAL"));
+  ASSERT_EQ(normals.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(normals[i][c], want[i][c], 1e-6f) << "vertex " << i << " axis " << c;
 }
 
 TEST(GltfExport, OptionalAttributesAreLeftOut) {
