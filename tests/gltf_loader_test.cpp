@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "error.hpp"
+#include "gltf_raw.hpp"
 
 namespace lightlab {
 namespace {
@@ -404,10 +405,46 @@ TEST(GltfLoader, DefaultSceneIsHonoured) {
   ASSERT_EQ(scene.meshes.size(), 1u);
 }
 
+// The bind pose computed from the file's own data: each vertex skinned by its joints' world matrices
+// times their inverse bind matrices, by its weights (glTF ignores the skinned node's own transform).
 TEST(GltfLoader, SkinnedMeshDrawnInBindPose) {
-  const Scene scene = loadScene(valid("RiggedSimple.gltf"));
-  EXPECT_FALSE(scene.instances.empty());
-  EXPECT_GT(scene.triangleCount(), 0u);
+  const std::string path = valid("RiggedSimple.gltf");
+  const test::RawGltf raw(path);
+  const auto& attributes = raw.json["meshes"][0]["primitives"][0]["attributes"];
+  const auto positions = raw.accessor<3>(attributes["POSITION"]);
+  const auto joints = raw.accessor<4>(attributes["JOINTS_0"]);
+  const auto weights = raw.accessor<4>(attributes["WEIGHTS_0"]);
+  const auto& skin = raw.json["skins"][0];
+  const auto inverseBind = raw.accessor<16>(skin["inverseBindMatrices"]);
+  const std::vector<glm::dmat4> world = raw.worldMatrices();
+  std::vector<glm::dmat4> jointMatrix;
+  for (std::size_t k = 0; k < inverseBind.size(); ++k) {
+    glm::dmat4 ibm;
+    for (int i = 0; i < 16; ++i) ibm[i / 4][i % 4] = inverseBind[k][std::size_t(i)];
+    jointMatrix.push_back(world[skin["joints"][k].get<std::size_t>()] * ibm);
+  }
+
+  const Scene scene = loadScene(path);
+  ASSERT_EQ(scene.instances.size(), 1u);
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  const Mesh& mesh = scene.meshes[0];
+  ASSERT_EQ(mesh.positions.size(), positions.size());
+  EXPECT_EQ(mesh.indices.size(), 564u);
+  const glm::dmat4 placed(scene.instances[0].world);
+  double worst = 0.0;
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    const glm::dvec4 p(positions[v][0], positions[v][1], positions[v][2], 1.0);
+    glm::dvec4 want(0.0);
+    for (std::size_t c = 0; c < 4; ++c) want += weights[v][c] * (jointMatrix[std::size_t(joints[v][c])] * p);
+    const glm::dvec4 got = placed * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0);
+    worst = std::max(worst, glm::length(glm::dvec3(got) - glm::dvec3(want)));
+  }
+  // The file's matrices are float and its rest pose a hair off the bind pose (joint 3 turned by 0.002
+  // rad): within 1e-3 of the 9.15-long cylinder.
+  EXPECT_LT(worst, 1e-3);
+  // Stood up by the root's Z-up to Y-up matrix: the cylinder's length lies along world Y.
+  EXPECT_NEAR(scene.bounds.min.y, -4.575, 1e-3);
+  EXPECT_NEAR(scene.bounds.max.y, 4.575, 1e-3);
 }
 
 TEST(GltfLoader, GlbWithBinChunkLoads) {
@@ -481,8 +518,19 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(GltfLoader, AccessorOverflowNamesTheNeed) {
-  const std::string message = loadError(invalid("accessor__alignment.gltf"));
-  EXPECT_FALSE(message.empty());
+  // The corpus file's buffer has no uri, which stops the load before its accessors are read.
+  const std::string path = invalid("accessor__alignment.gltf");
+  EXPECT_EQ(loadError(path), path + ": buffer 0 has no uri (only a .glb may omit it)");
+  // Given its 28 bytes, its last accessor alone (10 SHORT VEC3s in a 16-byte view) overflows by the
+  // amount computed here: 10 elements x 3 components x 2 bytes = 60.
+  std::ifstream in(path);
+  nlohmann::json gltf = nlohmann::json::parse(in);
+  gltf["buffers"][0]["uri"] = "data:application/octet-stream;base64," + std::string(36, 'A') + "AA==";
+  gltf["accessors"] = nlohmann::json::array({gltf["accessors"][3]});
+  const std::string withData = (scratchDir() / "alignment_with_data.gltf").string();
+  std::ofstream(withData) << gltf.dump();
+  EXPECT_EQ(loadError(withData), withData + ": accessor 0 needs " + std::to_string(10 * 3 * 2) +
+                                     " bytes (offset 0, 10 elements, stride 6) but bufferView 0 holds 16");
 }
 
 TEST(GltfLoader, MissingFileIsAClearError) {
