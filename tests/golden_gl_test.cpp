@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "builtin_models.hpp"
 #include "gl_test_util.hpp"
@@ -26,6 +27,7 @@ struct GoldenCase {
   const char* name;
   const char* model;
   Settings (*settings)();
+  glm::vec3 scale{1.0f};  ///< the instance's world matrix: a non-uniform one shows the normal matrix
 };
 
 Settings base() {
@@ -77,6 +79,13 @@ Settings planeCosine() {
   s.light.direction = {0.6f, 0.0f, -0.8f};
   return s;
 }
+// Lit from the upper left and the front, so the normals' X component (which the two normal matrices
+// scale apart) decides the shading across the stretched sphere.
+Settings sphereStretched() {
+  Settings s = base();
+  s.light.direction = {1.0f, -0.5f, -1.0f};
+  return s;
+}
 Settings sphereNormalsView() {
   Settings s = base();
   s.view = ViewMode::Normals;
@@ -92,16 +101,28 @@ const GoldenCase kCases[] = {
     {"torus_gouraud", "torus", torusGouraud},
     {"plane_cosine", "plane:32", planeCosine},
     {"sphere_normals_view", "sphere", sphereNormalsView},
+    {"sphere_stretched", "sphere", sphereStretched, {3.0f, 1.0f, 1.0f}},
 };
+
+Scene sceneOf(const GoldenCase& c) {
+  Scene scene = makeBuiltin(c.model);
+  if (c.scale != glm::vec3(1.0f)) {
+    for (MeshInstance& inst : scene.instances) inst.world = glm::scale(glm::mat4(1.0f), c.scale) * inst.world;
+    scene.bounds = computeWorldBounds(scene);
+  }
+  return scene;
+}
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(Golden, MatchesBaseline) {
   const GoldenCase& c = GetParam();
-  const Scene scene = makeBuiltin(c.model);
+  const Scene scene = sceneOf(c);
   const Settings settings = c.settings();
   const std::vector<std::uint8_t> actual = test::render(scene, settings);
   const int w = settings.output.width, h = settings.output.height;
+  // The golden tolerance lets 0.5% of the pixels go wrong; a black speckle must not be among them.
+  EXPECT_GT(test::expectAboveAmbientFloor(scene, settings, actual, c.name), std::size_t(w) * h / 20);
 
   const std::filesystem::path golden =
       std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / (std::string(c.name) + ".png");
@@ -139,6 +160,36 @@ TEST_P(Golden, MatchesBaseline) {
                   << kPixelTolerance << ", worst " << worst << "; render " << actualPath
                   << ", diff beside it";
   }
+}
+
+// The stretched sphere's baseline can see the normal matrix: the seed's shortcut (the world matrix
+// itself) turns the normals towards X by up to 53 degrees, which must show over most of the surface
+// (more than 16/255 off; the golden tolerance allows 0.5% of pixels).
+TEST(GoldenNormalMatrix, WorldMatrixRendersVisiblyDifferentFromTheStretchedBaseline) {
+  const GoldenCase& c = kCases[std::size(kCases) - 1];
+  ASSERT_EQ(std::string(c.name), "sphere_stretched");
+  const std::filesystem::path golden = std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / "sphere_stretched.png";
+  ASSERT_TRUE(std::filesystem::exists(golden)) << "the Golden test writes it";
+  const PngImage baseline = readPng(golden.string());
+  const Scene scene = sceneOf(c);
+  Settings seeds = c.settings();
+  ASSERT_EQ(seeds.normalMatrix, NormalMatrixMode::InverseTranspose);
+  seeds.normalMatrix = NormalMatrixMode::World;
+  const std::vector<std::uint8_t> img = test::render(scene, seeds);
+  ASSERT_EQ(img.size(), baseline.rgba.size());
+  const std::vector<std::uint8_t> mask = test::coverageMask(scene, seeds, img);
+  std::size_t covered = 0, changed = 0;
+  for (std::size_t p = 0; p < mask.size(); ++p) {
+    if (!mask[p]) continue;
+    ++covered;
+    int d = 0;
+    for (int ch = 0; ch < 3; ++ch)
+      d = std::max(d, std::abs(int(img[p * 4 + ch]) - int(baseline.rgba[p * 4 + ch])));
+    if (d > 16) ++changed;
+  }
+  ASSERT_GT(covered, mask.size() / 10);
+  // 81% measured: the seed's matrix moves the terminator to the middle of the stretched sphere.
+  EXPECT_GT(double(changed) / double(covered), 0.5) << changed << " of " << covered << " pixels";
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinScenes, Golden, ::testing::ValuesIn(kCases),
