@@ -51,16 +51,10 @@ TEST_P(CorpusRender, LoadsAndDrawsWithoutBlackSpeckles) {
   for (NormalMode mode : {NormalMode::File, NormalMode::Face, NormalMode::Vertex}) {
     s.normals.mode = mode;
     const std::vector<std::uint8_t> img = test::render(scene, s);
-    std::size_t covered = 0;
-    for (std::size_t i = 0; i < img.size(); i += 4) {
-      if (img[i + 3] == 0) continue;
-      ++covered;
-      // Surface colour can be dark (a texture, vertex colours), so only assert that the pixel is not
-      // the exact black a NaN gives unless the material makes it so: at least one channel lit.
-      ASSERT_TRUE(img[i] > 0 || img[i + 1] > 0 || img[i + 2] > 0)
-          << GetParam() << " mode " << toString(mode) << ": black pixel " << (i / 4) % 96 << ","
-          << (i / 4) / 96;
-    }
+    // The floor is the darkest surface the materials allow (texture, factor, vertex colours) times the
+    // ambient term: a NaN or zero normal's black falls below it unless the material is that dark.
+    const std::size_t covered =
+        test::expectAboveAmbientFloor(scene, s, img, GetParam() + " mode " + toString(mode));
     if (scene.triangleCount() > 0) {
       EXPECT_GT(covered, 0u) << GetParam() << " drew nothing in mode " << toString(mode);
     }
