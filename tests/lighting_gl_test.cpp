@@ -109,6 +109,57 @@ INSTANTIATE_TEST_SUITE_P(
         LightCase{"UnnormalizedDirection", makeLight({0, 0, -5}, 0.1f, 0.6f)}),
     [](const ::testing::TestParamInfo<LightCase>& param) { return param.param.name; });
 
+// The facing quad with its left edge's normals turned by -theta about Y and its right edge's by +theta:
+// the normal varies across it, so per-fragment and per-vertex shading part by an amount known here.
+// Per fragment the interpolated normal (sin theta (2t - 1), 0, cos theta) is renormalized before the
+// cosine; per vertex the two edges' cosines are interpolated. Without the renormalization the fragment
+// shader would give cos theta at the midpoint, where the true value is 1 for a head-on light.
+TEST(Lighting, VaryingNormalsSeparateFragmentFromVertexShadingByTheComputedAmount) {
+  const glm::vec3 c[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  const float theta = glm::radians(50.0f), phi = glm::radians(20.0f);
+  const glm::vec3 left(-std::sin(theta), 0, std::cos(theta)), right(std::sin(theta), 0, std::cos(theta));
+  Scene scene = quadScene(c, left);
+  scene.meshes[0].normals = {left, right, right, left};
+  // Light travelling so that -direction = (sin phi, 0, cos phi): cos(theta + phi) at the left edge,
+  // cos(theta - phi) at the right, both lit.
+  const DirectionalLight light = makeLight({-std::sin(phi), 0, -std::cos(phi)}, 0.1f, 0.8f);
+  const glm::dvec3 toLight(std::sin(phi), 0, std::cos(phi));
+  auto value = [&](double cosTheta) { return int(std::lround((0.1 + 0.8 * cosTheta) * 255.0)); };
+  // The camera at z = 4 looking at the quad head-on: a pixel's centre is at x = ndc * 4 tan(22.5 deg).
+  const double halfWidth = 4.0 * std::tan(glm::radians(22.5));
+  const int row = kSize / 2;
+  Settings s = headOnCamera(light);
+  s.shading = Shading::Fragment;
+  const std::vector<std::uint8_t> fragment = test::render(scene, s);
+  s.shading = Shading::Vertex;
+  const std::vector<std::uint8_t> vertex = test::render(scene, s);
+  int checked = 0;
+  for (int px = 0; px < kSize; ++px) {
+    const double x = ((px + 0.5) / kSize * 2.0 - 1.0) * halfWidth;
+    if (std::abs(x) > 0.9) continue;  // clear of the quad's edges
+    const double t = 0.5 * (x + 1.0);
+    const glm::dvec3 n = (1.0 - t) * glm::dvec3(left) + t * glm::dvec3(right);
+    const int wantFragment = value(glm::dot(glm::normalize(n), toLight));
+    const int wantVertex =
+        value((1.0 - t) * glm::dot(glm::dvec3(left), toLight) + t * glm::dot(glm::dvec3(right), toLight));
+    EXPECT_LE(std::abs(test::pixel(fragment, kSize, px, row).x - wantFragment), 1)
+        << "fragment, pixel " << px << ": want " << wantFragment;
+    EXPECT_LE(std::abs(test::pixel(vertex, kSize, px, row).x - wantVertex), 1)
+        << "vertex, pixel " << px << ": want " << wantVertex;
+    ++checked;
+  }
+  EXPECT_GT(checked, 25);
+  // At the midpoint the renormalized normal is +Z, so fragment shading gives cos phi = 0.940 and vertex
+  // shading the mean of cos 70 and cos 30 degrees, 0.604: 0.8 * 0.336 * 255 = 68 levels apart.
+  const double mid = 0.8 * (std::cos(phi) - 0.5 * (std::cos(theta + phi) + std::cos(theta - phi))) * 255.0;
+  EXPECT_NEAR(mid, 68.5, 1.0);
+  // Pixels 31 and 32 straddle x = 0 symmetrically; vertex shading is linear in x, fragment flat there.
+  auto at = [&](const std::vector<std::uint8_t>& img) {
+    return 0.5 * (test::pixel(img, kSize, kSize / 2 - 1, row).x + test::pixel(img, kSize, kSize / 2, row).x);
+  };
+  EXPECT_NEAR(at(fragment) - at(vertex), mid, 1.5);
+}
+
 TEST(Lighting, BaseColorFactorMultipliesTheSurface) {
   const DirectionalLight light = makeLight({kS45, 0, -kS45}, 0.2f, 0.7f);
   const glm::vec4 base(0.8f, 0.6f, 0.4f, 1.0f);
@@ -145,7 +196,9 @@ TEST(Lighting, SrgbDecodesTexturesAndEncodesTheOutput) {
   Settings s = headOnCamera(light);
 
   auto decode = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
-  auto encode = [](float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; };
+  auto encode = [](float c) {
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  };
   const float factor = 0.1f + 0.8f * kS45;
   glm::ivec3 want;
   for (int c = 0; c < 3; ++c)
