@@ -1,7 +1,8 @@
 // The accuracy measurements against expectations computed here: the analytic sphere for the normal
-// weightings, the normal-matrix formula by hand, MSAA converging on a scene with edges, and the two
-// shading modes agreeing where the lighting is constant. Costs are only checked to be real numbers:
-// timing belongs to the benchmarks.
+// weightings, the normal-matrix formula by hand and the ellipsoid's analytic normals, MSAA converging on
+// a scene with edges, the two shading modes agreeing where the lighting is constant and parting by the
+// computed amount where the normal varies. Costs are checked for order between structurally different
+// work in the same run (many times the triangles or instances, 4x the samples), never against a clock.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,6 +48,8 @@ void expectSane(const AccuracyReport& r) {
       SCOPED_TRACE(std::string(toString(o.option)) + " " + c.name);
       EXPECT_TRUE(std::isfinite(c.costMs));
       EXPECT_GT(c.costMs, 0.0);
+      // Every cost here is one frame or one mesh build at 160x120 on small scenes: a second is far out.
+      EXPECT_LT(c.costMs, 1000.0);
       if (!c.error.measured) continue;
       EXPECT_TRUE(std::isfinite(c.error.mean) && std::isfinite(c.error.max));
       EXPECT_GE(c.error.mean, 0.0);
@@ -109,9 +112,19 @@ TEST(Accuracy, WorldNormalMatrixErrorUnderNonUniformScaleMatchesTheFormula) {
   const AccuracyChoice& world = choice(r, AccuracyOption::NormalMatrix, "world");
   EXPECT_NEAR(world.error.max, expected, 0.5);
   EXPECT_FALSE(world.current);
+  EXPECT_EQ(world.error.samples, scene.meshes[0].normals.size());
   const AccuracyChoice& it = choice(r, AccuracyOption::NormalMatrix, "inverse-transpose");
   EXPECT_TRUE(it.reference && it.current);
-  EXPECT_EQ(it.error.max, 0.0);
+  // The reference itself is right: the stretched sphere is the ellipsoid (x/3)^2 + y^2 + z^2 = 1, whose
+  // analytic normal at the image of the unit sphere's point p is the gradient, along (p.x / 3, p.y, p.z).
+  const glm::mat3 nm = normalMatrix(scene.instances[0].world, NormalMatrixMode::InverseTranspose);
+  double worst = 0.0;
+  for (const glm::vec3& p : scene.meshes[0].positions) {
+    const glm::dvec3 got(nm * p), want(p.x / 3.0, p.y, p.z);
+    worst =
+        std::max(worst, glm::degrees(std::atan2(glm::length(glm::cross(got, want)), glm::dot(got, want))));
+  }
+  EXPECT_LT(worst, 1e-4);
 }
 
 TEST(Accuracy, WorldNormalMatrixIsExactUnderRotationAndUniformScale) {
@@ -146,14 +159,53 @@ TEST(Accuracy, MsaaErrorDoesNotGrowWithMoreSamples) {
   EXPECT_TRUE(msaa->choices[0].current);
 }
 
+// Covered pixels of `scene` at the measurement's size, counted from the colour buffer's alpha over a
+// transparent background (the measurement counts them from depth).
+std::size_t coveredPixels(const Scene& scene, Settings s) {
+  s.output.width = small().width;
+  s.output.height = small().height;
+  s.output.background = {0, 0, 0, 0};
+  const std::vector<std::uint8_t> img = test::render(scene, s);
+  std::size_t n = 0;
+  for (std::size_t i = 3; i < img.size(); i += 4) n += img[i] == 255;
+  return n;
+}
+
+// Four samples a pixel, resolved, against one, timed in the same run: llvmpipe shades and stores every
+// sample, about 2.5x the work, so the order holds on a noisy machine when each cost is a median of
+// enough frames of a frame large enough to dwarf the fixed overhead.
+TEST(Accuracy, FourSamplesCostMoreThanOne) {
+  test::ensureContext();
+  AccuracyOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.frames = 7;
+  o.runs = 1;
+  o.msaaChoices = {0, 4};
+  Settings s;
+  s.camera.automatic = false;
+  s.camera.eye = {2.5f, 2.0f, 3.5f};
+  const AccuracyReport r = measureAccuracy(makeBuiltin("cube"), s, o);
+  const AccuracyChoice& none = choice(r, AccuracyOption::Msaa, "0");
+  const AccuracyChoice& four = choice(r, AccuracyOption::Msaa, "4");
+  EXPECT_GT(four.costMs, none.costMs);
+}
+
 TEST(Accuracy, VertexShadingEqualsFragmentShadingOnAUniformlyLitQuadOnly) {
   Settings s;
   s.light.direction = {0.3f, -0.4f, -1.0f};
-  const AccuracyReport flat = measure(makeBuiltin("plane"), s);
+  const Scene plane = makeBuiltin("plane");
+  const AccuracyReport flat = measure(plane, s);
   const AccuracyChoice& v = choice(flat, AccuracyOption::Shading, "vertex");
   ASSERT_TRUE(v.error.measured);
   EXPECT_LE(v.error.max, 1.0);
-  EXPECT_EQ(choice(flat, AccuracyOption::Shading, "fragment").error.max, 0.0);
+  // Both are taken over exactly the covered pixels.
+  const std::size_t covered = coveredPixels(plane, s);
+  EXPECT_GT(covered, std::size_t(small().width * small().height / 4));
+  EXPECT_EQ(v.error.samples, covered);
+  const AccuracyChoice& f = choice(flat, AccuracyOption::Shading, "fragment");
+  EXPECT_TRUE(f.reference && f.current && !v.reference);
+  EXPECT_EQ(f.error.samples, covered);
 
   // A coarse sphere: Gouraud interpolates colours across big triangles, so the two differ.
   const AccuracyReport coarse = measure(makeBuiltin("sphere:60"), s);
@@ -161,6 +213,68 @@ TEST(Accuracy, VertexShadingEqualsFragmentShadingOnAUniformlyLitQuadOnly) {
   ASSERT_TRUE(cv.error.measured);
   EXPECT_GT(cv.error.max, 0.0);
   EXPECT_GT(cv.error.mean, 0.0);
+}
+
+// A square whose left edge's normals are turned by -theta about Y and right edge's by +theta, lit head
+// on: per fragment the cosine of the renormalized interpolated normal, sqrt-shaped across the square;
+// per vertex cos theta throughout. Their difference, computed here along t, is what the measurement
+// must report: largest at the centre, 0.8 * 255 * (1 - cos theta), and its mean over t.
+TEST(Accuracy, ShadingErrorOnVaryingNormalsIsTheComputedDifference) {
+  const float theta = glm::radians(40.0f);
+  const glm::vec3 left(-std::sin(theta), 0, std::cos(theta)), right(std::sin(theta), 0, std::cos(theta));
+  Scene scene;
+  Mesh m;
+  m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  m.normals = {left, right, right, left};
+  m.indices = {0, 1, 2, 0, 2, 3};
+  scene.meshes.push_back(m);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  scene.bounds = computeWorldBounds(scene);
+  Settings s;
+  s.light.direction = {0, 0, -1};
+  s.light.ambientIntensity = 0.1f;
+  s.light.diffuseIntensity = 0.8f;
+
+  double maxDiff = 0.0, sum = 0.0;
+  constexpr int kSteps = 10000;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double u = 2.0 * k / kSteps - 1.0;  // 2t - 1
+    const double fragment =
+        std::cos(theta) / std::sqrt(std::pow(std::cos(theta), 2) + std::pow(u * std::sin(theta), 2));
+    const double d = 0.8 * 255.0 * (fragment - std::cos(theta));
+    maxDiff = std::max(maxDiff, d);
+    sum += d;
+  }
+  EXPECT_NEAR(maxDiff, 0.8 * 255.0 * (1.0 - std::cos(theta)), 1e-9);  // 47.7
+  const AccuracyReport r = measure(scene, s);
+  const AccuracyChoice& v = choice(r, AccuracyOption::Shading, "vertex");
+  ASSERT_TRUE(v.error.measured);
+  EXPECT_EQ(v.error.samples, coveredPixels(scene, s));
+  // Each pixel's difference is of two rounded values: within a level of the exact one.
+  EXPECT_NEAR(v.error.max, maxDiff, 1.5);
+  EXPECT_NEAR(v.error.mean, sum / (kSteps + 1), 1.0);
+}
+
+// Costs, in the same run, of work that differs by orders of magnitude, so no noise can swap them.
+TEST(Accuracy, CostsGrowWithTheWorkTheyTime) {
+  // buildShadedMesh on 1000 times the triangles.
+  const AccuracyReport fewTriangles = measure(makeBuiltin("sphere:200"));
+  const AccuracyReport manyTriangles = measure(makeBuiltin("sphere:200000"));
+  for (const char* w : {"uniform", "angle"})
+    EXPECT_GT(choice(manyTriangles, AccuracyOption::Weighting, w).costMs,
+              10.0 * choice(fewTriangles, AccuracyOption::Weighting, w).costMs)
+        << w;
+  // The normal matrices of 200 instances against one's.
+  Scene crowd = makeBuiltin("sphere:200");
+  for (int i = 1; i < 200; ++i)
+    crowd.instances.push_back(
+        {0, glm::translate(glm::mat4(1.0f), glm::vec3(float(i % 20), float(i / 20), 0))});
+  crowd.bounds = computeWorldBounds(crowd);
+  const AccuracyReport many = measure(crowd);
+  for (const char* mode : {"inverse-transpose", "world"})
+    EXPECT_GT(choice(many, AccuracyOption::NormalMatrix, mode).costMs,
+              20.0 * choice(fewTriangles, AccuracyOption::NormalMatrix, mode).costMs)
+        << mode;
 }
 
 TEST(Accuracy, RestoresTheBoundFramebufferAndViewport) {
