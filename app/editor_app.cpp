@@ -23,6 +23,7 @@
 #include "accuracy_panel.hpp"
 #include "arcball.hpp"
 #include "camera.hpp"
+#include "commands.hpp"
 #include "dialogs.hpp"
 #include "editor_files.hpp"
 #include "error.hpp"
@@ -45,6 +46,18 @@ namespace lightlab {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The queue passes GLFW's codes through as ui/input_event.hpp's.
+static_assert(kKeyA == GLFW_KEY_A && kKeyZ == GLFW_KEY_Z && kKey1 == GLFW_KEY_1 && kKey5 == GLFW_KEY_5);
+static_assert(kKeyEscape == GLFW_KEY_ESCAPE && kKeyRight == GLFW_KEY_RIGHT && kKeyLeft == GLFW_KEY_LEFT &&
+              kKeyDown == GLFW_KEY_DOWN && kKeyUp == GLFW_KEY_UP && kKeyF1 == GLFW_KEY_F1 &&
+              kKeyF12 == GLFW_KEY_F12);
+static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL);
+static_assert(kMouseLeft == GLFW_MOUSE_BUTTON_LEFT && kMouseRight == GLFW_MOUSE_BUTTON_RIGHT &&
+              kMouseMiddle == GLFW_MOUSE_BUTTON_MIDDLE);
+static_assert(int(InputAction::Release) == GLFW_RELEASE && int(InputAction::Press) == GLFW_PRESS &&
+              int(InputAction::Repeat) == GLFW_REPEAT);
+
 using Clock = std::chrono::steady_clock;
 
 /// One undoable step: the settings minus the camera (views are not edits), plus the light's
@@ -65,11 +78,9 @@ struct EditState {
   }
 };
 
-/// Input as it arrived, replayed after ImGui's NewFrame so its capture flags are current.
-struct InputEvent {
-  enum Kind { Button, Move, Scroll, Key } kind;
-  int button = 0, action = 0, mods = 0, key = 0, scancode = 0;
-  double x = 0.0, y = 0.0;
+/// A key release held back for ImGui until after the next NewFrame.
+struct HeldRelease {
+  int key = 0, scancode = 0, mods = 0;
 };
 
 enum class DragMode { None, Orbit, Pan, Light };
@@ -112,7 +123,7 @@ bool isModelPath(const std::string& path) {
   return ext != ".json" && ext != ".png";
 }
 
-class Editor {
+class Editor : public CommandHost {
  public:
   explicit Editor(const EditorOptions& options) : m_options(options), m_history(EditState{}) {}
   ~Editor();
@@ -135,9 +146,26 @@ class Editor {
 
   void frame();
   void processInput();
-  void handleKey(const InputEvent& e);
   void buildUi();
   void menuBar();
+
+  // CommandHost: what the command table asks of the editor.
+  void undo() override;
+  void redo() override;
+  bool canUndo() const override { return m_history.canUndo(); }
+  bool canRedo() const override { return m_history.canRedo(); }
+  void openModelDialog() override { m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : ""); }
+  void openModel(const std::string& source) override { loadModel(source); }
+  std::vector<std::string> recentFiles() const override { return m_recent.items(); }
+  void saveSetup() override;
+  void saveSetupAs() override;
+  void loadSetupDialog() override { m_loadDialog.open("Load light setup", "Load", m_settingsPath); }
+  void exportDialog() override;
+  void screenshot() override { m_shotRequested = true; }
+  void frameModel() override { frameScene(); }
+  void resetCamera() override;
+  void closeDialogs() override;
+  void quit() override { m_quit = true; }
   void sidebar();
   void dialogs();
   void messageOverlay();
@@ -154,8 +182,6 @@ class Editor {
   void exportModel(const std::string& path);
   void takeScreenshot();
   void frameScene();
-  void undo();
-  void redo();
   void setMessage(const std::string& text, bool error);
   void addRecent(const std::string& path);
 
@@ -192,14 +218,15 @@ class Editor {
   double m_lastPressTime = -1.0;
   std::vector<InputEvent> m_events;
   std::vector<int> m_pressedSinceFrame;
-  std::vector<InputEvent> m_deferredReleases;
+  std::vector<HeldRelease> m_deferredReleases;
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
 
   float m_menuHeight = 19.0f, m_panelWidth = 360.0f;
   float m_viewportW = 1.0f, m_viewportH = 1.0f;
 
-  bool m_showHelp = false, m_showProbe = false, m_showScreenshot = false, m_quit = false;
+  EditorWindows m_windows;
+  bool m_quit = false;
   PathDialog m_openDialog, m_loadDialog, m_saveDialog, m_exportDialog;
   ScreenshotOptions m_shot;
   bool m_shotRequested = false;
@@ -216,7 +243,6 @@ class Editor {
   const Scene* m_probeScene = nullptr;
 
   // Accuracy & cost: measured on request, after the frame that shows "measuring..." is on screen.
-  bool m_showAccuracy = false;
   AccuracyPanelState m_accuracy;
   int m_accuracyWaitFrames = 0;
   Settings m_accuracySettings;
@@ -326,10 +352,11 @@ void Editor::onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   glfwGetCursorPos(w, &x, &y);
   InputEvent ev{InputEvent::Button};
   ev.button = button;
-  ev.action = action;
+  ev.action = InputAction(action);
   ev.mods = mods;
   ev.x = x;
   ev.y = y;
+  ev.time = glfwGetTime();
   e->m_events.push_back(ev);
   e->m_framesToDraw = 3;
 }
@@ -339,6 +366,8 @@ void Editor::onCursorPos(GLFWwindow* w, double x, double y) {
   InputEvent ev{InputEvent::Move};
   ev.x = x;
   ev.y = y;
+  if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS)
+    ev.mods = kModShift;
   e->m_events.push_back(ev);
   e->m_framesToDraw = 3;
 }
@@ -358,20 +387,18 @@ void Editor::onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
   // (fast typists, xdotool) would never reach it: hold such a release until after the next NewFrame.
   auto& pressed = e->m_pressedSinceFrame;
   if (action == GLFW_RELEASE && std::find(pressed.begin(), pressed.end(), key) != pressed.end()) {
-    InputEvent release{InputEvent::Key};
-    release.key = key;
-    release.scancode = scancode;
-    release.action = action;
-    release.mods = mods;
-    e->m_deferredReleases.push_back(release);
+    e->m_deferredReleases.push_back({key, scancode, mods});
   } else {
     ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
   }
   if (action == GLFW_PRESS) pressed.push_back(key);
   InputEvent ev{InputEvent::Key};
   ev.key = key;
-  ev.scancode = scancode;
-  ev.action = action;
+  // Letters by what the layout prints on the key, so Z is Z on a German keyboard too.
+  if (const char* name = glfwGetKeyName(key, scancode)) {
+    if (name[0] >= 'a' && name[0] <= 'z' && name[1] == '\0') ev.key = GLFW_KEY_A + (name[0] - 'a');
+  }
+  ev.action = InputAction(action);
   ev.mods = mods;
   self(w)->m_events.push_back(ev);
   self(w)->m_framesToDraw = 3;
@@ -438,8 +465,8 @@ void Editor::frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   m_pressedSinceFrame.clear();
-  for (const InputEvent& r : m_deferredReleases)
-    ImGui_ImplGlfw_KeyCallback(m_window, r.key, r.scancode, r.action, r.mods);
+  for (const HeldRelease& r : m_deferredReleases)
+    ImGui_ImplGlfw_KeyCallback(m_window, r.key, r.scancode, GLFW_RELEASE, r.mods);
   if (!m_deferredReleases.empty()) m_framesToDraw = std::max(m_framesToDraw, 2);
   m_deferredReleases.clear();
 
@@ -507,20 +534,20 @@ void Editor::processInput() {
     const glm::vec2 p(float(e.x), float(e.y));
     switch (e.kind) {
       case InputEvent::Button: {
-        if (e.action == GLFW_PRESS) {
+        if (e.action == InputAction::Press) {
           if (m_drag != DragMode::None || io.WantCaptureMouse || !inViewport(p)) break;
           m_mouse = p;
-          if (e.button == GLFW_MOUSE_BUTTON_LEFT) {
+          if (e.button == kMouseLeft) {
             const CameraMatrices cam = camera();
             m_layout = layoutGizmo(cam.view, cam.proj, viewportOrigin(), viewportSize(),
                                    m_scene ? m_scene->bounds : Bounds{}, m_settings.light.direction);
             const bool onHandle = m_gizmo.overHandle(m_layout, p);
-            if (onHandle || (e.mods & GLFW_MOD_CONTROL)) {
+            if (onHandle || (e.mods & kModCtrl)) {
               m_gizmo.begin(m_layout, p, m_settings.light.direction, onHandle);
               m_drag = DragMode::Light;
               break;
             }
-            const double now = glfwGetTime();
+            const double now = e.time;
             const bool doubleClick = now - m_lastPressTime < 0.35 && glm::length(p - m_lastPress) < 6.0f;
             m_lastPressTime = doubleClick ? -1.0 : now;
             m_lastPress = p;
@@ -531,10 +558,10 @@ void Editor::processInput() {
               break;
             }
             m_drag = DragMode::Orbit;
-          } else if (e.button == GLFW_MOUSE_BUTTON_RIGHT || e.button == GLFW_MOUSE_BUTTON_MIDDLE) {
+          } else if (e.button == kMouseRight || e.button == kMouseMiddle) {
             m_drag = DragMode::Pan;
           }
-        } else if (e.action == GLFW_RELEASE) {
+        } else if (e.action == InputAction::Release) {
           if (m_drag == DragMode::Light) m_gizmo.end();
           m_drag = DragMode::None;
         }
@@ -547,9 +574,7 @@ void Editor::processInput() {
         } else if (m_drag == DragMode::Pan) {
           m_orbit.pan(d.x, d.y, m_viewportH);
         } else if (m_drag == DragMode::Light) {
-          const bool snap = glfwGetKey(m_window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                            glfwGetKey(m_window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-          m_settings.light.direction = m_gizmo.drag(p, snap);
+          m_settings.light.direction = m_gizmo.drag(p, e.mods & kModShift);
         }
         m_mouse = p;
         break;
@@ -559,133 +584,14 @@ void Editor::processInput() {
           m_orbit.zoom(float(e.y), minOrbitDistance(radius), maxOrbitDistance(radius));
         break;
       case InputEvent::Key:
-        if (e.action != GLFW_RELEASE && !io.WantCaptureKeyboard) {
-          handleKey(e);
+        if (e.action != InputAction::Release && !io.WantCaptureKeyboard) {
+          CommandContext context{m_settings, m_lightUi, m_windows, *this};
+          dispatchKey(context, e);
           // Each key press is its own undo step, even when several arrive within one frame.
           if (m_drag == DragMode::None && !ImGui::IsAnyItemActive()) m_history.commit(editState());
         }
         break;
     }
-  }
-}
-
-void Editor::handleKey(const InputEvent& e) {
-  const bool ctrl = e.mods & GLFW_MOD_CONTROL, shift = e.mods & GLFW_MOD_SHIFT;
-  const bool repeat = e.action == GLFW_REPEAT;
-  // Letters by what the layout prints on the key, so Z is Z on a German keyboard too.
-  int key = e.key;
-  if (const char* name = glfwGetKeyName(e.key, e.scancode)) {
-    if (name[0] >= 'a' && name[0] <= 'z' && name[1] == '\0') key = GLFW_KEY_A + (name[0] - 'a');
-  }
-  DirectionalLight& light = m_settings.light;
-  if (ctrl) {
-    if (key == GLFW_KEY_Z && !shift)
-      undo();
-    else if ((key == GLFW_KEY_Z && shift) || key == GLFW_KEY_Y)
-      redo();
-    else if (repeat)
-      return;
-    else if (key == GLFW_KEY_O)
-      m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : "");
-    else if (key == GLFW_KEY_S && (shift || m_settingsPath.empty()))
-      m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath);
-    else if (key == GLFW_KEY_S)
-      saveSettings(m_settingsPath);
-    else if (key == GLFW_KEY_L)
-      m_loadDialog.open("Load light setup", "Load", m_settingsPath);
-    else if (key == GLFW_KEY_E)
-      m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb");
-    else if (key == GLFW_KEY_F12)
-      m_showScreenshot = true;
-    else if (key == GLFW_KEY_Q)
-      m_quit = true;
-    return;
-  }
-  const float step = 15.0f;
-  switch (key) {
-    case GLFW_KEY_A:
-      light.ambientIntensity = stepIntensity(light.ambientIntensity, kIntensityStep, kAmbientMax);
-      break;
-    case GLFW_KEY_S:
-      light.ambientIntensity = stepIntensity(light.ambientIntensity, -kIntensityStep, kAmbientMax);
-      break;
-    case GLFW_KEY_Z:
-      light.diffuseIntensity = stepIntensity(light.diffuseIntensity, kIntensityStep, kDiffuseMax);
-      break;
-    case GLFW_KEY_X:
-      light.diffuseIntensity = stepIntensity(light.diffuseIntensity, -kIntensityStep, kDiffuseMax);
-      break;
-    case GLFW_KEY_LEFT:
-    case GLFW_KEY_RIGHT:
-    case GLFW_KEY_UP:
-    case GLFW_KEY_DOWN: {
-      AzimuthElevation a = toAzimuthElevation(light.direction, m_lightUi.azimuthDeg);
-      const float s = shift ? 1.0f : step;
-      if (key == GLFW_KEY_LEFT) a.azimuthDeg -= s;
-      if (key == GLFW_KEY_RIGHT) a.azimuthDeg += s;
-      if (key == GLFW_KEY_UP) a.elevationDeg = std::min(90.0f, a.elevationDeg + s);
-      if (key == GLFW_KEY_DOWN) a.elevationDeg = std::max(-90.0f, a.elevationDeg - s);
-      light.direction = fromAzimuthElevation(a);
-      m_lightUi.azimuthDeg = a.azimuthDeg;
-      break;
-    }
-    default:
-      if (repeat) return;
-      switch (key) {
-        case GLFW_KEY_F:
-          frameScene();
-          break;
-        case GLFW_KEY_N:
-          m_settings.normals.mode =
-              m_settings.normals.mode == NormalMode::Face ? NormalMode::Vertex : NormalMode::Face;
-          break;
-        case GLFW_KEY_G:
-          m_settings.shading = m_settings.shading == Shading::Fragment ? Shading::Vertex : Shading::Fragment;
-          break;
-        case GLFW_KEY_W:
-          m_settings.arrows.show = !m_settings.arrows.show;
-          break;
-        case GLFW_KEY_V:
-          m_settings.view = ViewMode((int(m_settings.view) + 1) % 5);
-          break;
-        case GLFW_KEY_1:
-          m_settings.view = ViewMode::Combined;
-          break;
-        case GLFW_KEY_2:
-          m_settings.view = ViewMode::Ambient;
-          break;
-        case GLFW_KEY_3:
-          m_settings.view = ViewMode::Diffuse;
-          break;
-        case GLFW_KEY_4:
-          m_settings.view = ViewMode::Cosine;
-          break;
-        case GLFW_KEY_5:
-          m_settings.view = ViewMode::Normals;
-          break;
-        case GLFW_KEY_L:
-          m_lightUi.followCamera = !m_lightUi.followCamera;
-          break;
-        case GLFW_KEY_P:
-          m_showProbe = !m_showProbe;
-          break;
-        case GLFW_KEY_H:
-        case GLFW_KEY_F1:
-          m_showHelp = !m_showHelp;
-          break;
-        case GLFW_KEY_F12:
-          m_shotRequested = true;
-          break;
-        case GLFW_KEY_ESCAPE:
-          m_openDialog.close();
-          m_loadDialog.close();
-          m_saveDialog.close();
-          m_exportDialog.close();
-          m_showScreenshot = false;
-          break;
-        default:
-          break;
-      }
   }
 }
 
@@ -707,7 +613,7 @@ void Editor::updateFollowCamera() {
 }
 
 void Editor::updateProbe() {
-  if (!m_showProbe || !m_scene || m_drag != DragMode::None) return;
+  if (!m_windows.probe || !m_scene || m_drag != DragMode::None) return;
   const bool over = inViewport(m_mouse) && !ImGui::GetIO().WantCaptureMouse;
   if (!over) {
     m_hit = {};
@@ -808,19 +714,19 @@ void Editor::buildUi() {
       dl->AddText(ImVec2(layout.handle.x + 16.0f, layout.handle.y - 20.0f), IM_COL32(255, 240, 200, 255),
                   buf);
     }
-    if (m_showProbe && m_probe.valid) {
+    if (m_windows.probe && m_probe.valid) {
       const ImVec2 m(m_mouse.x, m_mouse.y);
       dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 200), 16, 1.5f);
       dl->AddCircle(m, 7.5f, IM_COL32(0, 0, 0, 160), 16, 1.0f);
     }
   }
   dialogs();
-  helpWindow(&m_showHelp);
+  helpWindow(&m_windows.help);
   accuracyWindow();
-  if (m_showProbe) {
+  if (m_windows.probe) {
     ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(360.0f, 0.0f), ImVec2(360.0f, 1e6f));
-    if (ImGui::Begin("Pixel probe", &m_showProbe, ImGuiWindowFlags_AlwaysAutoResize))
+    if (ImGui::Begin("Pixel probe", &m_windows.probe, ImGuiWindowFlags_AlwaysAutoResize))
       probeContents(m_probe, m_settings);
     ImGui::End();
   }
@@ -828,11 +734,11 @@ void Editor::buildUi() {
 }
 
 void Editor::accuracyWindow() {
-  if (!m_showAccuracy) return;
+  if (!m_windows.accuracy) return;
   m_accuracy.stale = m_accuracy.hasReport &&
                      (!m_scene || m_scene->source != m_accuracySource || m_settings != m_accuracySettings);
   ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Accuracy & cost", &m_showAccuracy, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (ImGui::Begin("Accuracy & cost", &m_windows.accuracy, ImGuiWindowFlags_AlwaysAutoResize)) {
     if (accuracyContents(m_accuracy, m_settings) && m_scene) {
       m_accuracy.measuring = true;
       m_accuracyWaitFrames = 1;
@@ -866,69 +772,39 @@ void Editor::runAccuracy() {
 }
 
 void Editor::menuBar() {
-  if (!ImGui::BeginMainMenuBar()) return;
-  m_menuHeight = ImGui::GetWindowSize().y;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open model...", "Ctrl+O"))
-      m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : "");
-    if (ImGui::BeginMenu("Open recent", !m_recent.items().empty())) {
-      for (const std::string& r : std::vector<std::string>(m_recent.items()))
-        if (ImGui::MenuItem(r.c_str())) loadModel(r);
-      ImGui::EndMenu();
-    }
-    if (ImGui::BeginMenu("Built-in")) {
-      for (const char* name : {"pyramid", "cube", "sphere", "torus", "plane"})
-        if (ImGui::MenuItem(name)) loadModel(std::string("builtin:") + name);
-      ImGui::EndMenu();
-    }
-    ImGui::Separator();
-    if (ImGui::MenuItem("Load light setup...", "Ctrl+L"))
-      m_loadDialog.open("Load light setup", "Load", m_settingsPath);
-    if (ImGui::MenuItem("Save light setup", "Ctrl+S")) {
-      if (m_settingsPath.empty())
-        m_saveDialog.open("Save light setup", "Save", "light.json");
-      else
-        saveSettings(m_settingsPath);
-    }
-    if (ImGui::MenuItem("Save light setup as...", "Ctrl+Shift+S"))
-      m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath);
-    if (ImGui::MenuItem("Export glTF...", "Ctrl+E"))
-      m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb");
-    ImGui::Separator();
-    if (ImGui::MenuItem("Screenshot", "F12")) m_shotRequested = true;
-    if (ImGui::MenuItem("Screenshot options...", "Ctrl+F12")) m_showScreenshot = true;
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) m_quit = true;
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, m_history.canUndo())) undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, m_history.canRedo())) redo();
-    ImGui::Separator();
-    if (ImGui::MenuItem("Reset light")) m_settings.light = DirectionalLight{};
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Frame model", "F")) frameScene();
-    if (ImGui::MenuItem("Reset camera")) {
-      m_orbit.yawDeg = 0.0f;
-      m_orbit.pitchDeg = 0.0f;
-      frameScene();
-    }
-    ImGui::MenuItem("Pixel probe", "P", &m_showProbe);
-    ImGui::MenuItem("Accuracy & cost", nullptr, &m_showAccuracy);
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Help")) {
-    ImGui::MenuItem("Keys and mouse", "H", &m_showHelp);
-    ImGui::EndMenu();
-  }
-  if (m_scene) {
-    const std::string label = m_scene->source + (m_settingsPath.empty() ? "" : "   |   " + m_settingsPath);
-    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(label.c_str()).x - 12.0f);
-    ImGui::TextDisabled("%s", label.c_str());
-  }
-  ImGui::EndMainMenuBar();
+  CommandContext context{m_settings, m_lightUi, m_windows, *this};
+  const std::string label =
+      m_scene ? m_scene->source + (m_settingsPath.empty() ? "" : "   |   " + m_settingsPath) : "";
+  const float height = commandMenuBar(context, label);
+  if (height > 0.0f) m_menuHeight = height;
+}
+
+void Editor::saveSetup() {
+  if (m_settingsPath.empty())
+    m_saveDialog.open("Save light setup", "Save", "light.json");
+  else
+    saveSettings(m_settingsPath);
+}
+
+void Editor::saveSetupAs() {
+  m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath);
+}
+
+void Editor::exportDialog() {
+  m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb");
+}
+
+void Editor::resetCamera() {
+  m_orbit.yawDeg = 0.0f;
+  m_orbit.pitchDeg = 0.0f;
+  frameScene();
+}
+
+void Editor::closeDialogs() {
+  m_openDialog.close();
+  m_loadDialog.close();
+  m_saveDialog.close();
+  m_exportDialog.close();
 }
 
 void Editor::sidebar() {
@@ -949,18 +825,18 @@ void Editor::sidebar() {
   if (ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) normalsPanel(m_settings);
   if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen)) shadingPanel(m_settings);
   if (ImGui::CollapsingHeader("Pixel probe")) {
-    ImGui::Checkbox("Probe the pixel under the mouse (P)", &m_showProbe);
+    ImGui::Checkbox("Probe the pixel under the mouse (P)", &m_windows.probe);
   }
   if (ImGui::CollapsingHeader("Accuracy & cost", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(m_accuracy.measuring || !m_scene);
     if (ImGui::Button("Measure##sidebar")) {
       m_accuracy.measuring = true;
       m_accuracyWaitFrames = 1;
-      m_showAccuracy = true;
+      m_windows.accuracy = true;
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::Checkbox("Show the table", &m_showAccuracy);
+    ImGui::Checkbox("Show the table", &m_windows.accuracy);
     ImGui::TextDisabled("%s", m_accuracy.measuring   ? "measuring..."
                               : m_accuracy.hasReport ? "each option's error and cost, measured"
                                                      : "error and cost of each accuracy option");
@@ -986,7 +862,8 @@ void Editor::dialogs() {
     if (saveSettings(path)) m_settingsPath = path;
   }
   if (m_exportDialog.draw(nullptr, path)) exportModel(path);
-  if (screenshotDialog(&m_showScreenshot, m_shot, m_maxShotSize, int(m_viewportW), int(m_viewportH)))
+  if (screenshotDialog(&m_windows.screenshotOptions, m_shot, m_maxShotSize, int(m_viewportW),
+                       int(m_viewportH)))
     m_shotRequested = true;
 }
 

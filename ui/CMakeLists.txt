@@ -3,6 +3,7 @@
 add_library(lightlab_ui STATIC
   accuracy_panel.cpp
   arcball.cpp
+  commands.cpp
   dialogs.cpp
   editor_files.cpp
   gizmo.cpp

@@ -51,7 +51,4 @@ void probeContents(const ProbeSample& sample, const Settings& settings);
 /// A small drawing of the cosine law: the surface, N, the incoming light at `angleDeg`, cos θ.
 void cosineLawDrawing(float angleDeg, float cosTheta, float width);
 
-/// The keys and mouse gestures, as a window.
-void helpWindow(bool* open);
-
 }  // namespace lightlab

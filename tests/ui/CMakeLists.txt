@@ -2,6 +2,7 @@
 add_executable(ui_logic_test
   accuracy_panel_test.cpp
   arcball_test.cpp
+  commands_test.cpp
   editor_files_test.cpp
   orbit_camera_test.cpp
   probe_test.cpp

@@ -1,0 +1,541 @@
+#include "commands.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "arcball.hpp"
+#include "builtin_models.hpp"
+
+namespace lightlab {
+
+namespace {
+
+using Ctx = CommandContext;
+
+void stepLight(Ctx& c, int mods, float azimuth, float elevation) {
+  DirectionalLight& light = c.settings.light;
+  AzimuthElevation a = toAzimuthElevation(light.direction, c.light.azimuthDeg);
+  const float step = (mods & kModShift) ? 1.0f : 15.0f;  // Shift: fine steps
+  a.azimuthDeg += azimuth * step;
+  a.elevationDeg = std::clamp(a.elevationDeg + elevation * step, -90.0f, 90.0f);
+  light.direction = fromAzimuthElevation(a);
+  c.light.azimuthDeg = a.azimuthDeg;
+}
+
+void setView(Ctx& c, ViewMode mode) {
+  c.settings.view = mode;
+}
+
+// The table. Order is menu order; key-only commands (menu nullptr) follow in help order.
+std::vector<Command> makeCommands() {
+  constexpr int C = kModCtrl, S = kModShift;
+  auto none = KeyChord{};
+  return {
+      {"open",
+       "Open model...",
+       {{kKeyO, C}, none},
+       "File",
+       false,
+       false,
+       [](Ctx& c, int) { c.host.openModelDialog(); },
+       nullptr,
+       nullptr},
+      {"load-setup",
+       "Load light setup...",
+       {{kKeyL, C}, none},
+       "File",
+       true,
+       false,
+       [](Ctx& c, int) { c.host.loadSetupDialog(); },
+       nullptr,
+       nullptr},
+      {"save-setup",
+       "Save light setup",
+       {{kKeyS, C}, none},
+       "File",
+       false,
+       false,
+       [](Ctx& c, int) { c.host.saveSetup(); },
+       nullptr,
+       nullptr},
+      {"save-setup-as",
+       "Save light setup as...",
+       {{kKeyS, C | S}, none},
+       "File",
+       false,
+       false,
+       [](Ctx& c, int) { c.host.saveSetupAs(); },
+       nullptr,
+       nullptr},
+      {"export",
+       "Export glTF...",
+       {{kKeyE, C}, none},
+       "File",
+       false,
+       false,
+       [](Ctx& c, int) { c.host.exportDialog(); },
+       nullptr,
+       nullptr},
+      {"screenshot",
+       "Screenshot",
+       {{kKeyF12, 0}, none},
+       "File",
+       true,
+       false,
+       [](Ctx& c, int) { c.host.screenshot(); },
+       nullptr,
+       nullptr},
+      {"screenshot-options",
+       "Screenshot options...",
+       {{kKeyF12, C}, none},
+       "File",
+       false,
+       false,
+       [](Ctx& c, int) { c.windows.screenshotOptions = true; },
+       nullptr,
+       nullptr},
+      {"quit",
+       "Quit",
+       {{kKeyQ, C}, none},
+       "File",
+       true,
+       false,
+       [](Ctx& c, int) { c.host.quit(); },
+       nullptr,
+       nullptr},
+      {"undo",
+       "Undo",
+       {{kKeyZ, C}, none},
+       "Edit",
+       false,
+       true,
+       [](Ctx& c, int) { c.host.undo(); },
+       nullptr,
+       [](const Ctx& c) { return c.host.canUndo(); }},
+      {"redo",
+       "Redo",
+       {{kKeyZ, C | S}, {kKeyY, C}},
+       "Edit",
+       false,
+       true,
+       [](Ctx& c, int) { c.host.redo(); },
+       nullptr,
+       [](const Ctx& c) { return c.host.canRedo(); }},
+      {"reset-light",
+       "Reset light",
+       {none, none},
+       "Edit",
+       true,
+       false,
+       [](Ctx& c, int) { c.settings.light = DirectionalLight{}; },
+       nullptr,
+       nullptr},
+      {"frame",
+       "Frame model",
+       {{kKeyF, 0}, none},
+       "View",
+       false,
+       false,
+       [](Ctx& c, int) { c.host.frameModel(); },
+       nullptr,
+       nullptr},
+      {"reset-camera",
+       "Reset camera",
+       {none, none},
+       "View",
+       false,
+       false,
+       [](Ctx& c, int) { c.host.resetCamera(); },
+       nullptr,
+       nullptr},
+      {"probe",
+       "Pixel probe",
+       {{kKeyP, 0}, none},
+       "View",
+       false,
+       false,
+       [](Ctx& c, int) { c.windows.probe = !c.windows.probe; },
+       [](const Ctx& c) { return c.windows.probe; },
+       nullptr},
+      {"accuracy",
+       "Accuracy & cost",
+       {none, none},
+       "View",
+       false,
+       false,
+       [](Ctx& c, int) { c.windows.accuracy = !c.windows.accuracy; },
+       [](const Ctx& c) { return c.windows.accuracy; },
+       nullptr},
+      {"help",
+       "Keys and mouse",
+       {{kKeyH, 0}, {kKeyF1, 0}},
+       "Help",
+       false,
+       false,
+       [](Ctx& c, int) { c.windows.help = !c.windows.help; },
+       [](const Ctx& c) { return c.windows.help; },
+       nullptr},
+
+      {"ambient-up",
+       "ambient +0.05",
+       {{kKeyA, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int) {
+         float& v = c.settings.light.ambientIntensity;
+         v = stepIntensity(v, kIntensityStep, kAmbientMax);
+       },
+       nullptr,
+       nullptr},
+      {"ambient-down",
+       "ambient -0.05",
+       {{kKeyS, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int) {
+         float& v = c.settings.light.ambientIntensity;
+         v = stepIntensity(v, -kIntensityStep, kAmbientMax);
+       },
+       nullptr,
+       nullptr},
+      {"diffuse-up",
+       "diffuse +0.05",
+       {{kKeyZ, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int) {
+         float& v = c.settings.light.diffuseIntensity;
+         v = stepIntensity(v, kIntensityStep, kDiffuseMax);
+       },
+       nullptr,
+       nullptr},
+      {"diffuse-down",
+       "diffuse -0.05",
+       {{kKeyX, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int) {
+         float& v = c.settings.light.diffuseIntensity;
+         v = stepIntensity(v, -kIntensityStep, kDiffuseMax);
+       },
+       nullptr,
+       nullptr},
+      {"light-left",
+       "light azimuth -15 degrees (Shift: 1)",
+       {{kKeyLeft, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int m) { stepLight(c, m, -1.0f, 0.0f); },
+       nullptr,
+       nullptr},
+      {"light-right",
+       "light azimuth +15 degrees (Shift: 1)",
+       {{kKeyRight, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int m) { stepLight(c, m, 1.0f, 0.0f); },
+       nullptr,
+       nullptr},
+      {"light-up",
+       "light elevation +15 degrees (Shift: 1)",
+       {{kKeyUp, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int m) { stepLight(c, m, 0.0f, 1.0f); },
+       nullptr,
+       nullptr},
+      {"light-down",
+       "light elevation -15 degrees (Shift: 1)",
+       {{kKeyDown, 0}, none},
+       nullptr,
+       false,
+       true,
+       [](Ctx& c, int m) { stepLight(c, m, 0.0f, -1.0f); },
+       nullptr,
+       nullptr},
+      {"normals",
+       "face / vertex normals",
+       {{kKeyN, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) {
+         NormalMode& m = c.settings.normals.mode;
+         m = m == NormalMode::Face ? NormalMode::Vertex : NormalMode::Face;
+       },
+       nullptr,
+       nullptr},
+      {"shading",
+       "shading per fragment / per vertex",
+       {{kKeyG, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) {
+         Shading& s = c.settings.shading;
+         s = s == Shading::Fragment ? Shading::Vertex : Shading::Fragment;
+       },
+       nullptr,
+       nullptr},
+      {"arrows",
+       "normal arrows on / off",
+       {{kKeyW, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { c.settings.arrows.show = !c.settings.arrows.show; },
+       nullptr,
+       nullptr},
+      {"view-next",
+       "next view mode",
+       {{kKeyV, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { c.settings.view = ViewMode((int(c.settings.view) + 1) % 5); },
+       nullptr,
+       nullptr},
+      {"view-combined",
+       "view: combined",
+       {{kKey1, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { setView(c, ViewMode::Combined); },
+       nullptr,
+       nullptr},
+      {"view-ambient",
+       "view: ambient",
+       {{kKey2, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { setView(c, ViewMode::Ambient); },
+       nullptr,
+       nullptr},
+      {"view-diffuse",
+       "view: diffuse",
+       {{kKey3, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { setView(c, ViewMode::Diffuse); },
+       nullptr,
+       nullptr},
+      {"view-cosine",
+       "view: cosine",
+       {{kKey4, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { setView(c, ViewMode::Cosine); },
+       nullptr,
+       nullptr},
+      {"view-normals",
+       "view: normals",
+       {{kKey5, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { setView(c, ViewMode::Normals); },
+       nullptr,
+       nullptr},
+      {"follow-camera",
+       "light follows camera",
+       {{kKeyL, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) { c.light.followCamera = !c.light.followCamera; },
+       nullptr,
+       nullptr},
+      {"close-dialogs",
+       "close the dialogs",
+       {{kKeyEscape, 0}, none},
+       nullptr,
+       false,
+       false,
+       [](Ctx& c, int) {
+         c.host.closeDialogs();
+         c.windows.screenshotOptions = false;
+       },
+       nullptr,
+       nullptr},
+  };
+}
+
+std::string keyName(int key) {
+  if (key >= kKeyA && key <= kKeyA + 25) return std::string(1, char('A' + key - kKeyA));
+  if (key >= kKey1 - 1 && key <= kKey1 + 8) return std::string(1, char('1' + key - kKey1));
+  switch (key) {
+    case kKeyEscape:
+      return "Esc";
+    case kKeyRight:
+      return "Right";
+    case kKeyLeft:
+      return "Left";
+    case kKeyDown:
+      return "Down";
+    case kKeyUp:
+      return "Up";
+    case kKeyF1:
+      return "F1";
+    case kKeyF12:
+      return "F12";
+    default:
+      return "?";
+  }
+}
+
+}  // namespace
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = makeCommands();
+  return table;
+}
+
+const Command* commandForKey(int key, int mods, bool repeat) {
+  mods &= kModCtrl | kModShift;  // Alt and the locks change nothing
+  const Command* loose = nullptr;
+  for (const Command& c : commands()) {
+    for (const KeyChord& k : c.keys) {
+      if (k.key == 0 || k.key != key) continue;
+      if (k.mods == mods) return !repeat || c.repeats ? &c : nullptr;
+      if (!loose && k.mods == (mods & ~kModShift)) loose = &c;
+    }
+  }
+  return loose && (!repeat || loose->repeats) ? loose : nullptr;
+}
+
+const Command* dispatchKey(CommandContext& context, const InputEvent& event) {
+  if (event.kind != InputEvent::Key || event.action == InputAction::Release) return nullptr;
+  const Command* c = commandForKey(event.key, event.mods, event.action == InputAction::Repeat);
+  if (c) c->action(context, event.mods);
+  return c;
+}
+
+std::string chordText(const KeyChord& chord) {
+  std::string s;
+  if (chord.mods & kModCtrl) s += "Ctrl+";
+  if (chord.mods & kModShift) s += "Shift+";
+  return s + keyName(chord.key);
+}
+
+std::string keysText(const Command& command) {
+  std::string s;
+  for (const KeyChord& k : command.keys)
+    if (k.key != 0) s += (s.empty() ? "" : " or ") + chordText(k);
+  return s;
+}
+
+std::vector<HelpRow> helpRows() {
+  std::vector<HelpRow> rows = {
+      {"Left drag", "orbit the camera"},
+      {"Right / middle drag", "pan"},
+      {"Wheel", "zoom"},
+      {"Double-click model", "orbit around that point"},
+      {"Drag the sun", "turn the light (arcball); past the rim = behind"},
+      {"Ctrl + left drag", "turn the light from anywhere"},
+      {"Shift while turning", "snap to 15 degrees"},
+  };
+  for (const Command& c : commands()) {
+    const std::string keys = keysText(c);
+    if (keys.empty()) continue;
+    std::string does = c.label;
+    if (c.menu) {  // menu labels are capitalized and end in "..."; help rows read as phrases
+      does[0] = char(std::tolower(static_cast<unsigned char>(does[0])));
+      if (does.size() > 3 && does.compare(does.size() - 3, 3, "...") == 0) does.resize(does.size() - 3);
+    }
+    rows.push_back({keys, does});
+  }
+  return rows;
+}
+
+const std::vector<const char*>& menuNames() {
+  static const std::vector<const char*> names = {"File", "Edit", "View", "Help"};
+  return names;
+}
+
+std::vector<const Command*> menuCommands(const std::string& menu) {
+  std::vector<const Command*> list;
+  for (const Command& c : commands())
+    if (c.menu && menu == c.menu) list.push_back(&c);
+  return list;
+}
+
+float commandMenuBar(CommandContext& context, const std::string& rightLabel) {
+  if (!ImGui::BeginMainMenuBar()) return 0.0f;
+  const float height = ImGui::GetWindowSize().y;
+  for (const char* menu : menuNames()) {
+    if (!ImGui::BeginMenu(menu)) continue;
+    for (const Command* c : menuCommands(menu)) {
+      if (c->separatorBefore) ImGui::Separator();
+      const std::string shortcut = c->keys[0].key ? chordText(c->keys[0]) : std::string();
+      const bool checked = c->checked && c->checked(context);
+      const bool enabled = !c->enabled || c->enabled(context);
+      if (ImGui::MenuItem(c->label, shortcut.empty() ? nullptr : shortcut.c_str(), checked, enabled))
+        c->action(context, 0);
+      if (std::string(c->id) == "open") {  // the two lists that are data, not commands
+        const std::vector<std::string> recent = context.host.recentFiles();
+        if (ImGui::BeginMenu("Open recent", !recent.empty())) {
+          for (const std::string& r : recent)
+            if (ImGui::MenuItem(r.c_str())) context.host.openModel(r);
+          ImGui::EndMenu();
+        }
+        if (ImGui::BeginMenu("Built-in")) {
+          for (const std::string& name : builtinNames())
+            if (ImGui::MenuItem(name.c_str())) context.host.openModel("builtin:" + name);
+          ImGui::EndMenu();
+        }
+      }
+    }
+    ImGui::EndMenu();
+  }
+  if (!rightLabel.empty()) {
+    ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(rightLabel.c_str()).x - 12.0f);
+    ImGui::TextDisabled("%s", rightLabel.c_str());
+  }
+  ImGui::EndMainMenuBar();
+  return height;
+}
+
+void helpWindow(bool* open) {
+  if (!*open) return;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.35f, vp->Pos.y + vp->Size.y * 0.5f),
+                          ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(560.0f, 560.0f), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Help", open)) {
+    ImGui::End();
+    return;
+  }
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    ImGui::TableSetupColumn("Key", ImGuiTableColumnFlags_WidthFixed, 170.0f);
+    ImGui::TableSetupColumn("Does");
+    for (const HelpRow& r : helpRows()) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.keys.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.does.c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Separator();
+  ImGui::TextWrapped(
+      "Drop a .gltf/.glb on the window to open it, or a .json / LightLab .png to load its "
+      "light setup. Keys act when the mouse is not typing in a field.");
+  ImGui::End();
+}
+
+}  // namespace lightlab

@@ -1,0 +1,57 @@
+#pragma once
+// The editor's input as plain data: what the window's event queue hands to the commands and the
+// viewport, with no GLFW type in sight (so both are testable without a window).
+namespace lightlab {
+
+// Key, modifier, button and action codes. The values are GLFW's (the window static_asserts so), so
+// the queue passes codes through unchanged; ui/ itself never includes GLFW.
+enum Key : int {
+  kKey1 = 49,
+  kKey2 = 50,
+  kKey3 = 51,
+  kKey4 = 52,
+  kKey5 = 53,
+  kKeyA = 65,
+  kKeyE = 69,
+  kKeyF = 70,
+  kKeyG = 71,
+  kKeyH = 72,
+  kKeyL = 76,
+  kKeyN = 78,
+  kKeyO = 79,
+  kKeyP = 80,
+  kKeyQ = 81,
+  kKeyS = 83,
+  kKeyV = 86,
+  kKeyW = 87,
+  kKeyX = 88,
+  kKeyY = 89,
+  kKeyZ = 90,
+  kKeyEscape = 256,
+  kKeyRight = 262,
+  kKeyLeft = 263,
+  kKeyDown = 264,
+  kKeyUp = 265,
+  kKeyF1 = 290,
+  kKeyF12 = 301,
+};
+inline constexpr int kModShift = 0x1;
+inline constexpr int kModCtrl = 0x2;
+inline constexpr int kMouseLeft = 0;
+inline constexpr int kMouseRight = 1;
+inline constexpr int kMouseMiddle = 2;
+enum class InputAction : int { Release = 0, Press = 1, Repeat = 2 };
+
+/// One input event as it arrived, replayed after ImGui's NewFrame so its capture flags are current.
+struct InputEvent {
+  enum Kind { Button, Move, Scroll, Key } kind = Move;
+  int button = 0;
+  InputAction action = InputAction::Press;
+  int mods = 0;    ///< kModShift | kModCtrl; on Move, whether Shift is held
+  int key = 0;     ///< a Key code; letters as the keyboard layout prints them
+  double x = 0.0;  ///< window pixels (Button, Move), or the wheel offsets (Scroll)
+  double y = 0.0;
+  double time = 0.0;  ///< seconds, for double clicks
+};
+
+}  // namespace lightlab
