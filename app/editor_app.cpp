@@ -25,6 +25,7 @@
 #include "camera.hpp"
 #include "commands.hpp"
 #include "dialogs.hpp"
+#include "edit_state.hpp"
 #include "editor_files.hpp"
 #include "error.hpp"
 #include "gizmo.hpp"
@@ -39,7 +40,7 @@
 #include "probe.hpp"
 #include "renderer.hpp"
 #include "settings.hpp"
-#include "undo_history.hpp"
+#include "viewport_input.hpp"
 
 namespace lightlab {
 
@@ -60,30 +61,10 @@ static_assert(int(InputAction::Release) == GLFW_RELEASE && int(InputAction::Pres
 
 using Clock = std::chrono::steady_clock;
 
-/// One undoable step: the settings minus the camera (views are not edits), plus the light's
-/// attachment to the camera.
-struct EditState {
-  Settings settings;
-  bool followCamera = false;
-  glm::vec3 lightInView{0.0f, 0.0f, -1.0f};
-  bool operator==(const EditState& o) const {
-    Settings a = settings, b = o.settings;
-    a.camera = b.camera;
-    if (followCamera && o.followCamera) {
-      // Following, the world direction moves with every orbit; the edit is the view-space one.
-      a.light.direction = b.light.direction;
-      if (lightInView != o.lightInView) return false;
-    }
-    return followCamera == o.followCamera && a == b;
-  }
-};
-
 /// A key release held back for ImGui until after the next NewFrame.
 struct HeldRelease {
   int key = 0, scancode = 0, mods = 0;
 };
-
-enum class DragMode { None, Orbit, Pan, Light };
 
 /// The viewport's multisampled framebuffer and the single-sample one it resolves into before the
 /// blit to the window (a resolve blit between buffers of different formats is not allowed everywhere).
@@ -125,7 +106,7 @@ bool isModelPath(const std::string& path) {
 
 class Editor : public CommandHost {
  public:
-  explicit Editor(const EditorOptions& options) : m_options(options), m_history(EditState{}) {}
+  explicit Editor(const EditorOptions& options) : m_options(options) {}
   ~Editor();
   bool init();
   void run();
@@ -152,8 +133,8 @@ class Editor : public CommandHost {
   // CommandHost: what the command table asks of the editor.
   void undo() override;
   void redo() override;
-  bool canUndo() const override { return m_history.canUndo(); }
-  bool canRedo() const override { return m_history.canRedo(); }
+  bool canUndo() const override { return m_edits.canUndo(); }
+  bool canRedo() const override { return m_edits.canRedo(); }
   void openModelDialog() override { m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : ""); }
   void openModel(const std::string& source) override { loadModel(source); }
   std::vector<std::string> recentFiles() const override { return m_recent.items(); }
@@ -185,13 +166,7 @@ class Editor : public CommandHost {
   void setMessage(const std::string& text, bool error);
   void addRecent(const std::string& path);
 
-  EditState editState() const { return {m_settings, m_lightUi.followCamera, m_lightInView}; }
-  void applyEditState(const EditState& s);
-  glm::vec2 viewportSize() const { return {m_viewportW, m_viewportH}; }
-  glm::vec2 viewportOrigin() const { return {0.0f, m_menuHeight}; }
-  bool inViewport(glm::vec2 p) const {
-    return p.x >= 0.0f && p.y >= m_menuHeight && p.x < m_viewportW && p.y < m_menuHeight + m_viewportH;
-  }
+  ViewportRect viewportRect() const { return {{0.0f, m_menuHeight}, {m_viewportW, m_viewportH}}; }
   CameraMatrices camera() const;
   ShadedMeshSource shadedSource();
 
@@ -204,18 +179,9 @@ class Editor : public CommandHost {
   std::unique_ptr<Renderer> m_renderer;
   Settings m_settings;
   OrbitCamera m_orbit;
-  UndoHistory<EditState> m_history;
+  EditSession m_edits;
   LightPanelState m_lightUi;
-  glm::vec3 m_lightInView{0.0f, 0.0f, -1.0f};
-  glm::vec3 m_lastFollowDir{0.0f};
-  bool m_wasFollowing = false;
-  bool m_followRestored = false;
-
-  LightGizmo m_gizmo;
-  GizmoLayout m_layout;
-  DragMode m_drag = DragMode::None;
-  glm::vec2 m_mouse{-1.0f}, m_lastPress{-100.0f};
-  double m_lastPressTime = -1.0;
+  ViewportInput m_input;
   std::vector<InputEvent> m_events;
   std::vector<int> m_pressedSinceFrame;
   std::vector<HeldRelease> m_deferredReleases;
@@ -339,7 +305,7 @@ bool Editor::init() {
   if (!m_options.settingsFile.empty()) {
     if (loadSettings(m_options.settingsFile)) m_settingsPath = m_options.settingsFile;
   }
-  m_history.reset(editState());
+  m_edits.reset(m_settings, m_lightUi.followCamera);
   return true;
 }
 
@@ -511,8 +477,8 @@ void Editor::frame() {
   }
 
   // One undo step per finished edit: commit only once no widget or gizmo drag is in progress.
-  if (!ImGui::IsAnyItemActive() && !m_gizmo.dragging() && !m_lightUi.xyzWasActive)
-    m_history.commit(editState());
+  m_edits.endFrame(m_settings, m_lightUi.followCamera,
+                   ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive);
   m_frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
@@ -529,105 +495,48 @@ void Editor::processInput() {
   const ImGuiIO& io = ImGui::GetIO();
   const std::vector<InputEvent> events = std::move(m_events);
   m_events.clear();
-  const float radius = m_scene ? m_scene->bounds.radius() : 1.0f;
+  CommandContext commands{m_settings, m_lightUi, m_windows, *this};
+  ViewportTarget viewport{m_orbit,        m_settings.light.direction, m_scene ? m_scene->bounds : Bounds{},
+                          viewportRect(), io.WantCaptureMouse,        nullptr};
+  if (m_scene) {
+    viewport.pick = [this](const Ray& ray, glm::vec3& point) {
+      const SurfaceHit hit = pickSurface(ray, *m_scene, shadedSource());
+      point = hit.position;
+      return hit.hit;
+    };
+  }
   for (const InputEvent& e : events) {
-    const glm::vec2 p(float(e.x), float(e.y));
-    switch (e.kind) {
-      case InputEvent::Button: {
-        if (e.action == InputAction::Press) {
-          if (m_drag != DragMode::None || io.WantCaptureMouse || !inViewport(p)) break;
-          m_mouse = p;
-          if (e.button == kMouseLeft) {
-            const CameraMatrices cam = camera();
-            m_layout = layoutGizmo(cam.view, cam.proj, viewportOrigin(), viewportSize(),
-                                   m_scene ? m_scene->bounds : Bounds{}, m_settings.light.direction);
-            const bool onHandle = m_gizmo.overHandle(m_layout, p);
-            if (onHandle || (e.mods & kModCtrl)) {
-              m_gizmo.begin(m_layout, p, m_settings.light.direction, onHandle);
-              m_drag = DragMode::Light;
-              break;
-            }
-            const double now = e.time;
-            const bool doubleClick = now - m_lastPressTime < 0.35 && glm::length(p - m_lastPress) < 6.0f;
-            m_lastPressTime = doubleClick ? -1.0 : now;
-            m_lastPress = p;
-            if (doubleClick && m_scene) {
-              const Ray ray = pixelRay(cam.view, cam.proj, p - viewportOrigin(), viewportSize());
-              const SurfaceHit hit = pickSurface(ray, *m_scene, shadedSource());
-              if (hit.hit) m_orbit.retarget(hit.position);
-              break;
-            }
-            m_drag = DragMode::Orbit;
-          } else if (e.button == kMouseRight || e.button == kMouseMiddle) {
-            m_drag = DragMode::Pan;
-          }
-        } else if (e.action == InputAction::Release) {
-          if (m_drag == DragMode::Light) m_gizmo.end();
-          m_drag = DragMode::None;
-        }
-        break;
-      }
-      case InputEvent::Move: {
-        const glm::vec2 d = p - m_mouse;
-        if (m_drag == DragMode::Orbit) {
-          m_orbit.orbit(d.x, d.y);
-        } else if (m_drag == DragMode::Pan) {
-          m_orbit.pan(d.x, d.y, m_viewportH);
-        } else if (m_drag == DragMode::Light) {
-          m_settings.light.direction = m_gizmo.drag(p, e.mods & kModShift);
-        }
-        m_mouse = p;
-        break;
-      }
-      case InputEvent::Scroll:
-        if (!io.WantCaptureMouse && inViewport(m_mouse))
-          m_orbit.zoom(float(e.y), minOrbitDistance(radius), maxOrbitDistance(radius));
-        break;
-      case InputEvent::Key:
-        if (e.action != InputAction::Release && !io.WantCaptureKeyboard) {
-          CommandContext context{m_settings, m_lightUi, m_windows, *this};
-          dispatchKey(context, e);
-          // Each key press is its own undo step, even when several arrive within one frame.
-          if (m_drag == DragMode::None && !ImGui::IsAnyItemActive()) m_history.commit(editState());
-        }
-        break;
+    if (e.kind != InputEvent::Key) {
+      m_input.handle(e, viewport);
+    } else if (!io.WantCaptureKeyboard && dispatchKey(commands, e)) {
+      // Each key press is its own undo step, even when several arrive within one frame.
+      if (!m_input.dragging() && !ImGui::IsAnyItemActive())
+        m_edits.commit(m_settings, m_lightUi.followCamera);
     }
   }
 }
 
 void Editor::updateFollowCamera() {
-  const glm::mat3 viewRot = glm::mat3(camera().view);
-  if (!m_lightUi.followCamera) {
-    m_wasFollowing = false;
-    return;
-  }
-  // A direction edited since the last frame (or the toggle itself) sets the view-space light;
-  // after that the world direction is derived from the camera.
-  const bool edited = !m_wasFollowing || m_settings.light.direction != m_lastFollowDir;
-  if (edited && !m_followRestored) m_lightInView = viewRot * m_settings.light.direction;
-  m_followRestored = false;
-  glm::vec3 dir;
-  if (normalizedDirection(glm::transpose(viewRot) * m_lightInView, dir)) m_settings.light.direction = dir;
-  m_lastFollowDir = m_settings.light.direction;
-  m_wasFollowing = true;
+  m_edits.followCamera(m_lightUi.followCamera, glm::mat3(camera().view), m_settings.light.direction);
 }
 
 void Editor::updateProbe() {
-  if (!m_windows.probe || !m_scene || m_drag != DragMode::None) return;
-  const bool over = inViewport(m_mouse) && !ImGui::GetIO().WantCaptureMouse;
+  if (!m_windows.probe || !m_scene || m_input.dragging()) return;
+  const glm::vec2 mouse = m_input.mouse();
+  const bool over = viewportRect().contains(mouse) && !ImGui::GetIO().WantCaptureMouse;
   if (!over) {
     m_hit = {};
     m_probe = {};
     return;
   }
   // Cast only when what decides the hit changed; the light alone only re-evaluates the shading.
-  if (m_mouse != m_probeMouse || !(m_settings.camera == m_probeCamera) ||
+  if (mouse != m_probeMouse || !(m_settings.camera == m_probeCamera) ||
       m_settings.normals != m_probeNormals || m_probeScene != m_scene.get()) {
     const CameraMatrices cam = camera();
     const Ray ray =
-        pixelRay(cam.view, cam.proj, m_mouse - viewportOrigin() + glm::vec2(0.5f), viewportSize());
+        pixelRay(cam.view, cam.proj, mouse - viewportRect().origin + glm::vec2(0.5f), viewportRect().size);
     m_hit = pickSurface(ray, *m_scene, shadedSource());
-    m_probeMouse = m_mouse;
+    m_probeMouse = mouse;
     m_probeCamera = m_settings.camera;
     m_probeNormals = m_settings.normals;
     m_probeScene = m_scene.get();
@@ -698,16 +607,15 @@ void Editor::buildUi() {
   // The gizmo over the scene, under every window.
   if (m_scene) {
     const CameraMatrices cam = camera();
-    const GizmoLayout layout = m_gizmo.dragging()
-                                   ? layoutGizmo(cam.view, cam.proj, viewportOrigin(), viewportSize(),
-                                                 m_scene->bounds, m_settings.light.direction)
-                                   : layoutGizmo(cam.view, cam.proj, viewportOrigin(), viewportSize(),
-                                                 m_scene->bounds, m_settings.light.direction);
+    const ViewportRect rect = viewportRect();
+    const GizmoLayout layout =
+        layoutGizmo(cam.view, cam.proj, rect.origin, rect.size, m_scene->bounds, m_settings.light.direction);
+    const LightGizmo& gizmo = m_input.gizmo();
     const bool hot =
-        m_drag == DragMode::None && !ImGui::GetIO().WantCaptureMouse && m_gizmo.overHandle(layout, m_mouse);
+        !m_input.dragging() && !ImGui::GetIO().WantCaptureMouse && gizmo.overHandle(layout, m_input.mouse());
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    m_gizmo.draw(dl, layout, hot);
-    if (m_gizmo.dragging()) {
+    gizmo.draw(dl, layout, hot);
+    if (gizmo.dragging()) {
       const AzimuthElevation a = toAzimuthElevation(m_settings.light.direction, m_lightUi.azimuthDeg);
       char buf[64];
       std::snprintf(buf, sizeof buf, "az %.0f  el %.0f", a.azimuthDeg, a.elevationDeg);
@@ -715,7 +623,7 @@ void Editor::buildUi() {
                   buf);
     }
     if (m_windows.probe && m_probe.valid) {
-      const ImVec2 m(m_mouse.x, m_mouse.y);
+      const ImVec2 m(m_input.mouse().x, m_input.mouse().y);
       dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 200), 16, 1.5f);
       dl->AddCircle(m, 7.5f, IM_COL32(0, 0, 0, 160), 16, 1.0f);
     }
@@ -1032,22 +940,12 @@ void Editor::frameScene() {
   m_orbit.frame(m_scene->bounds, m_viewportW / std::max(m_viewportH, 1.0f));
 }
 
-void Editor::applyEditState(const EditState& s) {
-  const CameraSettings cam = m_settings.camera;
-  m_settings = s.settings;
-  m_settings.camera = cam;
-  m_lightUi.followCamera = s.followCamera;
-  m_lightInView = s.lightInView;
-  m_followRestored = s.followCamera;
-  m_wasFollowing = s.followCamera;
-}
-
 void Editor::undo() {
-  if (m_history.canUndo()) applyEditState(m_history.undo());
+  m_edits.undo(m_settings, m_lightUi.followCamera);
 }
 
 void Editor::redo() {
-  if (m_history.canRedo()) applyEditState(m_history.redo());
+  m_edits.redo(m_settings, m_lightUi.followCamera);
 }
 
 }  // namespace

@@ -5,11 +5,13 @@ add_library(lightlab_ui STATIC
   arcball.cpp
   commands.cpp
   dialogs.cpp
+  edit_state.cpp
   editor_files.cpp
   gizmo.cpp
   orbit_camera.cpp
   panels.cpp
   probe.cpp
+  viewport_input.cpp
 )
 target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_ui

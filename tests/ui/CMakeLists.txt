@@ -3,10 +3,12 @@ add_executable(ui_logic_test
   accuracy_panel_test.cpp
   arcball_test.cpp
   commands_test.cpp
+  edit_state_test.cpp
   editor_files_test.cpp
   orbit_camera_test.cpp
   probe_test.cpp
   undo_history_test.cpp
+  viewport_input_test.cpp
 )
 target_link_libraries(ui_logic_test PRIVATE lightlab_ui GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(ui_logic_test DISCOVERY_TIMEOUT 60)
