@@ -66,31 +66,6 @@ struct HeldRelease {
   int key = 0, scancode = 0, mods = 0;
 };
 
-/// The viewport's multisampled framebuffer and the single-sample one it resolves into before the
-/// blit to the window (a resolve blit between buffers of different formats is not allowed everywhere).
-struct ViewportMsaa {
-  ViewportMsaa(int w, int h, int s) : width(w), height(h), samples(s) {
-    glBindRenderbuffer(GL_RENDERBUFFER, color.id());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth.id());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT24, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolveColor.id());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
-    complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor.id());
-    complete = complete && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-  int width, height, samples;
-  bool complete = false;
-  gl::Framebuffer fbo, resolveFbo;
-  gl::Renderbuffer color, depth, resolveColor;
-};
-
 // SIGINT/SIGTERM end the loop normally, so imgui.ini and the recent files are still written.
 volatile std::sig_atomic_t g_stopRequested = 0;
 extern "C" void requestStop(int) {
@@ -168,6 +143,8 @@ class Editor : public CommandHost {
 
   ViewportRect viewportRect() const { return {{0.0f, m_menuHeight}, {m_viewportW, m_viewportH}}; }
   CameraMatrices camera() const;
+  /// The viewport's size in framebuffer pixels (more than window pixels on a HiDPI screen).
+  glm::ivec2 viewportPixels() const;
   ShadedMeshSource shadedSource();
 
   EditorOptions m_options;
@@ -214,7 +191,7 @@ class Editor : public CommandHost {
   Settings m_accuracySettings;
   std::string m_accuracySource;
 
-  std::unique_ptr<ViewportMsaa> m_msaa;  ///< only while the settings ask for MSAA
+  std::unique_ptr<OffscreenTarget> m_msaa;  ///< only while the settings ask for MSAA
   int m_maxSamples = 0;
 
   double m_frameMs = 0.0, m_normalsMs = 0.0;
@@ -549,44 +526,43 @@ void Editor::updateProbe() {
           : ProbeSample{};
 }
 
-void Editor::drawViewport() {
+glm::ivec2 Editor::viewportPixels() const {
   int fbW = 0, fbH = 0, winW = 0, winH = 0;
   glfwGetFramebufferSize(m_window, &fbW, &fbH);
   glfwGetWindowSize(m_window, &winW, &winH);
   const float sx = winW > 0 ? float(fbW) / float(winW) : 1.0f,
               sy = winH > 0 ? float(fbH) / float(winH) : 1.0f;
+  return {std::max(1, int(std::lround(m_viewportW * sx))), std::max(1, int(std::lround(m_viewportH * sy)))};
+}
+
+void Editor::drawViewport() {
+  int fbW = 0, fbH = 0;
+  glfwGetFramebufferSize(m_window, &fbW, &fbH);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fbW, fbH);
   glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // The viewport is the window's bottom-left part left of the sidebar and under the menu bar,
   // which is exactly where the renderer's glViewport(0, 0, w, h) puts it.
-  const int w = std::max(1, int(std::lround(m_viewportW * sx))),
-            h = std::max(1, int(std::lround(m_viewportH * sy)));
+  const glm::ivec2 size = viewportPixels();
   const int samples = m_settings.output.msaa <= 1 ? 0 : std::min(m_settings.output.msaa, m_maxSamples);
   if (samples <= 1) {
     m_msaa.reset();
-  } else if (!m_msaa || m_msaa->width != w || m_msaa->height != h || m_msaa->samples != samples) {
-    m_msaa = std::make_unique<ViewportMsaa>(w, h, samples);
-    if (!m_msaa->complete) {
+  } else if (!m_msaa || m_msaa->width() != size.x || m_msaa->height() != size.y ||
+             m_msaa->samples() != samples) {
+    try {
       m_msaa.reset();
-      setMessage("MSAA " + std::to_string(samples) + "x: the framebuffer is incomplete; drawing without it",
-                 true);
+      m_msaa = std::make_unique<OffscreenTarget>(size.x, size.y, samples);
+    } catch (const std::exception& e) {
+      setMessage("MSAA " + std::to_string(samples) + "x: " + e.what() + "; drawing without it", true);
     }
   }
   try {
     Settings s = m_settings;
     s.output.background.a = 1.0f;
-    if (m_msaa) glBindFramebuffer(GL_FRAMEBUFFER, m_msaa->fbo.id());
-    m_renderer->draw(s, w, h);
-    if (m_msaa) {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, m_msaa->fbo.id());
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_msaa->resolveFbo.id());
-      glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, m_msaa->resolveFbo.id());
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
+    if (m_msaa) m_msaa->bind();
+    m_renderer->draw(s, size.x, size.y);
+    if (m_msaa) m_msaa->blitTo(0);
     if (m_renderer->stats().normalsRecomputed) m_normalsMs = m_renderer->stats().normalsMs;
   } catch (const std::exception& e) {
     setMessage(e.what(), true);
@@ -659,14 +635,9 @@ void Editor::runAccuracy() {
   m_accuracy.measuring = false;
   if (!m_scene) return;
   try {
-    int fbW = 0, fbH = 0, winW = 0, winH = 0;
-    glfwGetFramebufferSize(m_window, &fbW, &fbH);
-    glfwGetWindowSize(m_window, &winW, &winH);
-    const float sx = winW > 0 ? float(fbW) / float(winW) : 1.0f,
-                sy = winH > 0 ? float(fbH) / float(winH) : 1.0f;
     AccuracyOptions options;
-    const glm::ivec2 size =
-        accuracyRenderSize(int(std::lround(m_viewportW * sx)), int(std::lround(m_viewportH * sy)));
+    const glm::ivec2 pixels = viewportPixels();
+    const glm::ivec2 size = accuracyRenderSize(pixels.x, pixels.y);
     options.width = size.x;
     options.height = size.y;
     m_accuracy.report = measureAccuracy(*m_scene, m_settings, options);
@@ -891,15 +862,12 @@ void Editor::exportModel(const std::string& path) {
 void Editor::takeScreenshot() {
   if (!m_scene) return;
   try {
-    int fbW = 0, fbH = 0, winW = 0, winH = 0;
-    glfwGetFramebufferSize(m_window, &fbW, &fbH);
-    glfwGetWindowSize(m_window, &winW, &winH);
     const int maxSize = OffscreenTarget::maxSize();
     Settings s = m_settings;
     s.camera = m_orbit.toSettings();
     if (m_shot.viewportSize) {
-      s.output.width = std::max(1, int(std::lround(m_viewportW * (winW > 0 ? float(fbW) / winW : 1.0f))));
-      s.output.height = std::max(1, int(std::lround(m_viewportH * (winH > 0 ? float(fbH) / winH : 1.0f))));
+      s.output.width = viewportPixels().x;
+      s.output.height = viewportPixels().y;
     } else {
       s.output.width = m_shot.width;
       s.output.height = m_shot.height;

@@ -62,14 +62,24 @@ void OffscreenTarget::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, m_fbo.id());
 }
 
+GLuint OffscreenTarget::resolve() const {
+  if (m_samples <= 1) return m_fbo.id();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo.id());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolveFbo.id());
+  glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  return m_resolveFbo.id();
+}
+
+void OffscreenTarget::blitTo(GLuint framebuffer) const {
+  // Resolved first: a resolving blit into a buffer of another format (the window's) is not
+  // allowed everywhere, a single-sample copy is.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 std::vector<std::uint8_t> OffscreenTarget::readRgba() const {
-  GLuint source = m_fbo.id();
-  if (m_samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo.id());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolveFbo.id());
-    glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    source = m_resolveFbo.id();
-  }
+  const GLuint source = resolve();
   const std::size_t row = std::size_t(m_width) * 4;
   std::vector<std::uint8_t> pixels(row * m_height);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, source);

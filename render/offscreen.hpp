@@ -15,6 +15,9 @@ class OffscreenTarget {
   void bind() const;
   /// Resolves and reads the colour buffer; rows top to bottom, RGBA8.
   std::vector<std::uint8_t> readRgba() const;
+  /// Copies the colour buffer, resolved first when multisampled, to (0, 0) of `framebuffer` (0 is
+  /// the window's). Leaves `framebuffer` bound for drawing.
+  void blitTo(GLuint framebuffer) const;
   int width() const { return m_width; }
   int height() const { return m_height; }
   int samples() const { return m_samples; }
@@ -22,6 +25,7 @@ class OffscreenTarget {
   static int maxSize();
 
  private:
+  GLuint resolve() const;  ///< the framebuffer holding the single-sample colour
   int m_width, m_height, m_samples;
   gl::Framebuffer m_fbo;
   gl::Renderbuffer m_color, m_depth;
