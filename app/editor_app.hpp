@@ -1,8 +1,26 @@
 #pragma once
-// The editor application: a GLFW window with the ImGui panels over the lit viewport.
+// The editor: what a frame does (input, panels, viewport) over an EditorWindow, and its file actions.
+#include <chrono>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include "accuracy_panel.hpp"
+#include "camera.hpp"
+#include "commands.hpp"
+#include "dialogs.hpp"
+#include "edit_state.hpp"
+#include "editor_files.hpp"
+#include "offscreen.hpp"
+#include "orbit_camera.hpp"
+#include "panels.hpp"
+#include "probe.hpp"
+#include "renderer.hpp"
+#include "viewport_input.hpp"
 
 namespace lightlab {
+
+class EditorWindow;
 
 /// What the command line asks of the editor.
 struct EditorOptions {
@@ -13,7 +31,116 @@ struct EditorOptions {
   std::string screenshotDir = ".";  ///< where F12 writes <model>_NNN.png
 };
 
-/// Opens the window and runs until it is closed. Returns the process exit code (1 if no window).
-int runEditor(const EditorOptions& options);
+/// The editor's state and its frame; the window (and its GL context) must outlive it.
+class Editor : public CommandHost {
+ public:
+  /// Opens the model and the setup the options name (the built-in pyramid if the model fails).
+  Editor(const EditorOptions& options, EditorWindow& window);
+  ~Editor() override;
+
+  /// Handles the queued input, lays the panels out and draws the viewport, before ImGui's draw data.
+  void frame();
+  /// After the frame is on screen: slow work that waits for it ("measuring...") and the undo step.
+  void afterPresent();
+  /// Reports a failure that escaped a frame; the editor keeps running.
+  void showError(const std::string& text) { setMessage(text, true); }
+  bool quitRequested() const { return m_quit; }
+
+ private:
+  // The frame's parts (editor_app.cpp).
+  void handleDrops();
+  void processInput();
+  void buildUi();
+  void menuBar();
+  void sidebar();
+  void viewportOverlay();
+  void dialogs();
+  void messageOverlay();
+  void accuracyWindow();
+  void runAccuracy();
+  void updateFollowCamera();
+  void updateProbe();
+  void drawViewport();
+
+  // CommandHost: what the command table asks of the editor.
+  void undo() override;
+  void redo() override;
+  bool canUndo() const override { return m_edits.canUndo(); }
+  bool canRedo() const override { return m_edits.canRedo(); }
+  void openModelDialog() override;
+  void openModel(const std::string& source) override { loadModel(source); }
+  std::vector<std::string> recentFiles() const override { return m_recent.items(); }
+  void saveSetup() override;
+  void saveSetupAs() override;
+  void loadSetupDialog() override;
+  void exportDialog() override;
+  void screenshot() override { m_shotRequested = true; }
+  void frameModel() override { frameScene(); }
+  void resetCamera() override;
+  void closeDialogs() override;
+  void quit() override { m_quit = true; }
+
+  // File actions (editor_actions.cpp); failures become a message and leave the editor as it was.
+  bool loadModel(const std::string& source);
+  bool loadSettings(const std::string& path);
+  bool saveSettings(const std::string& path);
+  void exportModel(const std::string& path);
+  void takeScreenshot();
+  void addRecent(const std::string& path);
+
+  void frameScene();
+  void setMessage(const std::string& text, bool error);
+  ViewportRect viewportRect() const { return {{0.0f, m_menuHeight}, {m_viewportW, m_viewportH}}; }
+  CameraMatrices camera() const;
+  /// The viewport's size in framebuffer pixels (more than window pixels on a HiDPI screen).
+  glm::ivec2 viewportPixels() const;
+  ShadedMeshSource shadedSource();
+
+  EditorOptions m_options;
+  EditorWindow& m_window;
+  std::string m_recentPath;
+
+  std::unique_ptr<Scene> m_scene;
+  std::unique_ptr<Renderer> m_renderer;
+  Settings m_settings;
+  OrbitCamera m_orbit;
+  EditSession m_edits;
+  LightPanelState m_lightUi;
+  ViewportInput m_input;
+
+  float m_menuHeight = 19.0f, m_panelWidth = 360.0f;
+  float m_viewportW = 1.0f, m_viewportH = 1.0f;  ///< window units
+
+  EditorWindows m_windows;
+  bool m_quit = false;
+  PathDialog m_openDialog, m_loadDialog, m_saveDialog, m_exportDialog;
+  ScreenshotOptions m_shot;
+  bool m_shotRequested = false;
+  RecentFiles m_recent;
+  std::string m_settingsPath;
+  std::string m_message;
+  bool m_messageError = false;
+
+  SurfaceHit m_hit;
+  ProbeSample m_probe;
+  glm::vec2 m_probeMouse{-1.0f};
+  CameraSettings m_probeCamera;
+  NormalSettings m_probeNormals;
+  const Scene* m_probeScene = nullptr;
+
+  // Accuracy & cost: measured on request, after the frame that shows "measuring..." is on screen.
+  AccuracyPanelState m_accuracy;
+  int m_accuracyWaitFrames = 0;
+  Settings m_accuracySettings;
+  std::string m_accuracySource;
+
+  std::unique_ptr<OffscreenTarget> m_msaa;  ///< only while the settings ask for MSAA
+  int m_maxSamples = 0;
+
+  std::chrono::steady_clock::time_point m_frameStart;
+  double m_frameMs = 0.0, m_normalsMs = 0.0;
+  int m_maxShotSize = 4096;
+  std::string m_glRenderer;
+};
 
 }  // namespace lightlab

@@ -1,9 +1,37 @@
 // lightlab: the interactive editor (GLFW + Dear ImGui) for the seed's ambient + diffuse light.
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <iostream>
 
 #include "editor_app.hpp"
 #include "editor_files.hpp"
+#include "editor_window.hpp"
+
+namespace {
+
+// The loop of Dear ImGui's example_glfw_opengl3: wait for input, new frame, UI and scene, draw, swap.
+int runEditor(const lightlab::EditorOptions& options) {
+  lightlab::EditorWindow window;
+  if (!window.open(options.width, options.height, (lightlab::editorConfigDir() / "imgui.ini").string()))
+    return 1;
+  lightlab::Editor editor(options, window);
+  while (!window.shouldClose() && !editor.quitRequested()) {
+    if (!window.waitForFrame()) continue;  // idle: nothing changed
+    window.newFrame();
+    try {
+      editor.frame();  // input, panels, viewport
+      window.present();
+      editor.afterPresent();
+    } catch (const std::exception& e) {
+      // The editor keeps running: whatever failed is reported and the next frame starts clean.
+      editor.showError(e.what());
+      window.abandonFrame();
+    }
+  }
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   lightlab::EditorOptions options;
@@ -24,5 +52,5 @@ int main(int argc, char** argv) {
     std::cerr << "lightlab: error: --size: expected WxH, e.g. 1280x800 (got '" << size << "')\n";
     return 2;
   }
-  return lightlab::runEditor(options);
+  return runEditor(options);
 }
