@@ -1,5 +1,6 @@
-# The editor's UI: ImGui panels, dialogs and the viewport gizmo, plus the pure logic behind them
-# (arcball, orbit camera, undo history, picking, file naming). Issues no GL calls of its own.
+# The editor's UI: ImGui panels, dialogs, the menu bar and the viewport gizmo, plus the pure logic behind
+# them (the command table, viewport input, edit state and undo, arcball, orbit camera, picking, file
+# naming). Issues no GL calls of its own and includes nothing of app/.
 add_library(lightlab_ui STATIC
   accuracy_panel.cpp
   arcball.cpp

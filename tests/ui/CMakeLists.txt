@@ -1,4 +1,5 @@
-# Unit tests of the editor's pure logic (no window, no GL): arcball, orbit camera, undo, naming, probe.
+# Unit tests of the editor's pure logic (no window, no GL): commands, viewport input, edit state and undo,
+# arcball, orbit camera, naming, probe.
 add_executable(ui_logic_test
   accuracy_panel_test.cpp
   arcball_test.cpp
