@@ -5,24 +5,10 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "normal_settings.hpp"
 #include "scene.hpp"
 
 namespace lightlab {
-
-enum class NormalMode { File, Face, Vertex };
-enum class Weighting { Uniform, Area, Angle, Max };
-
-/// How normals are derived; a change here (and only here) recomputes them.
-struct NormalSettings {
-  NormalMode mode = NormalMode::File;  ///< File falls back to Vertex for a mesh without normals
-  Weighting weighting = Weighting::Uniform;
-  bool weld = false;         ///< merge vertices at the same position before smoothing
-  float creaseDeg = 180.0f;  ///< edges whose faces meet at more than this stay sharp; 180 = off
-  bool operator==(const NormalSettings& o) const {
-    return mode == o.mode && weighting == o.weighting && weld == o.weld && creaseDeg == o.creaseDeg;
-  }
-  bool operator!=(const NormalSettings& o) const { return !(*this == o); }
-};
 
 /// The normal given to a vertex with no usable contribution (isolated, only degenerate faces, or
 /// contributions that cancel): +Z, so results are always unit length and finite.

@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "normals.hpp"
+#include "normal_settings.hpp"
 
 namespace lightlab {
 
