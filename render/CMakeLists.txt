@@ -7,6 +7,11 @@ add_library(lightlab_render STATIC
   gltf_export.cpp
   gltf_loader.cpp
   normals.cpp
+  normals/accumulate.cpp
+  normals/arrow_lines.cpp
+  normals/parallel.cpp
+  normals/shaded_mesh.cpp
+  normals/weld.cpp
   offscreen.cpp
   png_io.cpp
   renderer.cpp
