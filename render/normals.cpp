@@ -5,6 +5,8 @@
 #include <cstring>
 #include <functional>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "normals/accumulate.hpp"
 #include "normals/parallel.hpp"
