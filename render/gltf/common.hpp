@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 
 namespace lightlab::gltf {
 

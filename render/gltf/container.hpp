@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 
 namespace lightlab::gltf {
 

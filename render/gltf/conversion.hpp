@@ -2,7 +2,7 @@
 // Internal to the render library: a validated model to LightLab's Scene.
 #include <string>
 
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 #include "gltf/validation.hpp"
 #include "scene.hpp"
 

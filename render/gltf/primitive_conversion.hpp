@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 #include "gltf/validation.hpp"
 #include "scene.hpp"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gltf/accessors.hpp"
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 
 namespace lightlab::gltf {
 

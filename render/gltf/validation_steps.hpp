@@ -4,7 +4,7 @@
 #include <string>
 
 #include "error.hpp"
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 #include "gltf/validation.hpp"
 
 namespace lightlab::gltf {

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "internal.hpp"
 #include "normal_settings.hpp"
 
 namespace lightlab::normals_detail {

@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "internal.hpp"
+
 namespace lightlab::normals_detail {
 
 /// How many threads to use for `triangles` triangles when `requested` were asked for (0 = choose).

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "internal.hpp"
 #include "normals.hpp"
 
 namespace lightlab::normals_detail {

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 #include <limits>
 
+#include "internal.hpp"
 #include "normals.hpp"
 
 #if defined(__SSE2__)
