@@ -2,8 +2,10 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
-# Test data outside the repository: the shared glTF corpus beside the checkout.
-get_filename_component(LIGHTLAB_CORPUS_DIR ${PROJECT_SOURCE_DIR}/../shared/corpus ABSOLUTE)
+# Test data outside the repository: the shared glTF corpus, by default beside the checkout. Where it is
+# missing the corpus-driven tests report themselves skipped, naming the folder.
+get_filename_component(lightlab_default_corpus ${PROJECT_SOURCE_DIR}/../shared/corpus ABSOLUTE)
+set(LIGHTLAB_CORPUS_DIR ${lightlab_default_corpus} CACHE PATH "The shared glTF corpus (valid/, invalid/, real/)")
 
 # lightlab_test(NAME [GL] SOURCES...): a GoogleTest executable registered with CTest. GL tests run
 # headless on OSMesa and link it as their one GL provider.
@@ -33,10 +35,15 @@ foreach(src IN LISTS unit_tests)
   endif()
 endforeach()
 
-# lightlab-render as a user runs it (exit codes, error lines, reproducing a shot from its PNG).
+# lightlab-render as a user runs it (exit codes, error lines, reproducing a shot from its PNG), then on
+# the corpus's invalid files; that part exits 77 (skipped) where the corpus is missing.
 add_test(NAME cli.lightlab_render
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:lightlab-render> ${LIGHTLAB_CORPUS_DIR}
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:lightlab-render>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+add_test(NAME cli.lightlab_render_corpus
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_corpus_test.sh $<TARGET_FILE:lightlab-render>
+                 ${LIGHTLAB_CORPUS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_corpus_work)
+set_tests_properties(cli.lightlab_render_corpus PROPERTIES SKIP_RETURN_CODE 77)
 
 add_subdirectory(bench)
 if(LIGHTLAB_BUILD_EDITOR)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "corpus.hpp"
 #include "error.hpp"
 #include "gl_test_util.hpp"
 #include "gltf_loader.hpp"
@@ -12,17 +13,17 @@ namespace lightlab {
 namespace {
 
 std::vector<std::string> corpusFiles() {
+  if (!test::corpusPresent()) return {test::kCorpusMissing};  // one case, which skips
   std::vector<std::string> files;
   for (const char* dir : {"valid", "real"})
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::filesystem::path(LIGHTLAB_CORPUS_DIR) / dir))
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(test::kCorpusDir) / dir))
       if (e.path().extension() == ".gltf" || e.path().extension() == ".glb")
         files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-class CorpusRender : public ::testing::TestWithParam<std::string> {};
+class CorpusRender : public test::CorpusTestWithParam<std::string> {};
 
 TEST_P(CorpusRender, LoadsAndDrawsWithoutBlackSpeckles) {
   // Validator-clean, but tinygltf 2.7 refuses an index accessor without a bufferView before we see it;

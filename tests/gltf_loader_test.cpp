@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "corpus.hpp"
 #include "error.hpp"
 
 namespace lightlab {
@@ -31,7 +32,7 @@ fs::path scratchDir() {
   return dir;
 }
 
-const std::string kCorpus = LIGHTLAB_CORPUS_DIR;
+const std::string kCorpus = test::kCorpusDir;
 const std::string kFixtures = std::string(LIGHTLAB_SOURCE_DIR) + "/tests/fixtures";
 
 std::string valid(const std::string& name) {
@@ -55,6 +56,11 @@ std::vector<std::string> listFiles(const std::string& dir, const std::vector<std
   }
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// What a corpus-driven suite is instantiated over: the folder's files, or one case that skips.
+std::vector<std::string> corpusListing(const std::string& dir, const std::vector<std::string>& skip) {
+  return test::corpusPresent() ? listFiles(dir, skip) : std::vector<std::string>{test::kCorpusMissing};
 }
 
 std::string testName(const testing::TestParamInfo<std::string>& info) {
@@ -118,7 +124,7 @@ void expectWellFormed(const Scene& scene) {
 
 // --- The whole corpus -------------------------------------------------------------------------------
 
-class ValidCorpus : public testing::TestWithParam<std::string> {};
+class ValidCorpus : public test::CorpusTestWithParam<std::string> {};
 
 TEST_P(ValidCorpus, Loads) {
   const std::string path = valid(GetParam());
@@ -158,9 +164,10 @@ TEST_P(ValidCorpus, Loads) {
 
 // mesh__valid.gltf is valid glTF that tinygltf 2.7 cannot parse; it has its own test below.
 INSTANTIATE_TEST_SUITE_P(Corpus, ValidCorpus,
-                         testing::ValuesIn(listFiles(kCorpus + "/valid", {"mesh__valid.gltf"})), testName);
+                         testing::ValuesIn(corpusListing(kCorpus + "/valid", {"mesh__valid.gltf"})),
+                         testName);
 
-class InvalidCorpus : public testing::TestWithParam<std::string> {};
+class InvalidCorpus : public test::CorpusTestWithParam<std::string> {};
 
 TEST_P(InvalidCorpus, RejectedWithPathAndReason) {
   const std::string path = invalid(GetParam());
@@ -172,10 +179,11 @@ TEST_P(InvalidCorpus, RejectedWithPathAndReason) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, InvalidCorpus, testing::ValuesIn(listFiles(kCorpus + "/invalid", {})),
+INSTANTIATE_TEST_SUITE_P(Corpus, InvalidCorpus, testing::ValuesIn(corpusListing(kCorpus + "/invalid", {})),
                          testName);
 
 TEST(InvalidCorpusListing, HasAll55TestFiles) {
+  LIGHTLAB_REQUIRE_CORPUS();
   EXPECT_EQ(listFiles(kCorpus + "/invalid", {}).size(), 55u);
 }
 
@@ -192,6 +200,7 @@ std::vector<ShadingNeeds> predictedNeeds(const std::string& path) {
 }
 
 TEST(ShadingPrediction, NamesTextureColourAndDoubleSidedAsTheFileDeclaresThem) {
+  LIGHTLAB_REQUIRE_CORPUS();
   ShadingNeeds textured, colored, plain;
   textured.texture = true;  // BoxTextured: baseColorTexture and TEXCOORD_0
   colored.color = true;     // BoxVertexColors: COLOR_0, no texture
@@ -201,6 +210,7 @@ TEST(ShadingPrediction, NamesTextureColourAndDoubleSidedAsTheFileDeclaresThem) {
 }
 
 TEST(ShadingPrediction, NotMadeForBuiltinsOrFilesThatDoNotParse) {
+  LIGHTLAB_REQUIRE_CORPUS();
   int calls = 0;
   LoadOptions options;
   options.onParsed = [&](const std::vector<ShadingNeeds>&) { ++calls; };
@@ -210,6 +220,7 @@ TEST(ShadingPrediction, NotMadeForBuiltinsOrFilesThatDoNotParse) {
 }
 
 TEST(GltfLoader, TriangleHasOneTriangleAsInTheFile) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("Triangle.gltf"));
   ASSERT_EQ(scene.meshes.size(), 1u);
   ASSERT_EQ(scene.instances.size(), 1u);
@@ -227,12 +238,14 @@ TEST(GltfLoader, TriangleHasOneTriangleAsInTheFile) {
 }
 
 TEST(GltfLoader, NonIndexedGetsSequentialIndices) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("TriangleWithoutIndices.gltf"));
   ASSERT_EQ(scene.meshes.size(), 1u);
   EXPECT_EQ(scene.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
 TEST(GltfLoader, SharedMeshGivesTwoInstancesOfOneMesh) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("SimpleMeshes.gltf"));
   ASSERT_EQ(scene.meshes.size(), 1u);
   ASSERT_EQ(scene.instances.size(), 2u);
@@ -244,6 +257,7 @@ TEST(GltfLoader, SharedMeshGivesTwoInstancesOfOneMesh) {
 }
 
 TEST(GltfLoader, BoxRootMatrixIsZUpToYUp) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("Box.gltf"));
   ASSERT_EQ(scene.instances.size(), 1u);
   const glm::mat4& w = scene.instances[0].world;
@@ -256,6 +270,7 @@ TEST(GltfLoader, BoxRootMatrixIsZUpToYUp) {
 }
 
 TEST(GltfLoader, SparseAccessorIsApplied) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("SimpleSparseAccessor.gltf"));
   ASSERT_EQ(scene.meshes.size(), 1u);
   const Mesh& mesh = scene.meshes[0];
@@ -272,6 +287,7 @@ TEST(GltfLoader, SparseAccessorIsApplied) {
 }
 
 TEST(GltfLoader, PrimitiveModes) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("MeshPrimitiveModes.gltf"));
   // Points, lines, line loop and line strip are skipped; the three triangle modes remain.
   ASSERT_EQ(scene.meshes.size(), 3u);
@@ -293,6 +309,7 @@ TEST(GltfLoader, PrimitiveModes) {
 }
 
 TEST(GltfLoader, MorphTargetsAtDefaultWeights) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("SimpleMorph.gltf"));
   ASSERT_EQ(scene.meshes.size(), 1u);
   const Mesh& mesh = scene.meshes[0];
@@ -318,6 +335,7 @@ std::string simpleMorphWithNodes(const nlohmann::json& nodes) {
 }
 
 TEST(GltfLoader, NodeMorphWeightsOverrideTheMeshs) {
+  LIGHTLAB_REQUIRE_CORPUS();
   // SimpleMorph's vertex 2 is (0.5, 0.5, 0) with targets (-1, 1, 0) and (1, 1, 0); the mesh's weights are
   // 0.5 and 0.5. glTF: a node's own weights replace the mesh's for that node.
   const std::string path = simpleMorphWithNodes(nlohmann::json::parse(R"([
@@ -343,6 +361,7 @@ TEST(GltfLoader, NodeMorphWeightsOverrideTheMeshs) {
 }
 
 TEST(GltfLoader, NodeMorphWeightsOnEveryNodeLeaveOnlyTheMorphedCopy) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const std::string path =
       simpleMorphWithNodes(nlohmann::json::parse(R"([{"mesh": 0, "weights": [0.0, 1.0]}])"));
   Scene scene;
@@ -356,6 +375,7 @@ TEST(GltfLoader, NodeMorphWeightsOnEveryNodeLeaveOnlyTheMorphedCopy) {
 }
 
 TEST(GltfLoader, ManyDistinctNodeMorphWeightsAreRefusedNotMultipliedWithoutBound) {
+  LIGHTLAB_REQUIRE_CORPUS();
   nlohmann::json nodes = nlohmann::json::array();
   for (int i = 0; i < 5000; ++i) nodes.push_back({{"mesh", 0}, {"weights", {i * 1e-4, 0.0}}});
   const std::string path = simpleMorphWithNodes(nodes);
@@ -365,6 +385,7 @@ TEST(GltfLoader, ManyDistinctNodeMorphWeightsAreRefusedNotMultipliedWithoutBound
 }
 
 TEST(GltfLoader, NodeMorphWeightsMustMatchTheTargets) {
+  LIGHTLAB_REQUIRE_CORPUS();
   std::string path = simpleMorphWithNodes(nlohmann::json::parse(R"([{"mesh": 0, "weights": [1.0]}])"));
   std::string message = loadError(path);
   EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
@@ -377,6 +398,7 @@ TEST(GltfLoader, NodeMorphWeightsMustMatchTheTargets) {
 }
 
 TEST(GltfLoader, TextureDecodedFromDataUri) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("BoxTextured.gltf"));
   ASSERT_EQ(scene.images.size(), 1u);
   EXPECT_EQ(scene.images[0].width, 256);
@@ -391,6 +413,7 @@ TEST(GltfLoader, TextureDecodedFromDataUri) {
 }
 
 TEST(GltfLoader, VertexColorsBecomeRgba) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("BoxVertexColors.gltf"));
   ASSERT_FALSE(scene.meshes.empty());
   ASSERT_EQ(scene.meshes[0].colors.size(), scene.meshes[0].positions.size());
@@ -398,6 +421,7 @@ TEST(GltfLoader, VertexColorsBecomeRgba) {
 }
 
 TEST(GltfLoader, DefaultSceneIsHonoured) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("MultipleScenes.gltf"));
   // "scene": 1 draws only node 1 (mesh 1), not scene 0.
   ASSERT_EQ(scene.instances.size(), 1u);
@@ -405,23 +429,27 @@ TEST(GltfLoader, DefaultSceneIsHonoured) {
 }
 
 TEST(GltfLoader, SkinnedMeshDrawnInBindPose) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("RiggedSimple.gltf"));
   EXPECT_FALSE(scene.instances.empty());
   EXPECT_GT(scene.triangleCount(), 0u);
 }
 
 TEST(GltfLoader, GlbWithBinChunkLoads) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("glb__valid_buffer.glb"));
   EXPECT_TRUE(scene.meshes.empty());
 }
 
 TEST(GltfLoader, LightOnlyFileIsAnEmptySceneWithWarning) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const Scene scene = loadScene(valid("KHR_lights_punctual__node__valid.gltf"));
   EXPECT_EQ(scene.triangleCount(), 0u);
   EXPECT_TRUE(hasWarning(scene, "no triangles"));
 }
 
 TEST(GltfLoader, MeshValidIsAClearErrorBecauseTinygltfCannotParseIt) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const std::string message = loadError(valid("mesh__valid.gltf"));
   EXPECT_NE(message.find("has no bufferView"), std::string::npos) << message;
   EXPECT_NE(message.find("tinygltf"), std::string::npos) << message;
@@ -434,7 +462,7 @@ struct ReasonCase {
   const char* reason;
 };
 
-class InvalidReason : public testing::TestWithParam<ReasonCase> {};
+class InvalidReason : public test::CorpusTestWithParam<ReasonCase> {};
 
 TEST_P(InvalidReason, NamesTheProblem) {
   const std::string message = loadError(invalid(GetParam().file));
@@ -481,6 +509,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(GltfLoader, AccessorOverflowNamesTheNeed) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const std::string message = loadError(invalid("accessor__alignment.gltf"));
   EXPECT_FALSE(message.empty());
 }
@@ -621,7 +650,7 @@ std::string withZeroBuffers(const std::string& name, const fs::path& dir) {
   return path;
 }
 
-class HiddenDefect : public testing::TestWithParam<ReasonCase> {};
+class HiddenDefect : public test::CorpusTestWithParam<ReasonCase> {};
 
 TEST_P(HiddenDefect, IsFoundOnceTheBufferExists) {
   const fs::path dir = scratchDir();
@@ -650,6 +679,7 @@ INSTANTIATE_TEST_SUITE_P(
 // Corruptions and truncations of every valid file must load into a well-formed Scene or throw an Error
 // naming the file, nothing else. Under the sanitizer build this is a small fuzz pass over the loader.
 TEST(GltfLoaderRobustness, CorruptedValidFilesNeverCrash) {
+  LIGHTLAB_REQUIRE_CORPUS();
   const fs::path dir = scratchDir();
   fs::create_directories(dir);
   std::uint32_t seed = 12345;

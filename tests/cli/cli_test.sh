@@ -1,27 +1,12 @@
 #!/usr/bin/env bash
 # lightlab-render as a user runs it: exit codes, one-line errors, reproducing a shot from its PNG, --stats.
-# usage: cli_test.sh LIGHTLAB_RENDER CORPUS_DIR WORK_DIR
+# Needs nothing outside the repository; the corpus's files are cli_corpus_test.sh's.
+# usage: cli_test.sh LIGHTLAB_RENDER WORK_DIR
 set -u
-render=$1 corpus=$2 work=$3
+render=$1 work=$2
+fixtures=$(cd "$(dirname "$0")/../fixtures" && pwd)
+source "$(dirname "$0")/cli_lib.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-failures=0
-check() {  # check DESCRIPTION COMMAND...: the command must succeed
-  local what=$1; shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; failures=$((failures + 1)); fi
-}
-# expect_error CODE FILE-IN-MESSAGE ARGS...: exits with CODE and prints exactly one line, naming FILE
-expect_error() {
-  local code=$1 name=$2; shift 2
-  "$render" "$@" >out.txt 2>err.txt
-  local rc=$?
-  local lines; lines=$(wc -l <err.txt)
-  if [ "$rc" -eq "$code" ] && [ "$lines" -eq 1 ] && grep -q "^lightlab-render: error: .*$name" err.txt; then
-    echo "ok   exit $code, one line naming '$name': $(cat err.txt)"
-  else
-    echo "FAIL $* -> exit $rc, $lines stderr lines: $(cat err.txt)"
-    failures=$((failures + 1))
-  fi
-}
 
 check "default scene renders" "$render" -o default.png
 check "the PNG exists and is a PNG" bash -c 'head -c 8 default.png | od -An -tx1 | grep -q "89 50 4e 47"'
@@ -44,9 +29,10 @@ check "that loads again" "$render" torus.gltf -o t2.png
 check "--help documents every option" bash -c "'$render' --help | grep -q -- --normal-matrix"
 check "--version" bash -c "'$render' --version | grep -q lightlab-render"
 
-expect_error 1 "missing.gltf" missing.gltf -o x.png
-expect_error 1 "node__node_loop.gltf" "$corpus/invalid/node__node_loop.gltf" -o x.png
-expect_error 1 "glb__empty_file.glb" "$corpus/invalid/glb__empty_file.glb" -o x.png
+expect_error 1 "missing.gltf: file not found" missing.gltf -o x.png
+expect_error 1 "absolute_uri.gltf: .*absolute" "$fixtures/absolute_uri.gltf" -o x.png
+: >empty.glb
+expect_error 1 "empty.glb: file is empty" empty.glb -o x.png
 echo '{"light": {"direction": [0, 0, 0]}}' >zero.json
 expect_error 1 "zero.json" --settings zero.json -o x.png
 echo '{"light": ' >broken.json
@@ -57,5 +43,4 @@ expect_error 2 "--normals" --normals wobbly
 expect_error 2 "--size" --size 12 -o x.png
 check "no PNG is left behind by a failed run" test ! -e x.png
 
-echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish
