@@ -3,7 +3,8 @@
 #   lightlab.sh run   [MODEL]  the editor on MODEL (default: the seed's pyramid); without a display,
 #                              renders it headless to lightlab-default.png and says where
 #   lightlab.sh test           every test (unit, headless render, GUI under Xvfb) through ctest, then the
-#                              headless ones again under the address and undefined-behaviour sanitizers
+#                              headless ones again under the address and undefined-behaviour sanitizers,
+#                              then a 60 s libFuzzer run over the loader and normals (clang)
 #   lightlab.sh build          set up and build only
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,7 +12,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config git
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev
   libosmesa6-dev libglfw3-dev libimgui-dev libgl1-mesa-dri
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   xvfb xauth xdotool imagemagick x11-utils python3)
 
 setup() {
@@ -26,6 +27,15 @@ setup() {
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
   fi
+}
+
+# run_ctest DIR: every test in DIR, then a line that counts skipped tests apart from passed ones (CTest's
+# own headline does not) and says why they skipped.
+run_ctest() {
+  local status=0
+  ctest --test-dir "$1" --output-on-failure -j2 --output-junit ctest.xml || status=$?
+  python3 tests/ctest_summary.py "$1/ctest.xml"
+  return "$status"
 }
 
 build() {
@@ -48,14 +58,16 @@ case "${1:-run}" in
     ;;
   test)
     build
-    ctest --test-dir build --output-on-failure -j2
+    run_ctest build
     # The headless tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLIGHTLAB_SANITIZE=ON \
       -DLIGHTLAB_BUILD_EDITOR=OFF -DLIGHTLAB_WERROR=ON >/dev/null
     cmake --build build-sanitize
     LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0" \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir build-sanitize --output-on-failure -j2
+      run_ctest build-sanitize
+    # Loading, validation and normals under libFuzzer; a crash fails the run and keeps its input.
+    bash tests/fuzz/run_fuzz.sh build-fuzz 60
     ;;
   *)
     echo "usage: $0 run [MODEL] | test | build" >&2
