@@ -35,10 +35,19 @@ const std::string& modelPath() {
 
 void checkScene(const lightlab::Scene& scene) {
   using namespace lightlab;
+  for (const MeshInstance& instance : scene.instances)
+    if (instance.mesh < 0 || std::size_t(instance.mesh) >= scene.meshes.size()) die("instance of no mesh");
   for (const Mesh& mesh : scene.meshes) {
     if (mesh.indices.size() % 3 != 0) die("index count not a multiple of 3");
     for (std::uint32_t i : mesh.indices)
       if (i >= mesh.positions.size()) die("index past the vertices");
+    const std::size_t n = mesh.positions.size();
+    if ((!mesh.normals.empty() && mesh.normals.size() != n) ||
+        (!mesh.texcoords.empty() && mesh.texcoords.size() != n) ||
+        (!mesh.colors.empty() && mesh.colors.size() != n))
+      die("an attribute's length differs from the positions'");
+    for (const glm::vec3& p : mesh.positions)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) die("non-finite position");
     for (NormalMode mode : {NormalMode::File, NormalMode::Face, NormalMode::Vertex}) {
       for (Weighting weighting : {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max}) {
         if (mode == NormalMode::Face && weighting != Weighting::Uniform) continue;  // flat: no weighting
