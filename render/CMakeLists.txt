@@ -2,6 +2,7 @@
 # one (libOSMesa headless, libGL in the editor), which resolves the core-profile prototypes.
 add_library(lightlab_render STATIC
   accuracy.cpp
+  accuracy_renders.cpp
   atomic_file.cpp
   builtin_models.cpp
   camera.cpp
