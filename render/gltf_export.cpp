@@ -204,20 +204,9 @@ void addMesh(ModelBuilder& b, const Mesh& mesh, const Settings& settings) {
   m.meshes.push_back(std::move(out));
 }
 
-}  // namespace
-
-void exportGltf(const std::string& path, const Scene& scene, const Settings& settings) {
-  const std::string ext = lowerExtension(path);
-  if (ext != ".gltf" && ext != ".glb") throw Error(path, "the file name must end in .gltf or .glb");
-  // In double: a float length rounds (1e-4, 0, 1) to exactly +Z and skews near-+Z rotations.
-  const glm::dvec3 dir(settings.light.direction);
-  const double len = glm::length(dir);
-  if (!(std::isfinite(len) && len > 0.0))
-    throw Error(path, "light direction must be a non-zero finite vector");
-
-  ModelBuilder b(path);
+// The scene's materials, as close as PBR gets to the seed's purely diffuse lighting.
+void addMaterials(ModelBuilder& b, const Scene& scene) {
   tinygltf::Model& m = b.model();
-
   for (std::size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& src = scene.materials[i];
     tinygltf::Material mat;
@@ -233,6 +222,47 @@ void exportGltf(const std::string& path, const Scene& scene, const Settings& set
       mat.pbrMetallicRoughness.baseColorTexture.index = b.texture(scene, src.baseColorTexture);
     m.materials.push_back(std::move(mat));
   }
+}
+
+// The light as a KHR_lights_punctual directional light on a node of its own (its -Z along the
+// direction); returns that node's index.
+int addLight(tinygltf::Model& m, const Settings& settings, const glm::dvec3& direction) {
+  tinygltf::Light light;
+  light.name = "LightLab directional light";
+  light.type = "directional";
+  light.color = color3(settings.light.color);
+  light.intensity = shortest(settings.light.diffuseIntensity);
+  tinygltf::Value::Object extras;
+  extras["ambientIntensity"] = tinygltf::Value(shortest(settings.light.ambientIntensity));
+  extras["lightlab"] = toValue(nlohmann::json::parse(settingsToJson(settings)));
+  light.extras = tinygltf::Value(std::move(extras));
+  m.lights.push_back(std::move(light));
+
+  tinygltf::Node lightNode;
+  lightNode.name = "LightLab light";
+  lightNode.rotation = rotationFromMinusZ(direction);
+  tinygltf::Value::Object lightRef;
+  lightRef["light"] = tinygltf::Value(0);
+  lightNode.extensions["KHR_lights_punctual"] = tinygltf::Value(std::move(lightRef));
+  m.nodes.push_back(std::move(lightNode));
+  return int(m.nodes.size() - 1);
+}
+
+}  // namespace
+
+void exportGltf(const std::string& path, const Scene& scene, const Settings& settings) {
+  const std::string ext = lowerExtension(path);
+  if (ext != ".gltf" && ext != ".glb") throw Error(path, "the file name must end in .gltf or .glb");
+  // In double: a float length rounds (1e-4, 0, 1) to exactly +Z and skews near-+Z rotations.
+  const glm::dvec3 dir(settings.light.direction);
+  const double len = glm::length(dir);
+  if (!(std::isfinite(len) && len > 0.0))
+    throw Error(path, "light direction must be a non-zero finite vector");
+
+  ModelBuilder b(path);
+  tinygltf::Model& m = b.model();
+
+  addMaterials(b, scene);
 
   // Meshes with no triangles have no valid glTF form (accessor count must be >= 1); skip them and
   // their instances.
@@ -261,25 +291,7 @@ void exportGltf(const std::string& path, const Scene& scene, const Settings& set
     root.nodes.push_back(int(m.nodes.size() - 1));
   }
 
-  tinygltf::Light light;
-  light.name = "LightLab directional light";
-  light.type = "directional";
-  light.color = color3(settings.light.color);
-  light.intensity = shortest(settings.light.diffuseIntensity);
-  tinygltf::Value::Object extras;
-  extras["ambientIntensity"] = tinygltf::Value(shortest(settings.light.ambientIntensity));
-  extras["lightlab"] = toValue(nlohmann::json::parse(settingsToJson(settings)));
-  light.extras = tinygltf::Value(std::move(extras));
-  m.lights.push_back(std::move(light));
-
-  tinygltf::Node lightNode;
-  lightNode.name = "LightLab light";
-  lightNode.rotation = rotationFromMinusZ(dir / len);
-  tinygltf::Value::Object lightRef;
-  lightRef["light"] = tinygltf::Value(0);
-  lightNode.extensions["KHR_lights_punctual"] = tinygltf::Value(std::move(lightRef));
-  m.nodes.push_back(std::move(lightNode));
-  root.nodes.push_back(int(m.nodes.size() - 1));
+  root.nodes.push_back(addLight(m, settings, dir / len));
   root.name = "LightLab scene";
   m.scenes.push_back(std::move(root));
   m.defaultScene = 0;

@@ -106,6 +106,88 @@ glm::dvec3 rotate(const std::vector<double>& q, const glm::dvec3& v) {
   return 2.0 * glm::dot(u, v) * u + (w * w - glm::dot(u, u)) * v + 2.0 * w * glm::cross(u, v);
 }
 
+// The exported quad's mesh: every attribute as the scene has it, in the same order.
+void expectQuadMesh(const tinygltf::Model& m, const Scene& scene) {
+  ASSERT_EQ(m.meshes.size(), 1u);
+  ASSERT_EQ(m.meshes[0].primitives.size(), 1u);
+  const tinygltf::Primitive& p = m.meshes[0].primitives[0];
+  EXPECT_EQ(p.mode, TINYGLTF_MODE_TRIANGLES);
+  ASSERT_TRUE(p.attributes.count("POSITION"));
+  ASSERT_TRUE(p.attributes.count("NORMAL"));
+  ASSERT_TRUE(p.attributes.count("TEXCOORD_0"));
+  ASSERT_TRUE(p.attributes.count("COLOR_0"));
+
+  const auto pos = readAccessor<float, 3>(m, p.attributes.at("POSITION"));
+  ASSERT_EQ(pos.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(pos[i], scene.meshes[0].positions[i]);  // order kept
+  const tinygltf::Accessor& pa = m.accessors[std::size_t(p.attributes.at("POSITION"))];
+  EXPECT_EQ(pa.minValues, (std::vector<double>{0, 0, 0}));
+  EXPECT_EQ(pa.maxValues, (std::vector<double>{1, 1, 0}));
+  for (const auto& n : readAccessor<float, 3>(m, p.attributes.at("NORMAL"))) EXPECT_EQ(n, glm::vec3(0, 0, 1));
+  const auto uv = readAccessor<float, 2>(m, p.attributes.at("TEXCOORD_0"));
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(uv[i], scene.meshes[0].texcoords[i]);
+  const auto col = readAccessor<float, 4>(m, p.attributes.at("COLOR_0"));
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(col[i], scene.meshes[0].colors[i]);
+  EXPECT_EQ(readIndices(m, p.indices), scene.meshes[0].indices);
+}
+
+void expectQuadMaterial(const tinygltf::Model& m, const Scene& scene) {
+  // The material and its embedded texture.
+  const tinygltf::Primitive& p = m.meshes[0].primitives[0];
+  ASSERT_EQ(p.material, 0);
+  const tinygltf::Material& mat = m.materials.at(0);
+  EXPECT_EQ(float(mat.pbrMetallicRoughness.baseColorFactor[0]), 0.8f);  // the same float again
+  EXPECT_TRUE(mat.doubleSided);
+  const int tex = mat.pbrMetallicRoughness.baseColorTexture.index;
+  ASSERT_GE(tex, 0);
+  const tinygltf::Image& img = m.images.at(std::size_t(m.textures.at(std::size_t(tex)).source));
+  EXPECT_EQ(img.mimeType, "image/png");
+  EXPECT_EQ(img.width, 2);
+  EXPECT_EQ(img.height, 2);
+  ASSERT_EQ(img.image.size(), 16u);
+  EXPECT_EQ(img.image, scene.images[0].rgba);
+}
+
+void expectQuadNodes(const tinygltf::Model& m, const Scene& scene) {
+  // Nodes: identity instance has no matrix, the mirrored one has its matrix column-major.
+  ASSERT_EQ(m.scenes.size(), 1u);
+  ASSERT_EQ(m.nodes.size(), 3u);
+  EXPECT_EQ(m.scenes[0].nodes.size(), 3u);
+  EXPECT_EQ(m.nodes[0].mesh, 0);
+  EXPECT_TRUE(m.nodes[0].matrix.empty());
+  EXPECT_EQ(m.nodes[1].mesh, 0);
+  ASSERT_EQ(m.nodes[1].matrix.size(), 16u);
+  const glm::mat4& w = scene.instances[1].world;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_EQ(m.nodes[1].matrix[std::size_t(c * 4 + r)], w[c][r]);
+  EXPECT_EQ(m.nodes[1].matrix[0], -1.0);
+  EXPECT_EQ(m.nodes[1].matrix[12], 3.0);
+}
+
+void expectLight(const tinygltf::Model& m) {
+  // The light.
+  EXPECT_NE(std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), "KHR_lights_punctual"),
+            m.extensionsUsed.end());
+  ASSERT_EQ(m.lights.size(), 1u);
+  const tinygltf::Light& l = m.lights[0];
+  EXPECT_EQ(l.type, "directional");
+  EXPECT_EQ(float(l.intensity), 0.7f);
+  ASSERT_EQ(l.color.size(), 3u);
+  EXPECT_NEAR(l.color[1], 0.9, 1e-6);
+  ASSERT_TRUE(l.extras.Has("ambientIntensity"));
+  EXPECT_NEAR(l.extras.Get("ambientIntensity").GetNumberAsDouble(), 0.15, 1e-6);
+  ASSERT_TRUE(l.extras.Has("lightlab"));
+  EXPECT_EQ(l.extras.Get("lightlab").Get("normals").Get("mode").Get<std::string>(), "file");
+  const tinygltf::Node* ln = lightNode(m);
+  ASSERT_NE(ln, nullptr);
+  EXPECT_EQ(ln->extensions.at("KHR_lights_punctual").Get("light").GetNumberAsInt(), 0);
+  ASSERT_EQ(ln->rotation.size(), 4u);
+  const glm::dvec3 d = rotate(ln->rotation, {0, 0, -1});
+  EXPECT_NEAR(d.x, 0.0, 1e-9);
+  EXPECT_NEAR(d.y, -1.0, 1e-9);
+  EXPECT_NEAR(d.z, 0.0, 1e-9);
+}
+
 TEST(GltfExport, WritesMeshesNodesMaterialsAndLight) {
   Settings settings;
   settings.light.color = {1.0f, 0.9f, 0.8f};
@@ -121,78 +203,11 @@ TEST(GltfExport, WritesMeshesNodesMaterialsAndLight) {
     exportGltf(path, scene, settings);
     const tinygltf::Model m = load(path);
 
-    ASSERT_EQ(m.meshes.size(), 1u);
-    ASSERT_EQ(m.meshes[0].primitives.size(), 1u);
-    const tinygltf::Primitive& p = m.meshes[0].primitives[0];
-    EXPECT_EQ(p.mode, TINYGLTF_MODE_TRIANGLES);
-    ASSERT_TRUE(p.attributes.count("POSITION"));
-    ASSERT_TRUE(p.attributes.count("NORMAL"));
-    ASSERT_TRUE(p.attributes.count("TEXCOORD_0"));
-    ASSERT_TRUE(p.attributes.count("COLOR_0"));
-
-    const auto pos = readAccessor<float, 3>(m, p.attributes.at("POSITION"));
-    ASSERT_EQ(pos.size(), 4u);
-    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(pos[i], scene.meshes[0].positions[i]);  // order kept
-    const tinygltf::Accessor& pa = m.accessors[std::size_t(p.attributes.at("POSITION"))];
-    EXPECT_EQ(pa.minValues, (std::vector<double>{0, 0, 0}));
-    EXPECT_EQ(pa.maxValues, (std::vector<double>{1, 1, 0}));
-    for (const auto& n : readAccessor<float, 3>(m, p.attributes.at("NORMAL")))
-      EXPECT_EQ(n, glm::vec3(0, 0, 1));
-    const auto uv = readAccessor<float, 2>(m, p.attributes.at("TEXCOORD_0"));
-    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(uv[i], scene.meshes[0].texcoords[i]);
-    const auto col = readAccessor<float, 4>(m, p.attributes.at("COLOR_0"));
-    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(col[i], scene.meshes[0].colors[i]);
-    EXPECT_EQ(readIndices(m, p.indices), scene.meshes[0].indices);
-
-    // Material and its embedded texture.
-    ASSERT_EQ(p.material, 0);
-    const tinygltf::Material& mat = m.materials.at(0);
-    EXPECT_EQ(float(mat.pbrMetallicRoughness.baseColorFactor[0]), 0.8f);  // the same float again
-    EXPECT_TRUE(mat.doubleSided);
-    const int tex = mat.pbrMetallicRoughness.baseColorTexture.index;
-    ASSERT_GE(tex, 0);
-    const tinygltf::Image& img = m.images.at(std::size_t(m.textures.at(std::size_t(tex)).source));
-    EXPECT_EQ(img.mimeType, "image/png");
-    EXPECT_EQ(img.width, 2);
-    EXPECT_EQ(img.height, 2);
-    ASSERT_EQ(img.image.size(), 16u);
-    EXPECT_EQ(img.image, scene.images[0].rgba);
-
-    // Nodes: identity instance has no matrix, the mirrored one has its matrix column-major.
-    ASSERT_EQ(m.scenes.size(), 1u);
-    ASSERT_EQ(m.nodes.size(), 3u);
-    EXPECT_EQ(m.scenes[0].nodes.size(), 3u);
-    EXPECT_EQ(m.nodes[0].mesh, 0);
-    EXPECT_TRUE(m.nodes[0].matrix.empty());
-    EXPECT_EQ(m.nodes[1].mesh, 0);
-    ASSERT_EQ(m.nodes[1].matrix.size(), 16u);
-    const glm::mat4& w = scene.instances[1].world;
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) EXPECT_EQ(m.nodes[1].matrix[std::size_t(c * 4 + r)], w[c][r]);
-    EXPECT_EQ(m.nodes[1].matrix[0], -1.0);
-    EXPECT_EQ(m.nodes[1].matrix[12], 3.0);
-
-    // The light.
-    EXPECT_NE(std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), "KHR_lights_punctual"),
-              m.extensionsUsed.end());
-    ASSERT_EQ(m.lights.size(), 1u);
-    const tinygltf::Light& l = m.lights[0];
-    EXPECT_EQ(l.type, "directional");
-    EXPECT_EQ(float(l.intensity), 0.7f);
-    ASSERT_EQ(l.color.size(), 3u);
-    EXPECT_NEAR(l.color[1], 0.9, 1e-6);
-    ASSERT_TRUE(l.extras.Has("ambientIntensity"));
-    EXPECT_NEAR(l.extras.Get("ambientIntensity").GetNumberAsDouble(), 0.15, 1e-6);
-    ASSERT_TRUE(l.extras.Has("lightlab"));
-    EXPECT_EQ(l.extras.Get("lightlab").Get("normals").Get("mode").Get<std::string>(), "file");
-    const tinygltf::Node* ln = lightNode(m);
-    ASSERT_NE(ln, nullptr);
-    EXPECT_EQ(ln->extensions.at("KHR_lights_punctual").Get("light").GetNumberAsInt(), 0);
-    ASSERT_EQ(ln->rotation.size(), 4u);
-    const glm::dvec3 d = rotate(ln->rotation, {0, 0, -1});
-    EXPECT_NEAR(d.x, 0.0, 1e-9);
-    EXPECT_NEAR(d.y, -1.0, 1e-9);
-    EXPECT_NEAR(d.z, 0.0, 1e-9);
+    expectQuadMesh(m, scene);
+    if (HasFatalFailure()) return;
+    expectQuadMaterial(m, scene);
+    expectQuadNodes(m, scene);
+    expectLight(m);
   }
 }
 

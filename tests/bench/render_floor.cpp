@@ -40,6 +40,9 @@ const unsigned char* accessorData(const tinygltf::Model& m, int index, std::size
 
 }  // namespace
 
+// Long function: the floor is one straight run of the calls any glTF-to-PNG program must make (parse,
+// context, upload, draw, read back, encode), kept in one piece so that nothing of LightLab's structure
+// hides in it.
 int main(int argc, char** argv) {
   if (argc != 3) {
     std::fprintf(stderr, "usage: render_floor MODEL.gltf|.glb OUT.png\n");
