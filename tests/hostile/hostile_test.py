@@ -11,7 +11,7 @@ wall-clock limit, and the contract is checked:
   - where a case says so, the picture shows the model lit: enough covered pixels and none darker than
     the ambient floor.
 
-usage: hostile_test.py LIGHTLAB_RENDER WORK_DIR [--family NAME] [--editor LIGHTLAB]
+usage: hostile_test.py LIGHTLAB_RENDER WORK_DIR [--family NAME] [--editor LIGHTLAB] [--sanitized]
 Prints `N passed, N failed` last and exits non-zero on any failure.
 """
 import argparse
@@ -21,6 +21,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -42,8 +43,26 @@ def load_families(only):
     return fams
 
 
+SANITIZED = False  # under AddressSanitizer: no address-space limit (its shadow memory is reserved
+                  # up front), and more time and memory for its own bookkeeping
+SANITIZER_FACTOR = 3
+
+
+def limits(case):
+    """(seconds, MB) this case may take on this build."""
+    factor = SANITIZER_FACTOR if SANITIZED else 1
+    return case.max_seconds * factor, case.max_mb * factor
+
+
 def limited(cmd, case):
-    return ["prlimit", "--as=%d" % (case.max_mb * 1024 * 1024), "--cpu=%d" % (case.max_seconds + 5), "--"] + cmd
+    seconds, mb = limits(case)
+    if SANITIZED:
+        return ["prlimit", "--cpu=%d" % (seconds + 5), "--"] + cmd
+    return ["prlimit", "--as=%d" % (mb * 1024 * 1024), "--cpu=%d" % (seconds + 5), "--"] + cmd
+
+
+def peak_mb(usage):
+    return usage.ru_maxrss / 1024.0  # kilobytes on Linux
 
 
 def check_error_line(stderr, case, problems, program="lightlab-render"):
@@ -63,6 +82,25 @@ def check_error_line(stderr, case, problems, program="lightlab-render"):
         problems.append("error line does not say %r: %r" % (case.reason, line[:300]))
 
 
+def run_measured(cmd, seconds, work, preexec):
+    """Runs cmd to its end; returns (exit code, stderr bytes, its resource usage). Raises TimeoutExpired."""
+    with tempfile.TemporaryFile() as err:
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err, cwd=work, preexec_fn=preexec)
+        deadline = time.time() + seconds
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.time() > deadline:
+                proc.kill()
+                proc.wait()
+                raise subprocess.TimeoutExpired(cmd, seconds)
+            time.sleep(0.02)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        err.seek(0)
+        return proc.returncode, err.read(), usage
+
+
 def run_case(render, case, work):
     problems = []
     out = case.output
@@ -77,14 +115,14 @@ def run_case(render, case, work):
             proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=work)
             time.sleep(case.kill_after)
             proc.send_signal(signal.SIGKILL)
-            _, err = proc.communicate(timeout=case.max_seconds)
+            _, err = proc.communicate(timeout=limits(case)[0])
             rc = None
         else:
-            res = subprocess.run(cmd, capture_output=True, timeout=case.max_seconds, cwd=work,
-                                 preexec_fn=case.preexec)
-            rc, err = res.returncode, res.stderr
+            rc, err, usage = run_measured(cmd, limits(case)[0], work, case.preexec)
+            if peak_mb(usage) > limits(case)[1]:
+                problems.append("peak memory %.0f MB over %d MB" % (peak_mb(usage), limits(case)[1]))
     except subprocess.TimeoutExpired:
-        return ["took longer than %d s" % case.max_seconds]
+        return ["took longer than %d s" % limits(case)[0]]
     elapsed = time.time() - start
     stderr = err.decode("utf-8", "replace")
     if rc is not None:
@@ -127,10 +165,11 @@ def run_editor_case(editor, case, work, display):
     with open(log, "wb") as f:
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=f, env=env, cwd=work)
     problems = []
-    deadline = time.time() + case.max_seconds
+    seconds = limits(case)[0]
+    deadline = time.time() + seconds
     while time.time() < deadline and proc.poll() is None:
         text = log.read_text("utf-8", "replace")
-        if case.expect == 0 and time.time() > deadline - case.max_seconds + 3:
+        if case.expect == 0 and time.time() > deadline - seconds + 3:
             break
         if case.expect != 0 and "error:" in text:
             break
@@ -172,7 +211,11 @@ def main():
     ap.add_argument("work")
     ap.add_argument("--family")
     ap.add_argument("--editor")
+    ap.add_argument("--sanitized", action="store_true",
+                    help="the programs are built with AddressSanitizer: no address-space limit, 3x the time")
     a = ap.parse_args()
+    global SANITIZED
+    SANITIZED = a.sanitized
     if not shutil.which("prlimit"):
         print("hostile_test: prlimit (util-linux) is missing")
         return 1
