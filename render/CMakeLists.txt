@@ -22,6 +22,7 @@ add_library(lightlab_render STATIC
   png_io.cpp
   renderer.cpp
   scene.cpp
+  quote.cpp
   scene_source.cpp
   settings.cpp
   settings_schema.cpp

@@ -65,10 +65,10 @@ void parseModel(const std::string& path, const std::vector<unsigned char>& bytes
   if (!access.refusedUris.empty()) throw Error(path, access.refusedUris.front());
   // tinygltf 2.7 sometimes returns true with an error set (e.g. primitives without attributes).
   if (!ok || !err.empty()) {
-    const std::string reason = gltf::oneLine(err);
+    const std::string reason = oneLine(err);
     throw Error(path, reason.empty() ? "tinygltf could not parse the file" : reason);
   }
-  if (!warn.empty()) warnings.push_back("tinygltf: " + gltf::oneLine(warn));
+  if (!warn.empty()) warnings.push_back("tinygltf: " + oneLine(warn));
   warnings.insert(warnings.end(), images.warnings.begin(), images.warnings.end());
 }
 
@@ -105,7 +105,7 @@ Scene loadGltf(const std::string& path, const LoadOptions& options) {
   } catch (const std::bad_alloc&) {
     throw Error(path, "out of memory while loading");
   } catch (const std::exception& e) {
-    throw Error(path, gltf::oneLine(e.what()));
+    throw Error(path, oneLine(e.what()));
   }
 }
 

@@ -8,31 +8,12 @@
 #include "builtin_models.hpp"
 #include "error.hpp"
 #include "gltf_loader.hpp"
+#include "quote.hpp"
 
 namespace lightlab {
 namespace {
 
 const std::string kBuiltin = "builtin:";
-
-// Joins a multi-line message into one line, as the loader does for tinygltf's (the CLI's errors are one
-// line each).
-std::string oneLine(const std::string& text) {
-  std::string out;
-  bool pendingBreak = false;
-  for (char c : text) {
-    if (c == '\n' || c == '\r') {
-      pendingBreak = !out.empty();
-      continue;
-    }
-    if (pendingBreak) {
-      out += " / ";
-      pendingBreak = false;
-    }
-    out += c;
-  }
-  while (!out.empty() && (out.back() == ' ' || out.back() == '\t')) out.pop_back();
-  return out;
-}
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "settings.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 
 #include "error.hpp"
 #include "png_io.hpp"
+#include "quote.hpp"
 #include "settings_schema.hpp"
 
 namespace lightlab {
@@ -110,6 +112,58 @@ std::string inlineFlatArrays(const std::string& pretty) {
   return out;
 }
 
+// A key from the file as a message shows it: plain names as they are, anything else quoted (a
+// newline or an escape sequence in a key must not reach the terminal raw).
+std::string keyText(const std::string& key) {
+  const bool plain = !key.empty() && key.size() <= 64 && std::all_of(key.begin(), key.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  return plain ? key : quote(key);
+}
+
+// Parses JSON, refusing a key given twice in one object: nlohmann keeps the last silently, so a file
+// with two "ambientIntensity" would render with one of them and no hint why.
+Json parseRefusingDuplicates(const std::string& text, const std::string& source) {
+  struct Level {
+    std::vector<std::string> keys;
+    std::string path;
+    std::string lastKey;
+    bool array = false;
+  };
+  std::vector<Level> levels;
+  auto childPath = [&levels]() {
+    if (levels.empty()) return std::string();
+    const Level& up = levels.back();
+    if (up.array) return up.path + "[]";
+    return up.path.empty() ? up.lastKey : up.path + "." + up.lastKey;
+  };
+  const Json::parser_callback_t onEvent = [&](int, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        levels.push_back({{}, childPath(), {}, event == Json::parse_event_t::array_start});
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        if (!levels.empty()) levels.pop_back();
+        break;
+      case Json::parse_event_t::key: {
+        Level& level = levels.back();
+        const std::string key = parsed.get<std::string>(), shown = keyText(key);
+        if (std::find(level.keys.begin(), level.keys.end(), key) != level.keys.end())
+          throw Error(source, (level.path.empty() ? shown : level.path + "." + shown) + ": duplicate key");
+        level.keys.push_back(key);
+        level.lastKey = shown;
+        break;
+      }
+      default:
+        break;
+    }
+    return true;
+  };
+  return Json::parse(text, onEvent);
+}
+
 // Reads JSON over a Settings; every failure names the field by its dotted path.
 class Reader {
  public:
@@ -137,7 +191,7 @@ class Reader {
       if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
         std::string list;
         for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-        fail(sub, "unknown key (expected one of " + list + ")");
+        fail(prefix + keyText(key), "unknown key (expected one of " + list + ")");
       }
       if (sub == "version") {
         version(value, sub);
@@ -223,7 +277,7 @@ class Reader {
     for (const std::string& n : e.names) list += (list.empty() ? "" : ", ") + n;
     if (!j.is_string()) fail(path, "expected a string (one of " + list + ")");
     if (!e.set(s, j.get<std::string>()))
-      fail(path, "unknown value \"" + j.get<std::string>() + "\" (expected one of " + list + ")");
+      fail(path, "unknown value " + quote(j.get<std::string>()) + " (expected one of " + list + ")");
   }
 
   const std::string& m_source;
@@ -336,7 +390,7 @@ std::string settingsToJson(const Settings& settings) {
 Settings settingsFromJson(const std::string& json, const std::string& source, const Settings& base) {
   Json j;
   try {
-    j = Json::parse(json);
+    j = parseRefusingDuplicates(json, source);
   } catch (const Json::exception& e) {
     // Drop nlohmann's "[json.exception.parse_error.101] " prefix; keep its line and column.
     std::string what = e.what();

@@ -1,9 +1,8 @@
 #pragma once
 // Settings: everything that decides a picture, as plain structs with defaults and operator==, and
 // their JSON form (the --settings file, the PNG metadata, the editor's saved setups).
-#include <string>
-
 #include <glm/glm.hpp>
+#include <string>
 
 #include "normals.hpp"
 
@@ -12,7 +11,7 @@ namespace lightlab {
 /// The seed's light: `direction` is the way the light travels, in world space.
 struct DirectionalLight {
   glm::vec3 color{1.0f};
-  float ambientIntensity = 0.1f;  // the seed uses 0; a little ambient lets the dark side read
+  float ambientIntensity = 0.1f;          // the seed uses 0; a little ambient lets the dark side read
   glm::vec3 direction{1.0f, 0.0f, 0.0f};  // the seed's demo: left to right
   float diffuseIntensity = 0.8f;
   bool operator==(const DirectionalLight& o) const {
@@ -43,8 +42,7 @@ struct CameraSettings {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fovDeg = 45.0f;  ///< vertical
   bool operator==(const CameraSettings& o) const {
-    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up &&
-           fovDeg == o.fovDeg;
+    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up && fovDeg == o.fovDeg;
   }
 };
 
@@ -53,7 +51,7 @@ struct OutputSettings {
   int height = 720;
   int msaa = 0;  ///< samples; 0 or 1 = off (the seed has none; 4x costs ~15 ms a 720p frame on llvmpipe)
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  ///< alpha 0 = transparent
-  bool srgb = false;  ///< decode sRGB textures and encode the output (the seed has no gamma)
+  bool srgb = false;       ///< decode sRGB textures and encode the output (the seed has no gamma)
   int pngCompression = 1;  ///< zlib level 0-9: 1 is fast and only a little larger
   bool operator==(const OutputSettings& o) const {
     return width == o.width && height == o.height && msaa == o.msaa && background == o.background &&
@@ -79,9 +77,10 @@ struct Settings {
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };
 
-/// The largest output side the settings accept; the context's GL_MAX_RENDERBUFFER_SIZE is checked at
-/// render time.
-constexpr int kMaxOutputSide = 65536;
+/// The largest output side the settings accept: llvmpipe's GL_MAX_RENDERBUFFER_SIZE, which no larger
+/// picture could be rendered at before tiling, and about a minute of rendering and a 1 GiB PNG body.
+/// lightlab-render renders large outputs in tiles (tiled_output.hpp), so memory stays bounded.
+constexpr int kMaxOutputSide = 16384;
 
 /// The settings as pretty-printed JSON; every field is written (settings_schema.hpp lists them).
 std::string settingsToJson(const Settings& settings);

@@ -461,7 +461,7 @@ INSTANTIATE_TEST_SUITE_P(
         ReasonCase{"scene__unresolved_node.gltf", "scene 0 node refers to 0"},
         ReasonCase{"accessor__unresolved_bufferviews.gltf", "accessor 0 bufferView refers to 0"},
         ReasonCase{"accessor_data__invalid_elements_float.gltf", "accessor 0 element 0 contains -inf"},
-        ReasonCase{"asset__1_0_version.gltf", "unsupported glTF version '1.0'"},
+        ReasonCase{"asset__1_0_version.gltf", "unsupported glTF version \"1.0\""},
         ReasonCase{"json__bom.gltf", "byte order mark"}, ReasonCase{"json__empty_file.gltf", "file is empty"},
         ReasonCase{"glb__empty_file.glb", "file is empty"}, ReasonCase{"glb__invalid_magic.glb", "magic"},
         ReasonCase{"glb__invalid_version.glb", "version 0"},
@@ -535,7 +535,7 @@ TEST(GltfLoaderFixtures, UndecodableTextureBecomesWhiteWithWarning) {
   EXPECT_EQ(scene.images[0].width, 1);
   EXPECT_EQ(scene.images[0].height, 1);
   EXPECT_EQ(scene.images[0].rgba, (std::vector<std::uint8_t>{255, 255, 255, 255}));
-  EXPECT_TRUE(hasWarning(scene, "image 0 'broken' could not be decoded")) << scene.warnings.size();
+  EXPECT_TRUE(hasWarning(scene, "image 0 \"broken\" could not be decoded")) << scene.warnings.size();
   EXPECT_EQ(scene.materials[0].baseColorTexture, 0);
   EXPECT_EQ(scene.triangleCount(), 1u);
 }

@@ -283,9 +283,9 @@ TEST(Settings, ValidationMessagesAreUnchanged) {
             "m: arrows.length must be a positive finite number (got 0)");
   EXPECT_EQ(message(R"({"camera": {"fovDeg": 179}})"),
             "m: camera.fovDeg must be between 1 and 179 degrees (got 179)");
-  EXPECT_EQ(message(R"({"output": {"width": 0}})"), "m: output size must be 1..65536 per side (got 0x720)");
-  EXPECT_EQ(message(R"({"output": {"height": 65537}})"),
-            "m: output size must be 1..65536 per side (got 1280x65537)");
+  EXPECT_EQ(message(R"({"output": {"width": 0}})"), "m: output size must be 1..16384 per side (got 0x720)");
+  EXPECT_EQ(message(R"({"output": {"height": 16385}})"),
+            "m: output size must be 1..16384 per side (got 1280x16385)");
   EXPECT_EQ(message(R"({"output": {"msaa": 3}})"), "m: output.msaa must be 0, 1, 2, 4, 8 or 16 (got 3)");
   EXPECT_EQ(message(R"({"output": {"background": [0, 0, 0, 2]}})"),
             "m: output.background must be finite, not negative, with alpha at most 1");

@@ -4,24 +4,6 @@
 
 namespace lightlab::gltf {
 
-std::string oneLine(const std::string& text) {
-  std::string out;
-  bool pendingBreak = false;
-  for (char c : text) {
-    if (c == '\n' || c == '\r') {
-      pendingBreak = !out.empty();
-      continue;
-    }
-    if (pendingBreak) {
-      out += " / ";
-      pendingBreak = false;
-    }
-    out += c;
-  }
-  while (!out.empty() && (out.back() == ' ' || out.back() == '\t')) out.pop_back();
-  return out;
-}
-
 std::string formatNumber(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", v);

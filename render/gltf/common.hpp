@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gltf/internal.hpp"
+#include "quote.hpp"  // oneLine and quoted, for the loader's messages
 
 namespace lightlab::gltf {
 
@@ -17,8 +18,6 @@ constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 constexpr int kUnsignedInt = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
 
-/// Joins tinygltf's multi-line messages into one line.
-std::string oneLine(const std::string& text);
 std::string formatNumber(double v);
 
 /// Bytes of one component; 0 for anything glTF 2.0 accessors may not use (including INT).

@@ -72,12 +72,12 @@ void checkAsset(const std::string& path, const json& root) {
   }
   const std::string v = version->get<std::string>();
   if (v.substr(0, v.find('.')) != "2") {
-    throw Error(path, "unsupported glTF version '" + v + "' (only 2.x is supported)");
+    throw Error(path, "unsupported glTF version " + quote(v) + " (only 2.x is supported)");
   }
   const auto minVersion = asset->find("minVersion");
   if (minVersion != asset->end() && minVersion->is_string()) {
     const std::string mv = minVersion->get<std::string>();
-    if (mv != "2.0") throw Error(path, "the file requires glTF " + mv + ", this loader reads 2.0");
+    if (mv != "2.0") throw Error(path, "the file requires glTF " + quote(mv) + ", this loader reads 2.0");
   }
 }
 
@@ -155,7 +155,8 @@ void checkRequiredExtensions(const std::string& path, const json& root) {
   if (required == root.end()) return;
   for (const auto& e : *required) {
     const std::string ext = e.get<std::string>();
-    if (!isSupportedRequiredExtension(ext)) throw Error(path, "requires the unsupported extension " + ext);
+    if (!isSupportedRequiredExtension(ext))
+      throw Error(path, "requires the unsupported extension " + quote(ext));
   }
 }
 

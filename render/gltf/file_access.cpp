@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "quote.hpp"
+
 namespace lightlab::gltf {
 namespace {
 
@@ -32,7 +34,7 @@ std::string fsExpandFilePath(const std::string& joined, void* user) {
   if (external && !access->allowExternalUris) {
     if (access->refusedUris.empty()) {
       access->refusedUris.push_back(
-          "URI '" + uri + "' " +
+          "URI " + quote(uri) + " " +
           (uriPath.is_absolute() ? "is an absolute path" : "leaves the model's folder") +
           "; external files are refused unless allowExternalUris is set");
     }

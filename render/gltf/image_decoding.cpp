@@ -96,8 +96,8 @@ bool decodeImageBytes(const unsigned char* bytes, int size, DecodedImage* out, s
 
 std::string imageLabel(const tinygltf::Image& image, int index) {
   std::string label = "image " + std::to_string(index);
-  if (!image.name.empty()) label += " '" + image.name + "'";
-  if (!image.uri.empty()) label += " (" + image.uri + ")";
+  if (!image.name.empty()) label += " " + quote(image.name);
+  if (!image.uri.empty()) label += " (" + quote(image.uri) + ")";
   return label;
 }
 
