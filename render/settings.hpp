@@ -1,8 +1,9 @@
 #pragma once
 // Settings: everything that decides a picture, as plain structs with defaults and operator==, and
 // their JSON form (the --settings file, the PNG metadata, the editor's saved setups).
-#include <glm/glm.hpp>
 #include <string>
+
+#include <glm/glm.hpp>
 
 #include "normals.hpp"
 
@@ -11,7 +12,7 @@ namespace lightlab {
 /// The seed's light: `direction` is the way the light travels, in world space.
 struct DirectionalLight {
   glm::vec3 color{1.0f};
-  float ambientIntensity = 0.1f;          // the seed uses 0; a little ambient lets the dark side read
+  float ambientIntensity = 0.1f;  // the seed uses 0; a little ambient lets the dark side read
   glm::vec3 direction{1.0f, 0.0f, 0.0f};  // the seed's demo: left to right
   float diffuseIntensity = 0.8f;
   bool operator==(const DirectionalLight& o) const {
@@ -42,7 +43,8 @@ struct CameraSettings {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fovDeg = 45.0f;  ///< vertical
   bool operator==(const CameraSettings& o) const {
-    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up && fovDeg == o.fovDeg;
+    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up &&
+           fovDeg == o.fovDeg;
   }
 };
 
@@ -51,7 +53,7 @@ struct OutputSettings {
   int height = 720;
   int msaa = 0;  ///< samples; 0 or 1 = off (the seed has none; 4x costs ~15 ms a 720p frame on llvmpipe)
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  ///< alpha 0 = transparent
-  bool srgb = false;       ///< decode sRGB textures and encode the output (the seed has no gamma)
+  bool srgb = false;  ///< decode sRGB textures and encode the output (the seed has no gamma)
   int pngCompression = 1;  ///< zlib level 0-9: 1 is fast and only a little larger
   bool operator==(const OutputSettings& o) const {
     return width == o.width && height == o.height && msaa == o.msaa && background == o.background &&
@@ -77,9 +79,9 @@ struct Settings {
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };
 
-/// The largest output side the settings accept: llvmpipe's GL_MAX_RENDERBUFFER_SIZE, which no larger
-/// picture could be rendered at before tiling, and about a minute of rendering and a 1 GiB PNG body.
-/// lightlab-render renders large outputs in tiles (tiled_output.hpp), so memory stays bounded.
+/// The largest output side the settings accept: llvmpipe's GL_MAX_RENDERBUFFER_SIZE, beyond which no
+/// picture rendered before tiling; about a minute of rendering and a 1 GiB PNG body. lightlab-render
+/// renders large outputs in tiles (tiled_output.hpp), so its memory stays bounded at any size.
 constexpr int kMaxOutputSide = 16384;
 
 /// The settings as pretty-printed JSON; every field is written (settings_schema.hpp lists them).
