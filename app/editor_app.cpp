@@ -1013,9 +1013,9 @@ void Editor::messageOverlay() {
 // ---- actions ----------------------------------------------------------------------------------
 
 void Editor::setMessage(const std::string& text, bool error) {
-  m_message = text;
+  m_message = oneLine(text);  // a file's name or strings never split the line or drive the terminal
   m_messageError = error;
-  if (error) std::cerr << "lightlab: error: " << text << "\n";
+  if (error) std::cerr << "lightlab: error: " << m_message << "\n";
   m_framesToDraw = std::max(m_framesToDraw, 2);
 }
 

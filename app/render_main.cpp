@@ -3,8 +3,11 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <future>
 #include <iostream>
 #include <memory>
@@ -16,15 +19,18 @@
 #include <vector>
 
 #include "accuracy.hpp"
+#include "atomic_file.hpp"
 #include "error.hpp"
 #include "gltf_export.hpp"
 #include "headless_context.hpp"
 #include "offscreen.hpp"
 #include "png_io.hpp"
+#include "quote.hpp"
 #include "renderer.hpp"
 #include "scene_source.hpp"
 #include "settings.hpp"
 #include "settings_schema.hpp"
+#include "tiled_output.hpp"
 
 namespace {
 
@@ -157,6 +163,36 @@ std::vector<std::pair<const SettingField*, CLI::Option*>> addSettingOptions(CLI:
   return options;
 }
 
+// The file name's extension, lower case (".gltf").
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+// What makes the arguments unusable whatever the files hold, found before any work: an empty path,
+// an export name glTF cannot have, an output that is not a regular file or has no folder. "" if none.
+std::string usageProblem(const std::string& model, const std::string& output, bool outputGiven,
+                         const std::string& exportPath, bool exportGiven, const std::string& settingsFile,
+                         bool settingsGiven) {
+  if (model.empty()) return "model: the path is empty (a .gltf/.glb file or builtin:NAME)";
+  if (settingsGiven && settingsFile.empty()) return "--settings: the path is empty";
+  if (outputGiven && output.empty()) return "-o/--output: the path is empty";
+  if (exportGiven && exportPath.empty()) return "--export-gltf: the path is empty";
+  if (exportGiven) {
+    const std::string ext = lowerExtension(exportPath);
+    if (ext != ".gltf" && ext != ".glb")
+      return oneLine(exportPath) + ": --export-gltf: the file name must end in .gltf or .glb";
+  }
+  try {
+    checkOutputPath(output);
+    if (exportGiven) checkOutputPath(exportPath);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string statsJson(const std::map<std::string, double>& ms, std::size_t triangles,
                       const std::string& renderer) {
   std::ostringstream out;
@@ -184,7 +220,7 @@ int main(int argc, char** argv) {
       "lightlab-render: renders a glTF model (or builtin:NAME) under the seed's directional light to a PNG."};
   app.set_version_flag("--version", std::string("lightlab-render ") + LIGHTLAB_VERSION);
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return std::string("lightlab-render: error: ") + e.what() + " (see --help)\n";
+    return std::string("lightlab-render: error: ") + oneLine(e.what()) + " (see --help)\n";
   });
 
   std::string model = "builtin:pyramid";
@@ -216,6 +252,11 @@ int main(int argc, char** argv) {
                "allow buffer/image URIs that are absolute or leave the model's folder");
   app.add_flag("--stats", stats,
                "print load, normals, upload, render, readback and PNG times as JSON on stdout");
+  std::size_t tilePixels = kDefaultTilePixels;
+  // For tests: small tiles make a small picture take the tiled path.
+  app.add_option("--tile-pixels", tilePixels, "pixels per rendered tile")
+      ->group("")
+      ->check(CLI::Range(1, 1 << 30));
   app.add_flag("--accuracy", accuracy,
                "after the PNG, measure each accuracy option's error and cost and print them as JSON on "
                "stdout (the 'wrote' line goes to stderr)");
@@ -226,10 +267,18 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  const auto fail = [](const std::string& message) {
-    std::cerr << "lightlab-render: error: " << message << "\n";
-    return 1;
+  // The last guard: whatever reaches here, the error stays one line.
+  const auto fail = [](const std::string& message, int code = 1) {
+    std::cerr << "lightlab-render: error: " << oneLine(message) << "\n";
+    return code;
   };
+  const auto* outputOpt = app.get_option("--output");
+  const auto* exportOpt = app.get_option("--export-gltf");
+  const auto* settingsOpt = app.get_option("--settings");
+  if (!outputOpt->count()) output = modelStem(model) + ".png";
+  const std::string problem = usageProblem(model, output, outputOpt->count() > 0, exportPath,
+                                           exportOpt->count() > 0, settingsFile, settingsOpt->count() > 0);
+  if (!problem.empty()) return fail(problem, 2);
 
   Settings settings;
   try {
@@ -240,9 +289,8 @@ int main(int argc, char** argv) {
   // Options given on the command line win over the settings file.
   auto given = [](const CLI::Option* o) { return o->count() > 0; };
   if (given(sizeOpt) && !parseSize(size, kMaxOutputSide, settings.output.width, settings.output.height)) {
-    std::cerr << "lightlab-render: error: --size: expected WxH, each side 1-" << kMaxOutputSide
-              << ", e.g. 1920x1080\n";
-    return 2;
+    return fail("--size: expected WxH, each side 1-" + std::to_string(kMaxOutputSide) + ", e.g. 1920x1080",
+                2);
   }
   for (const auto& [field, option] : settingOptions) {
     if (!given(option)) continue;
@@ -252,27 +300,24 @@ int main(int argc, char** argv) {
   try {
     validateSettings(settings, "command line");
   } catch (const Error& e) {
-    std::cerr << "lightlab-render: error: " << e.what() << "\n";
-    return 2;
+    return fail(e.what(), 2);
   }
 
   std::map<std::string, double> ms;
   try {
-    if (output.empty()) output = modelStem(model) + ".png";
-
     // The model loads on the other core while this one creates the context, the target and the shaders.
     Loading loading = startLoading(model, loadOptions);
     auto start = Clock::now();
     HeadlessContext context;
-    OffscreenTarget target(settings.output.width, settings.output.height, settings.output.msaa);
-    target.bind();
+    TiledRender tiles(settings, tilePixels);  // binds the first tile's target
+    const TileGrid& grid = tiles.grid();
     ms["context"] = msSince(start);
     RendererOptions options;
     options.keepCpuStreams = settings.arrows.show;  // arrows are built from the CPU streams in this frame
     Renderer renderer(options);
     const std::vector<ShadingNeeds> needs = loading.needs.get();
     start = Clock::now();
-    renderer.prepare(settings, needs, target.width(), target.height());
+    renderer.prepare(settings, needs, grid.tileWidth, grid.tileHeight);
     ms["shaders"] = msSince(start);
     start = Clock::now();
     Loaded loaded = loading.loaded.get();
@@ -280,25 +325,15 @@ int main(int argc, char** argv) {
     ms["load"] = loaded.ms;
     ms["load_wait"] = msSince(start);
     for (const std::string& w : scene.warnings)
-      std::cerr << "lightlab-render: warning: " << model << ": " << w << "\n";
+      std::cerr << "lightlab-render: warning: " << oneLine(model) << ": " << oneLine(w) << "\n";
     renderer.setScene(&scene);
-    start = Clock::now();
-    renderer.draw(settings, target.width(), target.height());
-    glFinish();  // the draw is asynchronous: wait so the time covers the rasterisation
-    const RenderStats& rs = renderer.stats();
-    ms["normals"] = rs.normalsMs;
-    ms["upload"] = rs.uploadMs;
-    ms["render"] = msSince(start) - rs.normalsMs - rs.uploadMs;
-
-    start = Clock::now();
-    std::vector<std::uint8_t> pixels = target.readRgba();
-    if (settings.output.background.a < 1.0f) unpremultiplyAlpha(pixels);
-    ms["readback"] = msSince(start);
-
-    start = Clock::now();
-    writePng(output, target.width(), target.height(), pixels, settingsToJson(settings),
-             settings.output.pngCompression);
-    ms["png"] = msSince(start);
+    // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
+    const TiledStats ts = renderPngInTiles(renderer, settings, tiles, output);
+    ms["normals"] = ts.normalsMs;
+    ms["upload"] = ts.uploadMs;
+    ms["render"] = ts.renderMs;
+    ms["readback"] = ts.readbackMs;
+    ms["png"] = ts.sinkMs;
 
     if (!exportPath.empty()) {
       start = Clock::now();
@@ -307,11 +342,11 @@ int main(int argc, char** argv) {
     }
     ms["total"] = msSince(processStart);
     if (stats)
-      std::cout << statsJson(ms, rs.triangles, Renderer::glRendererName());
+      std::cout << statsJson(ms, ts.triangles, Renderer::glRendererName());
     else
       // With --accuracy, stdout holds only JSON so a script can parse it.
-      (accuracy ? std::cerr : std::cout) << "lightlab-render: wrote " << output << " (" << target.width()
-                                         << "x" << target.height() << ", " << rs.triangles << " triangles)\n";
+      (accuracy ? std::cerr : std::cout) << "lightlab-render: wrote " << oneLine(output) << " (" << grid.width
+                                         << "x" << grid.height << ", " << ts.triangles << " triangles)\n";
     if (accuracy) {
       AccuracyOptions measure;
       const glm::ivec2 fit = accuracyRenderSize(settings.output.width, settings.output.height);

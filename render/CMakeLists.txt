@@ -27,6 +27,7 @@ add_library(lightlab_render STATIC
   settings.cpp
   settings_schema.cpp
   shader_program.cpp
+  tiled_output.cpp
 )
 target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lightlab_render PUBLIC LIGHTLAB_VERSION="${PROJECT_VERSION}")

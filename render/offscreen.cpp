@@ -1,6 +1,7 @@
 #include "offscreen.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -19,9 +20,11 @@ void allocate(const gl::Renderbuffer& rb, int samples, GLenum format, int w, int
 
 void checkComplete(const char* what) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("offscreen",
-                std::string(what) + " framebuffer incomplete (status 0x" + std::to_string(status) + ")");
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", unsigned(status));
+    throw Error("offscreen", std::string(what) + " framebuffer incomplete (status " + hex + ")");
+  }
 }
 
 }  // namespace

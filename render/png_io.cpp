@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <new>
 
 #include "atomic_file.hpp"
@@ -66,12 +67,11 @@ void onFlush(png_structp) {}
 struct WriteJob {
   IoState io;
   int width = 0, height = 0;
-  png_bytep* rows = nullptr;
   const char* text = nullptr;  // null: no settings chunk
   int level = 1;
 };
 
-bool writeBody(png_structp png, png_infop info, WriteJob& job) {
+bool writeHeader(png_structp png, png_infop info, WriteJob& job) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, &job.io, onWrite, onFlush);
   png_set_IHDR(png, info, png_uint_32(job.width), png_uint_32(job.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
@@ -92,8 +92,19 @@ bool writeBody(png_structp png, png_infop info, WriteJob& job) {
     t.text_length = std::strlen(job.text);
     png_set_text(png, info, &t, 1);
   }
-  png_set_rows(png, info, job.rows);
-  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  png_write_info(png, info);
+  return true;
+}
+
+bool writeRowsBody(png_structp png, const std::uint8_t* rgba, int rows, std::size_t rowBytes) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  for (int y = 0; y < rows; ++y) png_write_row(png, rgba + rowBytes * std::size_t(y));
+  return true;
+}
+
+bool writeEnd(png_structp png, png_infop info) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_write_end(png, info);
   return true;
 }
 
@@ -206,39 +217,81 @@ PngImage readImpl(const std::string& path, bool wantPixels) {
 
 }  // namespace
 
+struct PngStreamWriter::Impl {
+  std::string path;
+  AtomicFile out;
+  WriteJob job;
+  std::string text;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  int rowsLeft = 0;
+  bool failed = false;
+  explicit Impl(const std::string& p) : path(p), out(p) {}
+  [[noreturn]] void fail() {
+    failed = true;
+    throw Error(path, std::string("cannot write PNG: ") + (job.io.error[0] ? job.io.error : "libpng failed"));
+  }
+};
+
+PngStreamWriter::PngStreamWriter(const std::string& path, int width, int height,
+                                 const std::string& settingsJson, int level) {
+  if (width <= 0 || height <= 0) throw Error(path, "image size must be positive");
+  if (level < 0 || level > 9) throw Error(path, "PNG compression level must be 0-9");
+  if (settingsJson.find('\0') != std::string::npos) throw Error(path, "settings text contains a NUL byte");
+  auto impl = std::make_unique<Impl>(path);
+  Impl& m = *impl;
+  m.job.io.file = m.out.file();
+  m.job.width = width;
+  m.job.height = height;
+  m.text = settingsJson;
+  m.job.text = m.text.empty() ? nullptr : m.text.c_str();
+  m.job.level = level;
+  m.rowsLeft = height;
+  m.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &m.job.io, onError, onWarning);
+  m.info = m.png ? png_create_info_struct(m.png) : nullptr;
+  if (!m.info) {
+    png_destroy_write_struct(&m.png, nullptr);
+    throw Error(path, "out of memory");
+  }
+  if (!writeHeader(m.png, m.info, m.job)) {
+    png_destroy_write_struct(&m.png, &m.info);
+    m.fail();
+  }
+  m_impl = impl.release();
+}
+
+PngStreamWriter::~PngStreamWriter() {
+  png_destroy_write_struct(&m_impl->png, m_impl->info ? &m_impl->info : nullptr);
+  delete m_impl;  // without finish(), AtomicFile removes the temporary file
+}
+
+void PngStreamWriter::writeRows(const std::uint8_t* rgba, int rows) {
+  Impl& m = *m_impl;
+  if (m.failed) throw Error(m.path, "cannot write PNG: an earlier write failed");
+  if (rows < 0 || rows > m.rowsLeft) throw Error(m.path, "more rows than the image's height");
+  if (!writeRowsBody(m.png, rgba, rows, std::size_t(m.job.width) * 4)) m.fail();
+  m.rowsLeft -= rows;
+}
+
+void PngStreamWriter::finish() {
+  Impl& m = *m_impl;
+  if (m.failed) throw Error(m.path, "cannot write PNG: an earlier write failed");
+  if (m.rowsLeft != 0)
+    throw Error(m.path, "cannot write PNG: " + std::to_string(m.rowsLeft) + " rows missing");
+  if (!writeEnd(m.png, m.info)) m.fail();
+  // On failure the temporary file goes and the previous PNG stays; never a half-written one.
+  m.out.commit();
+}
+
 void writePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba,
               const std::string& settingsJson, int level) {
   if (width <= 0 || height <= 0) throw Error(path, "image size must be positive");
-  if (level < 0 || level > 9) throw Error(path, "PNG compression level must be 0-9");
   if (rgba.size() / 4 / std::size_t(width) != std::size_t(height) ||
       rgba.size() != std::size_t(width) * std::size_t(height) * 4)
     throw Error(path, "pixel buffer does not hold width x height RGBA8 pixels");
-  if (settingsJson.find('\0') != std::string::npos) throw Error(path, "settings text contains a NUL byte");
-
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  auto* base = const_cast<png_bytep>(rgba.data());  // libpng's row type is non-const; it only reads
-  for (int y = 0; y < height; ++y) rows[std::size_t(y)] = base + std::size_t(y) * std::size_t(width) * 4;
-
-  AtomicFile out(path);
-  WriteJob job;
-  job.io.file = out.file();
-  job.width = width;
-  job.height = height;
-  job.rows = rows.data();
-  job.text = settingsJson.empty() ? nullptr : settingsJson.c_str();
-  job.level = level;
-
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &job.io, onError, onWarning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  bool ok = info != nullptr;
-  if (ok)
-    ok = writeBody(png, info, job);
-  else
-    setError(job.io, "out of memory");
-  png_destroy_write_struct(&png, info ? &info : nullptr);
-  // On failure the temporary file goes and the previous PNG stays; never a half-written one.
-  if (!ok) throw Error(path, std::string("cannot write PNG: ") + job.io.error);
-  out.commit();
+  PngStreamWriter writer(path, width, height, settingsJson, level);
+  writer.writeRows(rgba.data(), height);
+  writer.finish();
 }
 
 PngImage readPng(const std::string& path) {

@@ -14,6 +14,27 @@ inline constexpr const char* kSettingsPngKey = "lightlab:settings";
 void writePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba,
               const std::string& settingsJson, int level);
 
+/// A PNG written a few rows at a time, so a picture need never be whole in memory. The file appears at
+/// `path` only when finish() succeeds (AtomicFile); destroyed before, it leaves the target as it was.
+/// The bytes are those writePng would write for the same rows.
+class PngStreamWriter {
+ public:
+  /// Checks the arguments and creates the temporary file. Throws Error(path, reason).
+  PngStreamWriter(const std::string& path, int width, int height, const std::string& settingsJson, int level);
+  ~PngStreamWriter();
+  PngStreamWriter(const PngStreamWriter&) = delete;
+  PngStreamWriter& operator=(const PngStreamWriter&) = delete;
+
+  /// Appends `rows` top-down rows of width x 4 bytes each. Throws Error(path, reason).
+  void writeRows(const std::uint8_t* rgba, int rows);
+  /// Ends the image once every row is written and renames it over the target. Throws Error.
+  void finish();
+
+ private:
+  struct Impl;
+  Impl* m_impl;  // owned; a plain pointer keeps libpng's types out of this header
+};
+
 /// A decoded PNG (for tests and for --settings FILE.png).
 struct PngImage {
   int width = 0, height = 0;

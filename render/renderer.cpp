@@ -118,6 +118,34 @@ struct ArrowKey {
   }
 };
 
+// True if GL can place the whole picture's viewport over the window: the viewport is then the full
+// picture's, offset so the window falls on the framebuffer, and every vertex lands where it lands in
+// the untiled frame up to an integer shift (the off-axis frustum below rounds differently, and a
+// normal arrow's line can gain or lose a pixel).
+bool viewportReaches(const FrameWindow& window) {
+  GLint dims[2] = {0, 0};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+  GLfloat bounds[2] = {0.0f, 0.0f};
+  glGetFloatv(GL_VIEWPORT_BOUNDS_RANGE, bounds);
+  return window.fullWidth <= dims[0] && window.fullHeight <= dims[1] &&
+         -float(std::max(window.x, window.y)) >= bounds[0];
+}
+
+// Maps the window's part of the full picture's clip space onto the whole viewport: a scale and an
+// offset in NDC, applied in clip space (times w) so it is the off-axis frustum of that window.
+glm::mat4 windowToClip(const FrameWindow* window, int width, int height) {
+  glm::mat4 m(1.0f);
+  if (!window || (window->fullWidth == width && window->fullHeight == height) || viewportReaches(*window))
+    return m;
+  const double fw = window->fullWidth, fh = window->fullHeight, w = width, h = height;
+  const double bottom = fh - window->y - h;  // GL's rows run bottom to top
+  m[0][0] = float(fw / w);
+  m[1][1] = float(fh / h);
+  m[3][0] = float((fw - 2.0 * window->x - w) / w);
+  m[3][1] = float((fh - 2.0 * bottom - h) / h);
+  return m;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -313,20 +341,23 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
   m_stats = {};
 }
 
-void Renderer::draw(const Settings& settings, int width, int height) {
+void Renderer::draw(const Settings& settings, int width, int height, const FrameWindow* window) {
   m_stats = {};
   const auto drawStart = Clock::now();
 
   const glm::vec4 bg = settings.output.background;
-  glViewport(0, 0, width, height);
+  glViewport(0, 0, width, height);  // the clear covers the whole target
   // Premultiplied, so a transparent background leaves anti-aliased edges correct after un-premultiplying.
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (m_scene == nullptr) return;
 
   const Bounds& bounds = m_scene->bounds;
-  m_camera = cameraMatrices(settings.camera, bounds, float(width) / float(std::max(height, 1)));
-  const glm::mat4 viewProj = m_camera.proj * m_camera.view;
+  const int fullWidth = window ? window->fullWidth : width, fullHeight = window ? window->fullHeight : height;
+  m_camera = cameraMatrices(settings.camera, bounds, float(fullWidth) / float(std::max(fullHeight, 1)));
+  const glm::mat4 viewProj = windowToClip(window, width, height) * m_camera.proj * m_camera.view;
+  if (window && viewportReaches(*window))
+    glViewport(-window->x, -(fullHeight - window->y - height), fullWidth, fullHeight);
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

@@ -30,6 +30,13 @@ struct RendererOptions {
   bool keepCpuStreams = true;
 };
 
+/// A window of a larger picture, for rendering it in tiles: pixels [x, x + width) x [y, y + height)
+/// (rows top-down) of a fullWidth x fullHeight picture, seen through that picture's camera.
+struct FrameWindow {
+  int fullWidth = 0, fullHeight = 0;
+  int x = 0, y = 0;
+};
+
 /// Draws one scene; needs a current GL 3.3+ core context for its whole life.
 class Renderer {
  public:
@@ -47,8 +54,10 @@ class Renderer {
   /// while the scene still loads on another thread (see LoadOptions::onParsed). Drops the current scene.
   void prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs, int width, int height);
 
-  /// Draws into the bound framebuffer at viewport (0, 0, width, height), clearing it first.
-  void draw(const Settings& settings, int width, int height);
+  /// Draws into the bound framebuffer at viewport (0, 0, width, height), clearing it first. With a
+  /// window, the width x height viewport shows that window of the larger picture (an off-axis
+  /// sub-frustum of its camera), so tiles put side by side make the picture drawn whole.
+  void draw(const Settings& settings, int width, int height, const FrameWindow* window = nullptr);
 
   const RenderStats& stats() const { return m_stats; }
   /// The camera of the last draw (for picking and gizmos).

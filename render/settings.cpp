@@ -11,6 +11,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <type_traits>
+#include <unordered_set>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -125,7 +126,7 @@ std::string keyText(const std::string& key) {
 // with two "ambientIntensity" would render with one of them and no hint why.
 Json parseRefusingDuplicates(const std::string& text, const std::string& source) {
   struct Level {
-    std::vector<std::string> keys;
+    std::unordered_set<std::string> keys;  // a 16 MiB file may hold a million keys
     std::string path;
     std::string lastKey;
     bool array = false;
@@ -150,9 +151,8 @@ Json parseRefusingDuplicates(const std::string& text, const std::string& source)
       case Json::parse_event_t::key: {
         Level& level = levels.back();
         const std::string key = parsed.get<std::string>(), shown = keyText(key);
-        if (std::find(level.keys.begin(), level.keys.end(), key) != level.keys.end())
+        if (!level.keys.insert(key).second)
           throw Error(source, (level.path.empty() ? shown : level.path + "." + shown) + ": duplicate key");
-        level.keys.push_back(key);
         level.lastKey = shown;
         break;
       }

@@ -496,7 +496,7 @@ TEST(GltfLoaderFixtures, UriClimbingOutIsRefusedUnlessAllowed) {
   const std::string path = fixture("escape/model/climb.gltf");
   const std::string message = loadError(path);
   EXPECT_EQ(message.compare(0, path.size(), path), 0) << message;
-  EXPECT_NE(message.find("'../triangle.bin'"), std::string::npos) << message;
+  EXPECT_NE(message.find("\"../triangle.bin\""), std::string::npos) << message;
   LoadOptions options;
   options.allowExternalUris = true;
   Scene scene;
@@ -506,7 +506,7 @@ TEST(GltfLoaderFixtures, UriClimbingOutIsRefusedUnlessAllowed) {
 
 TEST(GltfLoaderFixtures, AbsoluteUriIsRefused) {
   const std::string message = loadError(fixture("absolute_uri.gltf"));
-  EXPECT_NE(message.find("'/etc/lightlab-absolute-uri-test.bin'"), std::string::npos) << message;
+  EXPECT_NE(message.find("\"/etc/lightlab-absolute-uri-test.bin\""), std::string::npos) << message;
 }
 
 TEST(GltfLoaderFixtures, AbsoluteUriLoadsWhenAllowed) {
