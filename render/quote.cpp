@@ -96,8 +96,10 @@ std::string quote(std::string_view text, std::size_t maxBytes) {
   return "\"" + body + "...\" (" + std::to_string(text.size()) + " bytes)";
 }
 
-std::string oneLine(std::string_view text, std::size_t maxBytes) {
-  // Line breaks join the lines with " / "; trailing breaks and spaces go.
+namespace {
+
+// Line breaks join the lines with " / "; trailing breaks and spaces go.
+std::string joinLines(std::string_view text) {
   std::string joined;
   bool pendingBreak = false;
   for (const char c : text) {
@@ -112,26 +114,40 @@ std::string oneLine(std::string_view text, std::size_t maxBytes) {
     joined += c;
   }
   while (!joined.empty() && (joined.back() == ' ' || joined.back() == '\t')) joined.pop_back();
+  return joined;
+}
 
+// The escaped end of `text` that fits `budget` bytes, starting at a character boundary.
+std::string escapedTail(const std::string& text, std::size_t budget) {
+  std::size_t start = text.size();
+  std::string tail;
+  while (start > 0) {
+    std::size_t prev = start - 1;
+    while (prev > 0 && (static_cast<unsigned char>(text[prev]) & 0xC0u) == 0x80u) --prev;
+    std::string candidate;
+    if (escapeInto(text, prev, budget, false, candidate) != text.size()) break;
+    tail = std::move(candidate);
+    start = prev;
+  }
+  return tail;
+}
+
+}  // namespace
+
+std::string oneLine(std::string_view text, std::size_t maxBytes) {
+  // A huge text (a data URI in a library's message) is only looked at near its two ends.
+  const std::size_t window = 4 * maxBytes + 16;
+  const bool huge = text.size() > 2 * window;
+  const std::string head = joinLines(huge ? text.substr(0, window) : text);
   std::string out;
-  if (escapeInto(joined, 0, maxBytes, false, out) == joined.size()) return out;
+  if (!huge && escapeInto(head, 0, maxBytes, false, out) == head.size()) return out;
   // Too long: keep the first part and the last, so a long path still ends with its file name.
   const std::string marker = " ... ";
   const std::size_t tailBudget = maxBytes / 3;
   out.clear();
-  std::size_t headEnd = escapeInto(joined, 0, maxBytes - tailBudget - marker.size(), false, out);
-  // The tail: walk back from the end until the escaped tail fills its budget, at a character start.
-  std::size_t start = joined.size();
-  std::string tail;
-  while (start > headEnd) {
-    std::size_t prev = start - 1;
-    while (prev > headEnd && (static_cast<unsigned char>(joined[prev]) & 0xC0u) == 0x80u) --prev;
-    std::string candidate;
-    if (escapeInto(joined, prev, tailBudget, false, candidate) != joined.size()) break;
-    tail = std::move(candidate);
-    start = prev;
-  }
-  return out + marker + tail;
+  escapeInto(head, 0, maxBytes - tailBudget - marker.size(), false, out);
+  const std::string tail = huge ? joinLines(text.substr(text.size() - window)) : head;
+  return out + marker + escapedTail(tail, tailBudget);
 }
 
 }  // namespace lightlab

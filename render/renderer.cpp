@@ -127,7 +127,7 @@ bool viewportReaches(const FrameWindow& window) {
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
   GLfloat bounds[2] = {0.0f, 0.0f};
   glGetFloatv(GL_VIEWPORT_BOUNDS_RANGE, bounds);
-  return window.fullWidth <= dims[0] && window.fullHeight <= dims[1] &&
+  return !window.forceFrustum && window.fullWidth <= dims[0] && window.fullHeight <= dims[1] &&
          -float(std::max(window.x, window.y)) >= bounds[0];
 }
 

@@ -35,6 +35,8 @@ struct RendererOptions {
 struct FrameWindow {
   int fullWidth = 0, fullHeight = 0;
   int x = 0, y = 0;
+  /// Draw through the off-axis frustum even where GL's viewport could reach (for tests of that path).
+  bool forceFrustum = false;
 };
 
 /// Draws one scene; needs a current GL 3.3+ core context for its whole life.

@@ -76,7 +76,7 @@ TiledStats TiledRender::run(Renderer& renderer, const Settings& settings, const 
       const int drawnW = left + w + right, drawnH = top + h + bottom;
       ensureTarget(drawnW, drawnH);
       auto start = Clock::now();
-      const FrameWindow window{g.width, g.height, x - left, y - top};
+      const FrameWindow window{g.width, g.height, x - left, y - top, m_forceFrustum};
       renderer.draw(settings, drawnW, drawnH, &window);
       glFinish();  // the draw is asynchronous: wait so the time covers the rasterisation
       const RenderStats& rs = renderer.stats();

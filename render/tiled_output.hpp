@@ -59,12 +59,15 @@ class TiledRender {
   const TileGrid& grid() const { return m_grid; }
   /// Renders every tile and feeds the sink; returns the summed costs. Throws Error from the GL side.
   TiledStats run(Renderer& renderer, const Settings& settings, const RowSink& sink);
+  /// Tests: place every tile with the off-axis frustum (FrameWindow::forceFrustum).
+  void forceFrustum(bool on) { m_forceFrustum = on; }
 
  private:
   void ensureTarget(int width, int height);
 
   TileGrid m_grid;
   int m_samples;
+  bool m_forceFrustum = false;
   std::unique_ptr<OffscreenTarget> m_target;
 };
 

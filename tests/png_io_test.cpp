@@ -253,5 +253,58 @@ TEST(PngIo, WriteErrorsNameThePath) {
   }
 }
 
+TEST(PngStreamWriter, RowsInUnevenStripsDecodeToThePicture) {
+  const int w = 41, h = 29;
+  const auto px = testPixels(w, h);
+  const std::string path = outPath("stream.png");
+  {
+    PngStreamWriter png(path, w, h, "{\"s\": 2}", 1);
+    int y = 0;
+    for (const int rows : {1, 7, 0, 13, 8}) {
+      png.writeRows(px.data() + std::size_t(y) * std::size_t(w) * 4, rows);
+      y += rows;
+    }
+    ASSERT_EQ(y, h);
+    png.finish();
+  }
+  int sw = 0, sh = 0, comp = 0;  // stb_image: a decoder that is not the one writing
+  unsigned char* data = stbi_load(path.c_str(), &sw, &sh, &comp, 4);
+  ASSERT_NE(data, nullptr);
+  EXPECT_EQ(sw, w);
+  EXPECT_EQ(sh, h);
+  EXPECT_TRUE(std::equal(px.begin(), px.end(), data));
+  stbi_image_free(data);
+  EXPECT_EQ(readPngSettings(path), "{\"s\": 2}");
+}
+
+TEST(PngStreamWriter, NothingAppearsUntilFinishAndAnUnfinishedWriteKeepsThePrevious) {
+  const int w = 8, h = 6;
+  const auto px = testPixels(w, h);
+  const std::string path = outPath("stream_keep.png");
+  writePng(path, 2, 2, testPixels(2, 2), "", 1);
+  const auto before = readBytes(path);
+  {
+    PngStreamWriter png(path, w, h, "", 1);
+    png.writeRows(px.data(), h - 1);
+    EXPECT_EQ(readBytes(path), before);  // a reader sees the old file while rows stream in
+    EXPECT_THROW(png.finish(), Error);   // a row is missing: no half picture is committed
+  }
+  EXPECT_EQ(readBytes(path), before);
+  {
+    PngStreamWriter png(path, w, h, "", 1);
+    EXPECT_THROW(png.writeRows(px.data(), h + 1), Error);
+  }  // destroyed without finish()
+  EXPECT_EQ(readBytes(path), before);
+  for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path()))
+    EXPECT_EQ(entry.path().filename().string().rfind(".stream_keep.png.", 0), std::string::npos)
+        << "temporary file left: " << entry.path();
+  {
+    PngStreamWriter png(path, w, h, "", 1);
+    png.writeRows(px.data(), h);
+    png.finish();
+  }
+  EXPECT_EQ(readPng(path).rgba, px);
+}
+
 }  // namespace
 }  // namespace lightlab

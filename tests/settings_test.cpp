@@ -406,5 +406,42 @@ TEST(Settings, LoadErrors) {
   fs::remove(big);
 }
 
+TEST(Settings, DuplicateKeysAreErrorsNamingTheKey) {
+  expectError(R"({"light": {"ambientIntensity": 0.1, "ambientIntensity": 0.3}})",
+              "light.ambientIntensity: duplicate key");
+  expectError(R"({"view": "normals", "shading": "vertex", "view": "combined"})", "view: duplicate key");
+  expectError(R"({"version": 1, "version": 1})", "version: duplicate key");
+  // Before the unknown-key check: a repeated unknown key is still reported as repeated.
+  expectError(R"({"camera": {"eye": [0, 0, 3], "typo": 1, "typo": 2}})", "camera.typo: duplicate key");
+  // The same name in two objects is no duplicate.
+  const Settings s =
+      settingsFromJson(R"({"light": {"color": [1, 0, 0]}, "arrows": {"color": [0, 1, 0]}})", "m");
+  EXPECT_EQ(s.light.color, glm::vec3(1, 0, 0));
+  EXPECT_EQ(s.arrows.color, glm::vec3(0, 1, 0));
+}
+
+TEST(Settings, StringsFromTheFileAreEscapedInMessages) {
+  // A key or a value holding a newline, an escape sequence or a NUL stays on the error's one line.
+  expectError("{\"light\": {\"ambient\\nIntensity\": 1}}", "light.\"ambient\\nIntensity\": unknown key");
+  expectError("{\"view\": \"\\u001b[2Jnormals\"}", "view: unknown value \"\\x1b[2Jnormals\"");
+  expectError("{\"shading\": \"a\\u0000b\"}", "shading: unknown value \"a\\x00b\" (expected one of");
+  expectError("{\"x\\ny\": 1, \"x\\ny\": 2}", "\"x\\ny\": duplicate key");
+  const std::string longValue(100000, 'v');
+  try {
+    settingsFromJson(R"({"view": ")" + longValue + R"("})", "m");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_LT(what.size(), 400u) << what;
+    EXPECT_NE(what.find("(100000 bytes)"), std::string::npos) << what;
+  }
+}
+
+TEST(Settings, ASizeBeyondWhatRendersIsRefusedNamingTheFile) {
+  const std::string path = outPath("huge_size.json");
+  writeText(path, R"({"output": {"width": 20000, "height": 100}})");
+  expectLoadError(path, "output size must be 1..16384 per side (got 20000x100)");
+}
+
 }  // namespace
 }  // namespace lightlab
