@@ -1013,7 +1013,9 @@ void Editor::messageOverlay() {
 // ---- actions ----------------------------------------------------------------------------------
 
 void Editor::setMessage(const std::string& text, bool error) {
-  m_message = oneLine(text);  // a file's name or strings never split the line or drive the terminal
+  // An error is one line: a file's name or strings never split it or drive the terminal. Notes may
+  // list warnings on lines of their own.
+  m_message = error ? oneLine(text) : text;
   m_messageError = error;
   if (error) std::cerr << "lightlab: error: " << m_message << "\n";
   m_framesToDraw = std::max(m_framesToDraw, 2);

@@ -182,7 +182,7 @@ std::string usageProblem(const std::string& model, const std::string& output, bo
   if (exportGiven) {
     const std::string ext = lowerExtension(exportPath);
     if (ext != ".gltf" && ext != ".glb")
-      return oneLine(exportPath) + ": --export-gltf: the file name must end in .gltf or .glb";
+      return printable(exportPath) + ": --export-gltf: the file name must end in .gltf or .glb";
   }
   try {
     checkOutputPath(output);
@@ -325,7 +325,7 @@ int main(int argc, char** argv) {
     ms["load"] = loaded.ms;
     ms["load_wait"] = msSince(start);
     for (const std::string& w : scene.warnings)
-      std::cerr << "lightlab-render: warning: " << oneLine(model) << ": " << oneLine(w) << "\n";
+      std::cerr << "lightlab-render: warning: " << printable(model) << ": " << oneLine(w) << "\n";
     renderer.setScene(&scene);
     // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
     const TiledStats ts = renderPngInTiles(renderer, settings, tiles, output);
@@ -345,8 +345,9 @@ int main(int argc, char** argv) {
       std::cout << statsJson(ms, ts.triangles, Renderer::glRendererName());
     else
       // With --accuracy, stdout holds only JSON so a script can parse it.
-      (accuracy ? std::cerr : std::cout) << "lightlab-render: wrote " << oneLine(output) << " (" << grid.width
-                                         << "x" << grid.height << ", " << ts.triangles << " triangles)\n";
+      (accuracy ? std::cerr : std::cout)
+          << "lightlab-render: wrote " << printable(output) << " (" << grid.width << "x" << grid.height
+          << ", " << ts.triangles << " triangles)\n";
     if (accuracy) {
       AccuracyOptions measure;
       const glm::ivec2 fit = accuracyRenderSize(settings.output.width, settings.output.height);

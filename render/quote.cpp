@@ -132,13 +132,12 @@ std::string escapedTail(const std::string& text, std::size_t budget) {
   return tail;
 }
 
-}  // namespace
-
-std::string oneLine(std::string_view text, std::size_t maxBytes) {
+// oneLine and printable: `prepare` joins lines or keeps them (for escaping).
+std::string shortLine(std::string_view text, std::size_t maxBytes, std::string (*prepare)(std::string_view)) {
   // A huge text (a data URI in a library's message) is only looked at near its two ends.
   const std::size_t window = 4 * maxBytes + 16;
   const bool huge = text.size() > 2 * window;
-  const std::string head = joinLines(huge ? text.substr(0, window) : text);
+  const std::string head = prepare(huge ? text.substr(0, window) : text);
   std::string out;
   if (!huge && escapeInto(head, 0, maxBytes, false, out) == head.size()) return out;
   // Too long: keep the first part and the last, so a long path still ends with its file name.
@@ -146,8 +145,22 @@ std::string oneLine(std::string_view text, std::size_t maxBytes) {
   const std::size_t tailBudget = maxBytes / 3;
   out.clear();
   escapeInto(head, 0, maxBytes - tailBudget - marker.size(), false, out);
-  const std::string tail = huge ? joinLines(text.substr(text.size() - window)) : head;
+  const std::string tail = huge ? prepare(text.substr(text.size() - window)) : head;
   return out + marker + escapedTail(tail, tailBudget);
+}
+
+std::string asIs(std::string_view text) {
+  return std::string(text);
+}
+
+}  // namespace
+
+std::string oneLine(std::string_view text, std::size_t maxBytes) {
+  return shortLine(text, maxBytes, joinLines);
+}
+
+std::string printable(std::string_view text, std::size_t maxBytes) {
+  return shortLine(text, maxBytes, asIs);
 }
 
 }  // namespace lightlab

@@ -22,4 +22,8 @@ std::string quote(std::string_view text, std::size_t maxBytes = kMaxQuotedBytes)
 /// that both ends (a path's file name) stay. Text already on one line and short is unchanged.
 std::string oneLine(std::string_view text, std::size_t maxBytes = kMaxLineBytes);
 
+/// A name (a path) as a message shows it: like oneLine, but a line break is escaped as \n rather
+/// than joined, so "a\nb.gltf" reads as the one name it is.
+std::string printable(std::string_view text, std::size_t maxBytes = kMaxLineBytes);
+
 }  // namespace lightlab

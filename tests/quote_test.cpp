@@ -80,6 +80,14 @@ TEST(OneLine, ALongTextKeepsBothEnds) {
   EXPECT_EQ(line.substr(line.size() - 11), "/model.gltf") << line;
 }
 
+TEST(Printable, EscapesLineBreaksInANameAndCutsItsMiddle) {
+  EXPECT_EQ(printable("evil\nname.gltf"), "evil\\nname.gltf");
+  EXPECT_EQ(printable("models/ok.gltf"), "models/ok.gltf");
+  const std::string shown = printable(std::string(600, 'n') + "\x1b.glb");
+  EXPECT_LE(shown.size(), kMaxLineBytes);
+  EXPECT_EQ(shown.substr(shown.size() - 8), "\\x1b.glb");
+}
+
 TEST(OneLine, IsIdempotent) {
   for (const std::string& s : {"a\nb"s, "\x1b[2J"s, "x\0y"s, std::string(1000, 'z') + "\n"}) {
     const std::string once = oneLine(s);
@@ -91,7 +99,7 @@ TEST(OneLine, IsIdempotent) {
 TEST(ErrorMessage, IsOneBoundedLineWhateverItsParts) {
   const Error e("evil\nname\x1b[31m.gltf", "unsupported glTF version " + quote("2\n\0x"s) + " (only 2.x)");
   const std::string what = e.what();
-  EXPECT_EQ(what, "evil / name\\x1b[31m.gltf: unsupported glTF version \"2\\n\\x00x\" (only 2.x)");
+  EXPECT_EQ(what, "evil\\nname\\x1b[31m.gltf: unsupported glTF version \"2\\n\\x00x\" (only 2.x)");
   const Error big(std::string(3000, 's'), std::string(30u << 20, 'r'));
   EXPECT_LE(std::string(big.what()).size(), 2 * kMaxLineBytes + 2);
   EXPECT_EQ(std::string(Error("", "plain").what()), "plain");
