@@ -57,5 +57,31 @@ expect_error 2 "--normals" --normals wobbly
 expect_error 2 "--size" --size 12 -o x.png
 check "no PNG is left behind by a failed run" test ! -e x.png
 
+# Usage is checked before any work: nothing is rendered or written.
+expect_error 2 "x.obj" --export-gltf x.obj -o x.png
+expect_error 2 "-o" -o ""
+expect_error 2 "model" "" -o x.png
+check "a refused export wrote no PNG" test ! -e x.png
+check "an empty -o wrote no default PNG" test ! -e pyramid.png
+printf '{"light": {"ambientIntensity": 0.1, "ambientIntensity": 0.5}}' >dup.json
+expect_error 1 "dup.json: light.ambientIntensity: duplicate key" --settings dup.json -o x.png
+printf '{"output": {"width": 20000}}' >wide.json
+expect_error 1 "wide.json: output size" --settings wide.json -o x.png
+printf '{"asset": {"version": "1.0\\n\\u001b[31mforged"}}' >esc.gltf
+expect_error 1 'esc.gltf: unsupported glTF version "1.0\\n\\x1b\[31mforged"' esc.gltf -o x.png
+
+# Tiles: a picture drawn in many small tiles equals the one drawn whole (the golden tolerance).
+"$render" builtin:torus --size 400x300 --msaa 4 -o whole.png >/dev/null
+"$render" builtin:torus --size 400x300 --msaa 4 --tile-pixels 4000 -o tiled.png >/dev/null
+check "a tiled render equals the whole one" python3 - "$(dirname "$0")/../hostile" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+import png_check
+w, h, c, a = png_check.decode(open("whole.png", "rb").read())
+_, _, _, b = png_check.decode(open("tiled.png", "rb").read())
+diffs = [max(abs(p - q) for p, q in zip(ra[i:i + c], rb[i:i + c])) for ra, rb in zip(a, b) for i in range(0, w * c, c)]
+assert sum(d > 2 for d in diffs) <= 0.005 * w * h and max(diffs) <= 96, (sum(d > 2 for d in diffs), max(diffs))
+PY
+
 echo "$failures failed"
 [ "$failures" -eq 0 ]
