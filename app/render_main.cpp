@@ -202,8 +202,86 @@ std::string statsJson(const std::map<std::string, double>& ms, std::size_t trian
   return out.str();
 }
 
+// What main hands the render: the model, where its outputs go and what to print.
+struct Job {
+  std::string model, output, exportPath;
+  LoadOptions loadOptions;
+  bool stats = false, accuracy = false;
+  std::size_t tilePixels = kDefaultTilePixels;
+};
+
+// The last guard: whatever reaches here, the error stays one line.
+int fail(const std::string& message, int code) {
+  std::cerr << "lightlab-render: error: " << oneLine(message) << "\n";
+  return code;
+}
+
+// Loads, renders (in tiles) and writes the job's outputs; the exit code.
+int renderJob(const Job& job, const Settings& settings, Clock::time_point processStart) {
+  std::map<std::string, double> ms;
+  try {
+    // The model loads on the other core while this one creates the context, the target and the shaders.
+    Loading loading = startLoading(job.model, job.loadOptions);
+    auto start = Clock::now();
+    HeadlessContext context;
+    TiledRender tiles(settings, job.tilePixels);  // binds the first tile's target
+    const TileGrid& grid = tiles.grid();
+    ms["context"] = msSince(start);
+    RendererOptions options;
+    options.keepCpuStreams = settings.arrows.show;  // arrows are built from the CPU streams in this frame
+    Renderer renderer(options);
+    const std::vector<ShadingNeeds> needs = loading.needs.get();
+    start = Clock::now();
+    renderer.prepare(settings, needs, grid.tileWidth, grid.tileHeight);
+    ms["shaders"] = msSince(start);
+    start = Clock::now();
+    Loaded loaded = loading.loaded.get();
+    const Scene& scene = loaded.scene;
+    ms["load"] = loaded.ms;
+    ms["load_wait"] = msSince(start);
+    for (const std::string& w : scene.warnings)
+      std::cerr << "lightlab-render: warning: " << printable(job.model) << ": " << oneLine(w) << "\n";
+    renderer.setScene(&scene);
+    // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
+    const TiledStats ts = renderPngInTiles(renderer, settings, tiles, job.output);
+    ms["normals"] = ts.normalsMs;
+    ms["upload"] = ts.uploadMs;
+    ms["render"] = ts.renderMs;
+    ms["readback"] = ts.readbackMs;
+    ms["png"] = ts.sinkMs;
+
+    if (!job.exportPath.empty()) {
+      start = Clock::now();
+      exportGltf(job.exportPath, scene, settings);
+      ms["export"] = msSince(start);
+    }
+    ms["total"] = msSince(processStart);
+    if (job.stats)
+      std::cout << statsJson(ms, ts.triangles, Renderer::glRendererName());
+    else
+      // With --accuracy, stdout holds only JSON so a script can parse it.
+      (job.accuracy ? std::cerr : std::cout)
+          << "lightlab-render: wrote " << printable(job.output) << " (" << grid.width << "x" << grid.height
+          << ", " << ts.triangles << " triangles)\n";
+    if (job.accuracy) {
+      AccuracyOptions measure;
+      const glm::ivec2 fit = accuracyRenderSize(settings.output.width, settings.output.height);
+      measure.width = fit.x;
+      measure.height = fit.y;
+      std::cout << accuracyToJson(measureAccuracy(scene, settings, measure)) << std::flush;
+    }
+  } catch (const Error& e) {
+    return fail(e.what(), 1);
+  } catch (const std::exception& e) {  // e.g. no thread could be started for the load
+    return fail(e.what(), 1);
+  }
+  return 0;
+}
+
 }  // namespace
 
+// Over 80 lines: it reads as the program's steps in order (options, usage, settings, render), and split
+// further it would hand a dozen options and CLI11 handles from function to function.
 int main(int argc, char** argv) {
   const auto processStart = Clock::now();
 #if defined(__GLIBC__)
@@ -223,14 +301,13 @@ int main(int argc, char** argv) {
     return std::string("lightlab-render: error: ") + oneLine(e.what()) + " (see --help)\n";
   });
 
-  std::string model = "builtin:pyramid";
-  std::string output;
+  Job job;
+  job.model = "builtin:pyramid";
+  std::string& model = job.model;
+  std::string& output = job.output;
+  std::string& exportPath = job.exportPath;
   std::string settingsFile;
-  std::string exportPath;
   std::string size;
-  bool stats = false;
-  bool accuracy = false;
-  LoadOptions loadOptions;
 
   // Command-line values land here after --settings is applied, so they override the file.
   Settings cli;
@@ -248,16 +325,15 @@ int main(int argc, char** argv) {
   const auto settingOptions = addSettingOptions(app, cli);
   app.add_option("--export-gltf", exportPath,
                  "also write the scene with its normals and light as .gltf/.glb");
-  app.add_flag("--allow-external-uris", loadOptions.allowExternalUris,
+  app.add_flag("--allow-external-uris", job.loadOptions.allowExternalUris,
                "allow buffer/image URIs that are absolute or leave the model's folder");
-  app.add_flag("--stats", stats,
+  app.add_flag("--stats", job.stats,
                "print load, normals, upload, render, readback and PNG times as JSON on stdout");
-  std::size_t tilePixels = kDefaultTilePixels;
   // For tests: small tiles make a small picture take the tiled path.
-  app.add_option("--tile-pixels", tilePixels, "pixels per rendered tile")
+  app.add_option("--tile-pixels", job.tilePixels, "pixels per rendered tile")
       ->group("")
       ->check(CLI::Range(1, 1 << 30));
-  app.add_flag("--accuracy", accuracy,
+  app.add_flag("--accuracy", job.accuracy,
                "after the PNG, measure each accuracy option's error and cost and print them as JSON on "
                "stdout (the 'wrote' line goes to stderr)");
 
@@ -267,11 +343,6 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  // The last guard: whatever reaches here, the error stays one line.
-  const auto fail = [](const std::string& message, int code = 1) {
-    std::cerr << "lightlab-render: error: " << oneLine(message) << "\n";
-    return code;
-  };
   const auto* outputOpt = app.get_option("--output");
   const auto* exportOpt = app.get_option("--export-gltf");
   const auto* settingsOpt = app.get_option("--settings");
@@ -284,7 +355,7 @@ int main(int argc, char** argv) {
   try {
     if (!settingsFile.empty()) settings = loadSettingsFile(settingsFile, defaults);
   } catch (const Error& e) {
-    return fail(e.what());
+    return fail(e.what(), 1);
   }
   // Options given on the command line win over the settings file.
   auto given = [](const CLI::Option* o) { return o->count() > 0; };
@@ -303,62 +374,5 @@ int main(int argc, char** argv) {
     return fail(e.what(), 2);
   }
 
-  std::map<std::string, double> ms;
-  try {
-    // The model loads on the other core while this one creates the context, the target and the shaders.
-    Loading loading = startLoading(model, loadOptions);
-    auto start = Clock::now();
-    HeadlessContext context;
-    TiledRender tiles(settings, tilePixels);  // binds the first tile's target
-    const TileGrid& grid = tiles.grid();
-    ms["context"] = msSince(start);
-    RendererOptions options;
-    options.keepCpuStreams = settings.arrows.show;  // arrows are built from the CPU streams in this frame
-    Renderer renderer(options);
-    const std::vector<ShadingNeeds> needs = loading.needs.get();
-    start = Clock::now();
-    renderer.prepare(settings, needs, grid.tileWidth, grid.tileHeight);
-    ms["shaders"] = msSince(start);
-    start = Clock::now();
-    Loaded loaded = loading.loaded.get();
-    const Scene& scene = loaded.scene;
-    ms["load"] = loaded.ms;
-    ms["load_wait"] = msSince(start);
-    for (const std::string& w : scene.warnings)
-      std::cerr << "lightlab-render: warning: " << printable(model) << ": " << oneLine(w) << "\n";
-    renderer.setScene(&scene);
-    // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
-    const TiledStats ts = renderPngInTiles(renderer, settings, tiles, output);
-    ms["normals"] = ts.normalsMs;
-    ms["upload"] = ts.uploadMs;
-    ms["render"] = ts.renderMs;
-    ms["readback"] = ts.readbackMs;
-    ms["png"] = ts.sinkMs;
-
-    if (!exportPath.empty()) {
-      start = Clock::now();
-      exportGltf(exportPath, scene, settings);
-      ms["export"] = msSince(start);
-    }
-    ms["total"] = msSince(processStart);
-    if (stats)
-      std::cout << statsJson(ms, ts.triangles, Renderer::glRendererName());
-    else
-      // With --accuracy, stdout holds only JSON so a script can parse it.
-      (accuracy ? std::cerr : std::cout)
-          << "lightlab-render: wrote " << printable(output) << " (" << grid.width << "x" << grid.height
-          << ", " << ts.triangles << " triangles)\n";
-    if (accuracy) {
-      AccuracyOptions measure;
-      const glm::ivec2 fit = accuracyRenderSize(settings.output.width, settings.output.height);
-      measure.width = fit.x;
-      measure.height = fit.y;
-      std::cout << accuracyToJson(measureAccuracy(scene, settings, measure)) << std::flush;
-    }
-  } catch (const Error& e) {
-    return fail(e.what());
-  } catch (const std::exception& e) {  // e.g. no thread could be started for the load
-    return fail(e.what());
-  }
-  return 0;
+  return renderJob(job, settings, processStart);
 }
