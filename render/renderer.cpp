@@ -122,20 +122,21 @@ struct ArrowKey {
 // picture's, offset so the window falls on the framebuffer, and every vertex lands where it lands in
 // the untiled frame up to an integer shift (the off-axis frustum below rounds differently, and a
 // normal arrow's line can gain or lose a pixel).
-bool viewportReaches(const FrameWindow& window) {
+bool viewportReaches(const FrameWindow& window, int height) {
   GLint dims[2] = {0, 0};
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
   GLfloat bounds[2] = {0.0f, 0.0f};
   glGetFloatv(GL_VIEWPORT_BOUNDS_RANGE, bounds);
   return !window.forceFrustum && window.fullWidth <= dims[0] && window.fullHeight <= dims[1] &&
-         -float(std::max(window.x, window.y)) >= bounds[0];
+         -float(window.x) >= bounds[0] && -float(window.fullHeight - window.y - height) >= bounds[0];
 }
 
 // Maps the window's part of the full picture's clip space onto the whole viewport: a scale and an
 // offset in NDC, applied in clip space (times w) so it is the off-axis frustum of that window.
 glm::mat4 windowToClip(const FrameWindow* window, int width, int height) {
   glm::mat4 m(1.0f);
-  if (!window || (window->fullWidth == width && window->fullHeight == height) || viewportReaches(*window))
+  if (!window || (window->fullWidth == width && window->fullHeight == height) ||
+      viewportReaches(*window, height))
     return m;
   const double fw = window->fullWidth, fh = window->fullHeight, w = width, h = height;
   const double bottom = fh - window->y - h;  // GL's rows run bottom to top
@@ -346,7 +347,7 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   const auto drawStart = Clock::now();
 
   const glm::vec4 bg = settings.output.background;
-  glViewport(0, 0, width, height);  // the clear covers the whole target
+  glViewport(0, 0, width, height);
   // Premultiplied, so a transparent background leaves anti-aliased edges correct after un-premultiplying.
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -356,7 +357,7 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   const int fullWidth = window ? window->fullWidth : width, fullHeight = window ? window->fullHeight : height;
   m_camera = cameraMatrices(settings.camera, bounds, float(fullWidth) / float(std::max(fullHeight, 1)));
   const glm::mat4 viewProj = windowToClip(window, width, height) * m_camera.proj * m_camera.view;
-  if (window && viewportReaches(*window))
+  if (window && viewportReaches(*window, height))
     glViewport(-window->x, -(fullHeight - window->y - height), fullWidth, fullHeight);
 
   glEnable(GL_DEPTH_TEST);

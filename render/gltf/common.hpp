@@ -7,7 +7,7 @@
 #include <string>
 
 #include "gltf/internal.hpp"
-#include "quote.hpp"  // oneLine and quoted, for the loader's messages
+#include "quote.hpp"  // oneLine and quote, for the loader's messages
 
 namespace lightlab::gltf {
 
