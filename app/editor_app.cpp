@@ -365,9 +365,11 @@ void Editor::messageOverlay() {
 }
 
 void Editor::setMessage(const std::string& text, bool error) {
-  m_message = text;
+  // An error is one line: a file's name or strings never split it or drive the terminal. Notes may
+  // list warnings on lines of their own.
+  m_message = error ? oneLine(text) : text;
   m_messageError = error;
-  if (error) std::cerr << "lightlab: error: " << text << "\n";
+  if (error) std::cerr << "lightlab: error: " << m_message << "\n";
   m_window.requestFrames(2);
 }
 

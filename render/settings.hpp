@@ -79,9 +79,10 @@ struct Settings {
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };
 
-/// The largest output side the settings accept; the context's GL_MAX_RENDERBUFFER_SIZE is checked at
-/// render time.
-constexpr int kMaxOutputSide = 65536;
+/// The largest output side the settings accept: llvmpipe's GL_MAX_RENDERBUFFER_SIZE, beyond which no
+/// picture rendered before tiling; about a minute of rendering and a 1 GiB PNG body. lightlab-render
+/// renders large outputs in tiles (tiled_output.hpp), so its memory stays bounded at any size.
+constexpr int kMaxOutputSide = 16384;
 
 /// The settings as pretty-printed JSON; every field is written (settings_schema.hpp lists them).
 std::string settingsToJson(const Settings& settings);

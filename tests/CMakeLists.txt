@@ -45,6 +45,26 @@ add_test(NAME cli.lightlab_render_corpus
                  ${LIGHTLAB_CORPUS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_corpus_work)
 set_tests_properties(cli.lightlab_render_corpus PROPERTIES SKIP_RETURN_CODE 77)
 
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+# Hostile and extreme input, one test a family (tests/hostile/families/*.py), each writing its own
+# fixtures; with the editor built, the cases that ask for it are opened in the editor under Xvfb too.
+file(GLOB hostile_families CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/families/*.py)
+foreach(family_file IN LISTS hostile_families)
+  get_filename_component(family ${family_file} NAME_WE)
+  set(editor_args)
+  if(LIGHTLAB_BUILD_EDITOR)
+    set(editor_args --editor $<TARGET_FILE:lightlab>)
+  endif()
+  if(LIGHTLAB_SANITIZE)
+    list(APPEND editor_args --sanitized)
+  endif()
+  add_test(NAME hostile.${family}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_test.py
+                   $<TARGET_FILE:lightlab-render> ${CMAKE_CURRENT_BINARY_DIR}/hostile_work --family ${family}
+                   ${editor_args})
+  set_tests_properties(hostile.${family} PROPERTIES TIMEOUT 900 LABELS hostile)
+endforeach()
+
 add_subdirectory(bench)
 if(LIGHTLAB_BUILD_EDITOR)
   add_subdirectory(ui)

@@ -526,7 +526,7 @@ INSTANTIATE_TEST_SUITE_P(
         ReasonCase{"scene__unresolved_node.gltf", "scene 0 node refers to 0"},
         ReasonCase{"accessor__unresolved_bufferviews.gltf", "accessor 0 bufferView refers to 0"},
         ReasonCase{"accessor_data__invalid_elements_float.gltf", "accessor 0 element 0 contains -inf"},
-        ReasonCase{"asset__1_0_version.gltf", "unsupported glTF version '1.0'"},
+        ReasonCase{"asset__1_0_version.gltf", "unsupported glTF version \"1.0\""},
         ReasonCase{"json__bom.gltf", "byte order mark"}, ReasonCase{"json__empty_file.gltf", "file is empty"},
         ReasonCase{"glb__empty_file.glb", "file is empty"}, ReasonCase{"glb__invalid_magic.glb", "magic"},
         ReasonCase{"glb__invalid_version.glb", "version 0"},
@@ -573,7 +573,7 @@ TEST(GltfLoaderFixtures, UriClimbingOutIsRefusedUnlessAllowed) {
   const std::string path = fixture("escape/model/climb.gltf");
   const std::string message = loadError(path);
   EXPECT_EQ(message.compare(0, path.size(), path), 0) << message;
-  EXPECT_NE(message.find("'../triangle.bin'"), std::string::npos) << message;
+  EXPECT_NE(message.find("\"../triangle.bin\""), std::string::npos) << message;
   LoadOptions options;
   options.allowExternalUris = true;
   Scene scene;
@@ -583,7 +583,7 @@ TEST(GltfLoaderFixtures, UriClimbingOutIsRefusedUnlessAllowed) {
 
 TEST(GltfLoaderFixtures, AbsoluteUriIsRefused) {
   const std::string message = loadError(fixture("absolute_uri.gltf"));
-  EXPECT_NE(message.find("'/etc/lightlab-absolute-uri-test.bin'"), std::string::npos) << message;
+  EXPECT_NE(message.find("\"/etc/lightlab-absolute-uri-test.bin\""), std::string::npos) << message;
 }
 
 TEST(GltfLoaderFixtures, AbsoluteUriLoadsWhenAllowed) {
@@ -612,7 +612,7 @@ TEST(GltfLoaderFixtures, UndecodableTextureBecomesWhiteWithWarning) {
   EXPECT_EQ(scene.images[0].width, 1);
   EXPECT_EQ(scene.images[0].height, 1);
   EXPECT_EQ(scene.images[0].rgba, (std::vector<std::uint8_t>{255, 255, 255, 255}));
-  EXPECT_TRUE(hasWarning(scene, "image 0 'broken' could not be decoded")) << scene.warnings.size();
+  EXPECT_TRUE(hasWarning(scene, "image 0 \"broken\" could not be decoded")) << scene.warnings.size();
   EXPECT_EQ(scene.materials[0].baseColorTexture, 0);
   EXPECT_EQ(scene.triangleCount(), 1u);
 }
