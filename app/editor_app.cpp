@@ -12,6 +12,7 @@
 #include "editor_window.hpp"
 #include "gizmo.hpp"
 #include "gl.hpp"
+#include "quote.hpp"
 
 namespace lightlab {
 
