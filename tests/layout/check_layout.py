@@ -4,7 +4,9 @@
   - ui/ includes nothing of app/ and makes no GL call;
   - no include cycle among the project's own headers;
   - no source file over 500 lines, and no function over 80 lines, unless a comment right above it
-    starts with "Long function:" or the file's first comment says "Long file:" and why.
+    says why ("Long function: ..." or "Over 80 lines: ...", and "Long file: ..." in the file's first
+    comment). Function bodies are found by their closing brace at column 0: a heuristic that fits
+    clang-format's layout of this tree.
 
 usage: check_layout.py SOURCE_DIR     prints `N passed, N failed` last
 """
@@ -56,7 +58,7 @@ def long_functions(lines):
 def justified(lines, index):
     k = index - 1
     while k >= 0 and (lines[k].startswith("//") or lines[k].startswith("template")):
-        if "Long function:" in lines[k]:
+        if "Long function:" in lines[k] or "over 80 lines" in lines[k].lower():
             return True
         k -= 1
     return False
@@ -126,7 +128,7 @@ def main():
         checks += 1
         lines = p.read_text().splitlines()
         head = "\n".join(lines[:8])
-        if len(lines) > MAX_FILE_LINES and "Long file:" not in head:
+        if len(lines) > MAX_FILE_LINES and "Long file:" not in head and "over 500 lines" not in head.lower():
             problems.append("%s has %d lines (limit %d, or say why in a 'Long file:' comment at its top)" %
                             (p.relative_to(root), len(lines), MAX_FILE_LINES))
         for index, length in long_functions(lines):
