@@ -10,6 +10,7 @@
 
 #include "error.hpp"
 #include "gltf/common.hpp"
+#include "gltf/raw_json.hpp"
 
 namespace lightlab::gltf {
 namespace {
@@ -42,8 +43,9 @@ bool isSupportedRequiredExtension(const std::string& name) {
   return kIgnorable.count(name) > 0 || name.rfind("KHR_materials_", 0) == 0;
 }
 
-/// The JSON document, refused with a BOM; the place for any bound on the document's shape.
+/// The JSON document, refused with a BOM or nested too deeply for tinygltf.
 json parseJson(const std::string& path, const std::string& text) {
+  checkJsonDepth(path, text);
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
       static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
     throw Error(path, "the JSON starts with a UTF-8 byte order mark, which glTF does not allow");
@@ -204,6 +206,7 @@ void checkJson(const std::string& path, const std::string& text, bool binary) {
   const json root = parseJson(path, text);
   checkAsset(path, root);
   checkCollections(path, root);
+  checkRawFields(path, root);
   checkBuffers(path, root, binary);
   checkIndexAccessors(path, root);
   checkRequiredExtensions(path, root);
