@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config git
-  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libpng-dev libcli11-dev
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libpng-dev libjpeg62-turbo-dev libcli11-dev
   libosmesa6-dev libglfw3-dev libimgui-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool imagemagick x11-utils python3)

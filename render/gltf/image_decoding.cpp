@@ -1,7 +1,5 @@
 #include "gltf/image_decoding.hpp"
 
-#include <stb_image.h>
-
 #include <new>
 
 #include "gltf/common.hpp"
@@ -9,95 +7,108 @@
 namespace lightlab::gltf {
 namespace {
 
-void makeWhite(tinygltf::Image* image) {
-  image->width = 1;
-  image->height = 1;
+constexpr std::uint64_t kMiB = std::uint64_t(1) << 20;
+
+// The placeholder; the pixels go to the conversion through ImageDecoding::images.
+void describe(tinygltf::Image* image, int width, int height) {
+  image->width = width;
+  image->height = height;
   image->component = 4;
   image->bits = 8;
   image->pixel_type = kUnsignedByte;
-  image->image.assign(4, 255);
+  image->image.clear();
 }
 
-std::string failureReason(int size) {
-  const char* reason = size <= 0 ? "no data" : stbi_failure_reason();
-  return "could not be decoded (" + std::string(reason ? reason : "unknown") + ")";
+void store(ImageDecoding& state, int index, DecodedImage decoded) {
+  if (state.images.size() <= std::size_t(index)) state.images.resize(std::size_t(index) + 1);
+  state.images[std::size_t(index)] = std::move(decoded);
 }
 
-// Decoding failures become warnings with a white placeholder: a broken texture should not cost the user
-// the geometry.
-bool decodeCallback(tinygltf::Image* image, const int imageIndex, std::string* err, std::string*, int, int,
-                    const unsigned char* bytes, int size, void* user) {
-  auto* state = static_cast<ImageDecoding*>(user);
-  const std::string label = imageLabel(*image, imageIndex);
-  if (image->bufferView >= 0 && state->model) {
-    // tinygltf computes the pointer from the bufferView without checking it against the buffer.
-    const tinygltf::BufferView& view = state->model->bufferViews[std::size_t(image->bufferView)];
-    const tinygltf::Buffer& buffer = state->model->buffers[std::size_t(view.buffer)];
-    if (!fitsIn(view.byteOffset, view.byteLength, 1, buffer.data.size())) {
-      if (err) {
-        *err += label + ": bufferView " + std::to_string(image->bufferView) + " (offset " +
-                std::to_string(view.byteOffset) + ", length " + std::to_string(view.byteLength) +
-                ") does not fit buffer " + std::to_string(view.buffer) + " (" +
-                std::to_string(buffer.data.size()) + " bytes)";
-      }
-      return false;
-    }
-  }
-  DecodedImage decoded;
-  std::string why;
-  if (!decodeImageBytes(bytes, size, &decoded, &why)) {
-    state->warnings.push_back(label + " " + why + "; using a white 1x1 image");
-    makeWhite(image);
-    return true;
-  }
-  image->image = std::move(decoded.rgba);
-  image->width = decoded.width;
-  image->height = decoded.height;
-  image->component = 4;
-  image->bits = 8;
-  image->pixel_type = kUnsignedByte;
+// A broken texture should not cost the user the geometry.
+bool useWhite(ImageDecoding& state, tinygltf::Image* image, int index, const std::string& why) {
+  state.warnings.push_back(imageLabel(*image, index) + " could not be decoded (" + why +
+                           "); using a white 1x1 image");
+  DecodedImage white;
+  white.width = 1;
+  white.height = 1;
+  white.rgba.assign(4, 255);
+  describe(image, 1, 1);
+  store(state, index, std::move(white));
   return true;
 }
 
-}  // namespace
+bool checkBufferView(const ImageDecoding& state, const tinygltf::Image& image, const std::string& label,
+                     std::string* err) {
+  if (image.bufferView < 0 || !state.model) return true;
+  // tinygltf computes the pointer from the bufferView without checking it against the buffer.
+  const tinygltf::BufferView& view = state.model->bufferViews[std::size_t(image.bufferView)];
+  const tinygltf::Buffer& buffer = state.model->buffers[std::size_t(view.buffer)];
+  if (fitsIn(view.byteOffset, view.byteLength, 1, buffer.data.size())) return true;
+  if (err) {
+    *err += label + ": bufferView " + std::to_string(image.bufferView) + " (offset " +
+            std::to_string(view.byteOffset) + ", length " + std::to_string(view.byteLength) +
+            ") does not fit buffer " + std::to_string(view.buffer) + " (" +
+            std::to_string(buffer.data.size()) + " bytes)";
+  }
+  return false;
+}
 
-bool decodeImageBytes(const unsigned char* bytes, int size, DecodedImage* out, std::string* why) {
+bool decodeCallback(tinygltf::Image* image, const int imageIndex, std::string* err, std::string*, int, int,
+                    const unsigned char* bytes, int size, void* user) {
+  auto& state = *static_cast<ImageDecoding*>(user);
+  if (!state.budgetError.empty() || state.outOfMemory) return false;  // the load has failed already
+  const std::string label = imageLabel(*image, imageIndex);
+  if (!checkBufferView(state, *image, label, err)) return false;
+  ImageHeader header;
+  std::string why;
+  if (!readImageHeader(bytes, size > 0 ? std::size_t(size) : 0, &header, &why))
+    return useWhite(state, image, imageIndex, why);
+  const int reduction = reductionFor(header);
+  if (header.interlaced && reduction > 1) {
+    return useWhite(state, image, imageIndex,
+                    "an interlaced " + std::to_string(header.width) + "x" + std::to_string(header.height) +
+                        " PNG: interlaced images larger than " + std::to_string(kMaxDecodedSide) +
+                        " per side are not decoded");
+  }
+  const std::uint64_t need = decodedBytes(header, reduction);
+  if (state.decodedBytes + need > state.budgetBytes) {
+    state.budgetError = "the textures need more than the texture budget of " +
+                        std::to_string(state.budgetBytes / kMiB) + " MB decoded (" + label + ", " +
+                        std::to_string(header.width) + "x" + std::to_string(header.height) +
+                        ", brings them to " + std::to_string((state.decodedBytes + need + kMiB - 1) / kMiB) +
+                        " MB); raise it with --max-texture-mb or the setting load.textureMB";
+    return false;
+  }
+  state.decodedBytes += need;
   try {
-    int w = 0, h = 0, comp = 0;
-    if (size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
-      *why = failureReason(size);
-      return false;
+    DecodedImage decoded;
+    if (!decodeImage(bytes, std::size_t(size), header, reduction, &decoded, &why))
+      return useWhite(state, image, imageIndex, why);
+    if (reduction > 1) {
+      state.warnings.push_back(label + " is " + std::to_string(header.width) + "x" +
+                               std::to_string(header.height) + "; decoded at 1/" + std::to_string(reduction) +
+                               " size (" + std::to_string(decoded.width) + "x" +
+                               std::to_string(decoded.height) + ")");
     }
-    if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
-      *why = "is " + std::to_string(w) + "x" + std::to_string(h) + ", outside 1.." +
-             std::to_string(kMaxImageSide) + " per side";
-      return false;
-    }
-    unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &comp, 4);
-    if (!pixels) {
-      *why = failureReason(size);
-      return false;
-    }
-    try {
-      out->rgba.assign(pixels, pixels + std::size_t(w) * std::size_t(h) * 4);
-    } catch (...) {
-      stbi_image_free(pixels);
-      throw;
-    }
-    stbi_image_free(pixels);
-    out->width = w;
-    out->height = h;
+    describe(image, decoded.width, decoded.height);
+    store(state, imageIndex, std::move(decoded));
     return true;
   } catch (const std::bad_alloc&) {
-    *why = "is too large to decode";
+    state.outOfMemory = true;
     return false;
   }
 }
 
+}  // namespace
+
 std::string imageLabel(const tinygltf::Image& image, int index) {
   std::string label = "image " + std::to_string(index);
   if (!image.name.empty()) label += " '" + image.name + "'";
-  if (!image.uri.empty()) label += " (" + image.uri + ")";
+  // A data URI may be megabytes of base64: name it, do not quote it.
+  if (image.uri.rfind("data:", 0) == 0)
+    label += " (a data URI)";
+  else if (!image.uri.empty())
+    label += " (" + image.uri + ")";
   return label;
 }
 

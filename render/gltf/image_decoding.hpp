@@ -1,27 +1,17 @@
 #pragma once
-// Internal to the render library: decoding the model's images to RGBA8, every failure a warning and a
-// white placeholder.
+// Internal to the render library: the image decoder tinygltf calls. Every image is checked against the
+// texture budget from its declared size before it is decoded; a failure to decode is a warning and a
+// white placeholder, the budget or memory running out fails the load.
 #include <tiny_gltf.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "gltf/image_codecs.hpp"
 #include "gltf/internal.hpp"
 
 namespace lightlab::gltf {
-
-constexpr int kMaxImageSide = 16384;
-
-/// An image decoded to 8-bit RGBA.
-struct DecodedImage {
-  int width = 0;
-  int height = 0;
-  std::vector<unsigned char> rgba;
-};
-
-/// Decodes an encoded image (any format stb_image reads). On failure returns false and sets `why` to
-/// what follows the image's label in the warning. The one place that decides which bytes become pixels.
-bool decodeImageBytes(const unsigned char* bytes, int size, DecodedImage* out, std::string* why);
 
 /// "image N 'name' (uri)", as messages name an image.
 std::string imageLabel(const tinygltf::Image& image, int index);
@@ -29,10 +19,15 @@ std::string imageLabel(const tinygltf::Image& image, int index);
 /// State of the decoder tinygltf calls; it cannot throw through tinygltf, so it records.
 struct ImageDecoding {
   const tinygltf::Model* model = nullptr;  // being parsed, for the bufferView check
+  std::uint64_t budgetBytes = 0;           // decoded bytes all images may take together
+  std::uint64_t decodedBytes = 0;          // what the images decoded so far take
   std::vector<std::string> warnings;
+  std::vector<DecodedImage> images;  // by image index; tinygltf's own Image keeps no pixels
+  std::string budgetError;           // set when an image would go over the budget
+  bool outOfMemory = false;          // set when decoding ran out of memory
 };
 
-/// Makes `loader` decode images through decodeImageBytes; `state` must outlive the load.
+/// Makes `loader` decode images into `state`, which must outlive the load.
 void setImageDecoder(tinygltf::TinyGLTF& loader, ImageDecoding& state);
 
 }  // namespace lightlab::gltf
