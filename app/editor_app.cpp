@@ -1026,7 +1026,9 @@ void Editor::addRecent(const std::string& path) {
 
 bool Editor::loadModel(const std::string& source) {
   try {
-    auto scene = std::make_unique<Scene>(loadScene(source));
+    LoadOptions options;
+    options.budget = m_settings.load;
+    auto scene = std::make_unique<Scene>(loadScene(source, options));
     m_renderer->setScene(scene.get());
     m_scene = std::move(scene);
     m_hit = {};

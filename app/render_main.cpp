@@ -261,6 +261,7 @@ int main(int argc, char** argv) {
     if (output.empty()) output = modelStem(model) + ".png";
 
     // The model loads on the other core while this one creates the context, the target and the shaders.
+    loadOptions.budget = settings.load;
     Loading loading = startLoading(model, loadOptions);
     auto start = Clock::now();
     HeadlessContext context;

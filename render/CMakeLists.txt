@@ -8,12 +8,15 @@ add_library(lightlab_render STATIC
   gltf_export.cpp
   gltf_loader.cpp
   gltf/accessors.cpp
+  gltf/budget.cpp
   gltf/common.cpp
   gltf/container.cpp
   gltf/conversion.cpp
   gltf/file_access.cpp
+  gltf/image_codecs.cpp
   gltf/image_decoding.cpp
   gltf/primitive_conversion.cpp
+  gltf/raw_json.cpp
   gltf/validation.cpp
   gltf/validation_data.cpp
   gltf/validation_structure.cpp
@@ -33,5 +36,5 @@ target_compile_definitions(lightlab_render PUBLIC LIGHTLAB_VERSION="${PROJECT_VE
 target_compile_definitions(lightlab_render PRIVATE LIGHTLAB_RENDER_INTERNAL)
 target_link_libraries(lightlab_render
   PUBLIC glm::glm Threads::Threads
-  PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG
+  PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG
           nlohmann_json::nlohmann_json PkgConfig::STB)

@@ -1,16 +1,20 @@
 // The loader's entry points and its order of steps: read the file (gltf/file_access), check the container
 // (gltf/container), let tinygltf parse it with our file access and image decoder (gltf/image_decoding),
-// predict the shading needs, validate (gltf/validation), convert (gltf/conversion).
+// predict the shading needs, validate (gltf/validation), check the budget (gltf/budget), convert
+// (gltf/conversion). Each step adds what it will need to an estimate, so running out of memory says how
+// much the load needed.
 #include "gltf_loader.hpp"
 
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <new>
 #include <string>
 #include <vector>
 
 #include "error.hpp"
+#include "gltf/budget.hpp"
 #include "gltf/common.hpp"
 #include "gltf/container.hpp"
 #include "gltf/conversion.hpp"
@@ -46,13 +50,16 @@ std::vector<ShadingNeeds> predictShadingNeeds(const tinygltf::Model& model) {
   return needs;
 }
 
-/// Parses the checked file with tinygltf under the URI rule; warnings of the parse go to `warnings`.
+constexpr std::uint64_t kMiB = std::uint64_t(1) << 20;
+
+/// Parses the checked file with tinygltf under the URI rule and the texture budget; warnings of the
+/// parse go to `warnings`, the decoded images to `images`.
 void parseModel(const std::string& path, const std::vector<unsigned char>& bytes, bool binary,
                 const std::string& json, const LoadOptions& options, tinygltf::Model& model,
-                std::vector<std::string>& warnings) {
+                gltf::ImageDecoding& images, std::vector<std::string>& warnings) {
   gltf::FileAccess access = gltf::fileAccessFor(path, options.allowExternalUris);
-  gltf::ImageDecoding images;
   images.model = &model;
+  images.budgetBytes = std::uint64_t(std::max(options.budget.textureMB, 0)) * kMiB;
   tinygltf::TinyGLTF loader;
   gltf::setImageDecoder(loader, images);
   loader.SetFsCallbacks(gltf::fileCallbacks(access));
@@ -63,6 +70,8 @@ void parseModel(const std::string& path, const std::vector<unsigned char>& bytes
                       : loader.LoadASCIIFromString(&model, &err, &warn, json.data(),
                                                    static_cast<unsigned int>(json.size()), access.baseDir);
   if (!access.refusedUris.empty()) throw Error(path, access.refusedUris.front());
+  if (images.outOfMemory) throw std::bad_alloc();
+  if (!images.budgetError.empty()) throw Error(path, images.budgetError);
   // tinygltf 2.7 sometimes returns true with an error set (e.g. primitives without attributes).
   if (!ok || !err.empty()) {
     const std::string reason = gltf::oneLine(err);
@@ -72,24 +81,38 @@ void parseModel(const std::string& path, const std::vector<unsigned char>& bytes
   warnings.insert(warnings.end(), images.warnings.begin(), images.warnings.end());
 }
 
-Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options) {
+// `needBytes` is the estimate of what the load takes, raised as each step learns more.
+Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std::uint64_t& needBytes) {
   std::vector<unsigned char> bytes;
   std::string why;
   if (!gltf::readFileBytes(path, &bytes, &why)) throw Error(path, why);
   if (bytes.empty()) throw Error(path, "file is empty");
+  // The bytes, their JSON text and its parsed trees.
+  needBytes = 8 * std::uint64_t(bytes.size());
   const bool binary = gltf::isGlb(path, bytes);
   const std::string json = binary ? gltf::glbJson(path, bytes) : std::string(bytes.begin(), bytes.end());
   gltf::checkJson(path, json, binary);
 
   tinygltf::Model model;
+  gltf::ImageDecoding images;
   std::vector<std::string> warnings;
-  parseModel(path, bytes, binary, json, options, model, warnings);
+  try {
+    parseModel(path, bytes, binary, json, options, model, images, warnings);
+  } catch (const std::bad_alloc&) {
+    needBytes += images.decodedBytes;
+    throw;
+  }
+  needBytes += images.decodedBytes;
   if (options.onParsed) options.onParsed(predictShadingNeeds(model));
 
   Scene scene;
   scene.source = path;
   scene.warnings = std::move(warnings);
-  gltf::convertModel(path, gltf::validateModel(path, model), scene);
+  gltf::ValidatedModel validated = gltf::validateModel(path, model);
+  const gltf::MeshCost cost = gltf::meshCost(validated);
+  needBytes += cost.bytes();
+  gltf::checkBudget(path, cost, options.budget);
+  gltf::convertModel(path, std::move(validated), std::move(images.images), scene);
   scene.bounds = computeWorldBounds(scene);
   if (scene.triangleCount() == 0) scene.warnings.push_back("the scene has no triangles to draw");
   return scene;
@@ -98,12 +121,14 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options) {
 }  // namespace
 
 Scene loadGltf(const std::string& path, const LoadOptions& options) {
+  std::uint64_t needBytes = 0;
   try {
-    return loadGltfUnchecked(path, options);
+    return loadGltfUnchecked(path, options, needBytes);
   } catch (const Error&) {
     throw;
   } catch (const std::bad_alloc&) {
-    throw Error(path, "out of memory while loading");
+    throw Error(path, "out of memory while loading (about " + std::to_string((needBytes + kMiB - 1) / kMiB) +
+                          " MB needed)");
   } catch (const std::exception& e) {
     throw Error(path, gltf::oneLine(e.what()));
   }

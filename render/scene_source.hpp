@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "load_budget.hpp"
 #include "scene.hpp"
 
 namespace lightlab {
@@ -12,6 +13,8 @@ namespace lightlab {
 struct LoadOptions {
   /// Allow buffer and image URIs that are absolute or climb out of the model's folder.
   bool allowExternalUris = false;
+  /// The most the file may make the load cost (glTF files; the built-ins are bounded on their own).
+  LoadBudget budget;
   /// Called once the file is parsed, before its geometry is validated and converted (the longer part
   /// of a load), with what the meshes will need from the shader, one entry per distinct combination.
   /// A prediction: the file may still fail validation. Lets a caller build shaders meanwhile on another

@@ -67,7 +67,9 @@ Json fieldJson(const SettingField& field, const Settings& settings) {
 OrderedJson toJson(const Settings& s) {
   OrderedJson j = OrderedJson::object();
   j["version"] = kSettingsVersion;
+  const Settings defaults;
   for (const SettingField& field : settingsSchema()) {
+    if (!field.writtenWhenDefault && fieldText(field, s) == fieldText(field, defaults)) continue;
     OrderedJson* node = &j;
     std::size_t start = 0;
     for (std::size_t dot; (dot = field.path.find('.', start)) != std::string::npos; start = dot + 1)

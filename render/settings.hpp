@@ -1,10 +1,10 @@
 #pragma once
 // Settings: everything that decides a picture, as plain structs with defaults and operator==, and
 // their JSON form (the --settings file, the PNG metadata, the editor's saved setups).
+#include <glm/glm.hpp>
 #include <string>
 
-#include <glm/glm.hpp>
-
+#include "load_budget.hpp"
 #include "normals.hpp"
 
 namespace lightlab {
@@ -12,7 +12,7 @@ namespace lightlab {
 /// The seed's light: `direction` is the way the light travels, in world space.
 struct DirectionalLight {
   glm::vec3 color{1.0f};
-  float ambientIntensity = 0.1f;  // the seed uses 0; a little ambient lets the dark side read
+  float ambientIntensity = 0.1f;          // the seed uses 0; a little ambient lets the dark side read
   glm::vec3 direction{1.0f, 0.0f, 0.0f};  // the seed's demo: left to right
   float diffuseIntensity = 0.8f;
   bool operator==(const DirectionalLight& o) const {
@@ -43,8 +43,7 @@ struct CameraSettings {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fovDeg = 45.0f;  ///< vertical
   bool operator==(const CameraSettings& o) const {
-    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up &&
-           fovDeg == o.fovDeg;
+    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up && fovDeg == o.fovDeg;
   }
 };
 
@@ -53,7 +52,7 @@ struct OutputSettings {
   int height = 720;
   int msaa = 0;  ///< samples; 0 or 1 = off (the seed has none; 4x costs ~15 ms a 720p frame on llvmpipe)
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  ///< alpha 0 = transparent
-  bool srgb = false;  ///< decode sRGB textures and encode the output (the seed has no gamma)
+  bool srgb = false;       ///< decode sRGB textures and encode the output (the seed has no gamma)
   int pngCompression = 1;  ///< zlib level 0-9: 1 is fast and only a little larger
   bool operator==(const OutputSettings& o) const {
     return width == o.width && height == o.height && msaa == o.msaa && background == o.background &&
@@ -71,10 +70,11 @@ struct Settings {
   ArrowSettings arrows;
   CameraSettings camera;
   OutputSettings output;
+  LoadBudget load;  ///< not part of the picture: written to JSON only where it differs from the default
   bool operator==(const Settings& o) const {
     return light == o.light && normals == o.normals && shading == o.shading &&
            normalMatrix == o.normalMatrix && view == o.view && arrows == o.arrows && camera == o.camera &&
-           output == o.output;
+           output == o.output && load == o.load;
   }
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };

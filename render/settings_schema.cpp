@@ -6,7 +6,8 @@
 namespace lightlab {
 namespace {
 
-constexpr double kMaxIntensity = 10.0;  // far past white; larger values are typos, not looks
+constexpr double kMaxIntensity = 10.0;       // far past white; larger values are typos, not looks
+constexpr double kMaxBudget = 2147483647.0;  // the budget's fields are ints
 
 // Enum tables: one place for the names used in JSON, on the command line and in the UI.
 constexpr std::pair<NormalMode, const char*> kNormalModes[] = {
@@ -147,6 +148,24 @@ std::vector<SettingField> makeSchema() {
       F("output.pngCompression", at(&S::output, &O::pngCompression))
           .between(0, 9)
           .cli("--png-level", "PNG compression level (1: fast, 9: smallest)"),
+      // The load budget does not change a picture: left out of the JSON (and every PNG's settings
+      // chunk) unless raised or lowered.
+      F("load.textureMB", at(&S::load, &LoadBudget::textureMB))
+          .between(1, kMaxBudget)
+          .cli("--max-texture-mb", "the most decoded texture memory a model may take, in MiB")
+          .omittedWhenDefault(),
+      F("load.vertices", at(&S::load, &LoadBudget::vertices))
+          .between(1, kMaxBudget)
+          .cli("--max-vertices", "the most vertices a model's meshes may have, morphed copies included")
+          .omittedWhenDefault(),
+      F("load.triangles", at(&S::load, &LoadBudget::triangles))
+          .between(1, kMaxBudget)
+          .cli("--max-triangles", "the most triangles a model's meshes may have, morphed copies included")
+          .omittedWhenDefault(),
+      F("load.drawnTriangles", at(&S::load, &LoadBudget::drawnTriangles))
+          .between(1, kMaxBudget)
+          .cli("--max-drawn-triangles", "the most triangles a model may draw a frame, every instance counted")
+          .omittedWhenDefault(),
   };
 }
 

@@ -52,6 +52,7 @@ struct SettingField {
   const char* typeName = nullptr;             ///< the option's value shape for vectors: "X,Y,Z", "R,G,B[,A]"
   const char* defaultNote = nullptr;          ///< overrides the default shown in help ("" shows none)
   std::function<void(Settings&)> alsoOnFlag;  ///< what giving the option also sets
+  bool writtenWhenDefault = true;             ///< false: the JSON leaves it out at its default
 
   SettingField(std::string p, FieldValue v) : path(std::move(p)), value(std::move(v)) {}
   SettingField& between(double lo, double hi, const char* u = "") {
@@ -80,6 +81,10 @@ struct SettingField {
   }
   SettingField& alsoSets(std::function<void(Settings&)> f) {
     alsoOnFlag = std::move(f);
+    return *this;
+  }
+  SettingField& omittedWhenDefault() {
+    writtenWhenDefault = false;
     return *this;
   }
 

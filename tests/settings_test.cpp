@@ -56,6 +56,10 @@ Settings nonDefault() {
   s.output.background = {0.2f, 0.3f, 0.4f, 0.5f};
   s.output.srgb = true;
   s.output.pngCompression = 7;
+  s.load.textureMB = 2048;
+  s.load.vertices = 30000000;
+  s.load.triangles = 40000000;
+  s.load.drawnTriangles = 50000000;
   return s;
 }
 
@@ -293,7 +297,7 @@ TEST(Settings, ValidationMessagesAreUnchanged) {
             "m: output.pngCompression must be 0-9 (got 10)");
   EXPECT_EQ(message(R"({"lights": {}})"),
             "m: lights: unknown key (expected one of version, light, normals, shading, normalMatrix, view, "
-            "arrows, camera, output)");
+            "arrows, camera, output, load)");
   EXPECT_EQ(message(R"({"light": {"colour": [1, 1, 1]}})"),
             "m: light.colour: unknown key (expected one of color, ambientIntensity, direction, "
             "diffuseIntensity)");

@@ -22,8 +22,13 @@ constexpr std::size_t kMaxMorphedCopies = 4096;
 /// then the default scene's instances with the morphed copies their nodes' weights call for.
 class SceneBuilder {
  public:
-  SceneBuilder(const std::string& path, ValidatedModel validated, Scene& scene)
-      : m_path(path), m_validated(std::move(validated)), m_model(*m_validated.model), m_scene(scene) {}
+  SceneBuilder(const std::string& path, ValidatedModel validated, std::vector<DecodedImage> images,
+               Scene& scene)
+      : m_path(path),
+        m_validated(std::move(validated)),
+        m_images(std::move(images)),
+        m_model(*m_validated.model),
+        m_scene(scene) {}
 
   void run() {
     convertImages();
@@ -43,12 +48,12 @@ class SceneBuilder {
       Image img;
       img.name = !src.name.empty() ? src.name : !src.uri.empty() ? src.uri : "image " + std::to_string(i);
       img.srgb = true;
-      const bool decoded = src.width > 0 && src.height > 0 && src.component == 4 && src.bits == 8 &&
-                           src.image.size() == std::size_t(src.width) * std::size_t(src.height) * 4;
-      if (decoded) {
-        img.width = src.width;
-        img.height = src.height;
-        img.rgba = src.image;
+      DecodedImage* decoded = i < m_images.size() ? &m_images[i] : nullptr;
+      if (decoded && decoded->width > 0 && decoded->height > 0 &&
+          decoded->rgba.size() == std::size_t(decoded->width) * std::size_t(decoded->height) * 4) {
+        img.width = decoded->width;
+        img.height = decoded->height;
+        img.rgba = std::move(decoded->rgba);
       } else {
         warn(imageLabel(src, int(i)) + " could not be loaded; using a white 1x1 image");
         img.width = 1;
@@ -64,7 +69,13 @@ class SceneBuilder {
       const auto& src = m_model.materials[i];
       Material mat;
       const auto& f = src.pbrMetallicRoughness.baseColorFactor;
-      if (f.size() == 4) mat.baseColorFactor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
+      if (f.size() == 4) {
+        const glm::vec4 given{float(f[0]), float(f[1]), float(f[2]), float(f[3])};
+        // Outside 0..1 is invalid glTF; a negative factor would draw the surface pure black.
+        mat.baseColorFactor = glm::clamp(given, 0.0f, 1.0f);
+        if (mat.baseColorFactor != given)
+          warn("material " + std::to_string(i) + " baseColorFactor is outside 0..1; clamped to 0..1");
+      }
       mat.doubleSided = src.doubleSided;
       const auto& info = src.pbrMetallicRoughness.baseColorTexture;
       if (info.index >= 0) {
@@ -210,7 +221,8 @@ class SceneBuilder {
   }
 
   const std::string& m_path;
-  ValidatedModel m_validated;  // owned: conversion moves its checked index lists out
+  ValidatedModel m_validated;          // owned: conversion moves its checked index lists out
+  std::vector<DecodedImage> m_images;  // owned: their pixels move into the scene
   const tinygltf::Model& m_model;
   Scene& m_scene;
   std::size_t m_morphedVertices = 0;          // vertices in the copies made for node weights
@@ -222,8 +234,9 @@ class SceneBuilder {
 
 }  // namespace
 
-void convertModel(const std::string& path, ValidatedModel validated, Scene& scene) {
-  SceneBuilder(path, std::move(validated), scene).run();
+void convertModel(const std::string& path, ValidatedModel validated, std::vector<DecodedImage> images,
+                  Scene& scene) {
+  SceneBuilder(path, std::move(validated), std::move(images), scene).run();
 }
 
 }  // namespace lightlab::gltf

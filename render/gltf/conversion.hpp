@@ -2,15 +2,18 @@
 // Internal to the render library: a validated model to LightLab's Scene.
 #include <string>
 
+#include "gltf/image_codecs.hpp"
 #include "gltf/internal.hpp"
 #include "gltf/validation.hpp"
 #include "scene.hpp"
 
 namespace lightlab::gltf {
 
-/// Converts `validated` (consumed: its checked index lists move into the meshes) into `scene`'s images,
-/// materials, meshes and instances of the default scene, appending warnings. Throws Error(path, reason)
-/// for what only conversion shows (see ValidatedModel).
-void convertModel(const std::string& path, ValidatedModel validated, Scene& scene);
+/// Converts `validated` (consumed: its checked index lists move into the meshes) and the decoded
+/// `images` (by image index; consumed) into `scene`'s images, materials, meshes and instances of the
+/// default scene, appending warnings. Throws Error(path, reason) for what only conversion shows (see
+/// ValidatedModel).
+void convertModel(const std::string& path, ValidatedModel validated, std::vector<DecodedImage> images,
+                  Scene& scene);
 
 }  // namespace lightlab::gltf

@@ -143,9 +143,17 @@ Mesh convertPrimitive(ValidatedModel& validated, const tinygltf::Primitive& prim
     const std::vector<float> col = readFloats(view, {out.path, validated.accessorLabel(acc)});
     const auto nc = std::size_t(view.components);
     mesh.colors.resize(n);
+    std::size_t clamped = 0;
     for (std::size_t v = 0; v < n; ++v) {
       const float* c = &col[nc * v];
-      mesh.colors[v] = glm::vec4(c[0], c[1], c[2], nc == 4 ? c[3] : 1.0f);
+      const glm::vec4 given(c[0], c[1], c[2], nc == 4 ? c[3] : 1.0f);
+      // Float colours outside 0..1 are invalid glTF; negative ones would draw pure black.
+      mesh.colors[v] = glm::clamp(given, 0.0f, 1.0f);
+      clamped += mesh.colors[v] != given;
+    }
+    if (clamped > 0) {
+      out.warnings.push_back(where + ": " + std::to_string(clamped) + " of " + std::to_string(n) +
+                             " COLOR_0 values are outside 0..1; clamped to 0..1");
     }
   }
   mesh.indices = toTriangleList(vertexOrder(validated, prim, n, out.path), prim.mode, where, out);
