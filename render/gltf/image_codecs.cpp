@@ -132,10 +132,13 @@ void pngWarning(png_structp, png_const_charp) {}  // ancillary trouble (a bad pr
 void addRow(PngJob& job, int y) {
   const int w = job.header.width, r = job.reduction;
   const int outW = reducedSide(w, r);
-  for (int x = 0; x < w; ++x) {
-    std::uint32_t* s = &job.sums[std::size_t(x / r) * 4];
-    const unsigned char* p = &job.row[std::size_t(x) * 4];
-    s[0] += p[0], s[1] += p[1], s[2] += p[2], s[3] += p[3];
+  const unsigned char* p = job.row.data();
+  for (int ox = 0, x = 0; ox < outW; ++ox) {
+    std::uint32_t s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    for (const int end = std::min(x + r, w); x < end; ++x, p += 4)
+      s0 += p[0], s1 += p[1], s2 += p[2], s3 += p[3];
+    std::uint32_t* s = &job.sums[std::size_t(ox) * 4];
+    s[0] += s0, s[1] += s1, s[2] += s2, s[3] += s3;
   }
   if ((y + 1) % r != 0 && y + 1 != job.header.height) return;
   const int blockRows = y % r + 1;

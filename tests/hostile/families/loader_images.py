@@ -1,0 +1,119 @@
+"""Texture decoding: only PNG and JPEG are decoded, the declared size checked first; every other format,
+every truncated or corrupt file, is a warning and a white texture (exit 0, the model drawn lit)."""
+import struct
+import zlib
+
+import gltf_fixtures as g
+from case import Case
+
+LIT = ((0, 0, 0), 0.05, 20)
+
+
+def foreign_images():
+    """name -> bytes of images that are not PNG or JPEG, or are broken ones."""
+    ppm16 = b"P6\n2048 2048\n65535\n" + b"\x7f" * 64  # 83 bytes declaring 2048x2048 at 16 bits
+    good_png = g.png_bytes(64, 64)
+    idat_at = good_png.index(b"IDAT")
+    bad_crc = bytearray(good_png)
+    bad_crc[idat_at + 6] ^= 0xFF
+    jpeg = g.jpeg_bytes(256, 256)
+    return {
+        "ppm16_2048_in_83_bytes": ppm16,
+        "pnm_p5_truncated": b"P5\n512 512\n255\n" + b"\x80" * 1000,
+        "pnm_p6_header_5gb": b"P6\n40000 40000\n255\n" + b"\x10" * 100,
+        "pbm_p4": b"P4\n16 16\n" + b"\xaa" * 32,
+        "pam_p7": b"P7\nWIDTH 4\nHEIGHT 4\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n" + b"\x40" * 64,
+        "tga_header_5gb": struct.pack("<BBBHHBHHHHBB", 0, 0, 2, 0, 0, 0, 0, 0, 40000, 40000, 32, 8),
+        "tga_rle": struct.pack("<BBBHHBHHHHBB", 0, 0, 10, 0, 0, 0, 0, 0, 64, 64, 24, 0) + b"\xff\x10\x20\x30",
+        "bmp": b"BM" + struct.pack("<IHHIIiiHHIIiiII", 70, 0, 0, 54, 40, 30000, 30000, 1, 32, 0, 0, 0, 0, 0, 0),
+        "gif": b"GIF89a" + struct.pack("<HHBBB", 16, 16, 0, 0, 0) + b";",
+        "webp": b"RIFF" + struct.pack("<I", 20) + b"WEBPVP8 " + b"\0" * 12,
+        "hdr": b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 30000 +X 30000\n" + b"\0" * 16,
+        "psd": b"8BPS\x00\x01" + b"\0" * 20,
+        "ktx2": b"\xabKTX 20\xbb\r\n\x1a\n" + b"\0" * 40,
+        "dds": b"DDS " + b"\0" * 124,
+        "random_bytes": bytes((i * 7919) % 251 for i in range(300)),
+        "one_byte": b"\x89",
+        "png_signature_only": good_png[:8],
+        "png_header_only_16384": g.png_header_only(16384, 16384),
+        "png_truncated_in_idat": good_png[:idat_at + 40],
+        "png_without_iend": good_png[:-12],
+        "png_bad_crc": bytes(bad_crc),
+        "png_declares_0x0": g.png_header_only(0, 0) + good_png[33:],
+        "png_declares_20000": g.png_header_only(20000, 20000),
+        "png_declares_2_to_31": g.png_header_only(2 ** 31 - 1, 1),
+        "png_garbage_idat": good_png[:33] + g._chunk(b"IDAT", b"\x78\x9c" + b"\xff" * 200) + g._chunk(b"IEND", b""),
+        "png_short_idat": good_png[:33] + g._chunk(b"IDAT", zlib.compress(b"\0" * 100)) + g._chunk(b"IEND", b""),
+        "jpeg_truncated": jpeg[:len(jpeg) // 3],
+        "jpeg_header_only": jpeg[:200],
+        "jpeg_declares_0_height": g.jpeg_bytes(64, 0),
+        "jpeg_declares_30000": g.jpeg_bytes(30000, 30000)[:400],
+        "jpeg_soi_only": b"\xff\xd8\xff",
+        "jpeg_eoi_only": b"\xff\xd8\xff\xd9",
+    }
+
+
+def textured(work, name, image, by="uri", mime=None):
+    model = g.triangle_model(textured=True)
+    entry = {"name": name}
+    if by == "uri":
+        (work / (name + ".img")).write_bytes(image)
+        entry["uri"] = name + ".img"
+    elif by == "data":
+        entry["uri"] = g.data_uri(image, mime or "image/png")
+    model["images"].append(entry)
+    return g.write_gltf(work / (name + ".gltf"), model)
+
+
+def textured_glb(work, name, image, mime):
+    """The image in the GLB's binary chunk, through a bufferView, as exporters write it."""
+    geometry = g.floats(g.TRIANGLE_POS) + g.floats(g.TRIANGLE_UV)
+    model = g.triangle_model(textured=True)
+    model["buffers"] = [{"byteLength": len(geometry) + len(image)}]
+    model["bufferViews"].append({"buffer": 0, "byteOffset": len(geometry), "byteLength": len(image)})
+    model["images"].append({"name": name, "bufferView": 2, "mimeType": mime})
+    import json
+    path = work / (name + ".glb")
+    path.write_bytes(g.glb_bytes(json.dumps(model), geometry + image))
+    return str(path)
+
+
+def warned(text):
+    return lambda rc, err, w: None if text in err else "no warning saying %r: %r" % (text, err[:300])
+
+
+def cases(work):
+    out = str(work / "out.png")
+    small = ["--size", "200x150", "-o", out]
+    result = []
+    for i, (name, image) in enumerate(foreign_images().items()):
+        model = textured(work, name, image)
+        result.append(Case(name, [model] + small, 0, output=out, lit=LIT, check=warned("could not be decoded"),
+                           editor_args=[model] if i % 5 == 0 else None))
+    # The same kinds embedded as data URIs and in a GLB's binary chunk.
+    for name in ("ppm16_2048_in_83_bytes", "pnm_p5_truncated", "png_truncated_in_idat", "jpeg_truncated", "bmp"):
+        image = foreign_images()[name]
+        model = textured(work, "data_" + name, image, by="data")
+        result.append(Case("data_uri_" + name, [model] + small, 0, output=out, lit=LIT,
+                           check=warned("could not be decoded")))
+        glb = textured_glb(work, "glb_" + name, image, "image/png")
+        result.append(Case("glb_" + name, [glb] + small, 0, output=out, lit=LIT,
+                           check=warned("could not be decoded"), editor_args=[glb] if name == "bmp" else None))
+    # A mime type that lies does not matter: the bytes decide.
+    model = textured(work, "jpeg_called_png", g.jpeg_bytes(64, 64), by="data", mime="image/png")
+    # Lit head-on, mid grey (128) comes out near 115: the JPEG's own pixels, neither black nor white.
+    grey_lit = ((0, 0, 0), 0.05, 100)
+    head_on = ["--light-dir", "0,0,-1"]
+    result.append(Case("jpeg_named_png", [model] + head_on + small, 0, output=out, lit=grey_lit))
+    # Good images decode and draw; huge declared sizes are decoded reduced, quickly and in little memory.
+    goods = {"png_64": g.png_bytes(64, 64), "jpeg_256": g.jpeg_bytes(256, 256),
+             "jpeg_16384": g.jpeg_bytes(16384, 16384), "png_16384_grey": g.grey_png_bytes(16384, 16384),
+             "png_9000x3": g.png_bytes(9000, 3)}
+    for name, image in goods.items():
+        model = textured(work, name, image)
+        big = "16384" in name or "9000" in name
+        result.append(Case(name, [model] + head_on + small, 0, output=out, lit=grey_lit if "jpeg" in name else LIT,
+                           max_seconds=30 if big else 60,
+                           max_mb=1024 if big else 2048, check=warned("decoded at 1/") if big else None,
+                           editor_args=[model] if name == "png_16384_grey" else None))
+    return result
