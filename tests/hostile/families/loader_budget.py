@@ -111,14 +111,16 @@ def cases(work):
     # nine go over it, and a lowered budget refuses one.
     (work / "huge.png").write_bytes(g.png_bytes(16384, 16384))
     (work / "huge.jpg").write_bytes(g.jpeg_bytes(16384, 16384))
-    add("six_16384_pngs", textures_model(6, "huge.png"), 0, max_mb=1536, editor=True)
+    # (Not in the editor: it loads on its main thread, still busy when the runner ends a case that loads.)
+    add("six_16384_pngs", textures_model(6, "huge.png"), 0, max_mb=1536)
     add("nine_16384_pngs", textures_model(9, "huge.png"), 1, reason="texture budget", max_seconds=60)
-    add("nine_16384_jpegs", textures_model(9, "huge.jpg"), 1, reason="texture budget")
+    add("nine_16384_jpegs", textures_model(9, "huge.jpg"), 1, reason="texture budget", editor=True)
     add("one_png_lowered_budget", textures_model(1, "huge.png"), 1, reason="--max-texture-mb",
         extra=["--max-texture-mb", "16"])
     # The budget as a setting, from a settings file, lowered and raised.
     low = work / "low_budget.json"
     low.write_text(json.dumps({"load": {"vertices": 2}}))
+    # (Not in the editor: it opens its first model before it reads --settings.)
     add("settings_lower_vertices", g.triangle_model(), 1, reason="load.vertices", extra=["--settings", str(low)])
     high = work / "high_budget.json"
     high.write_text(json.dumps({"load": {"drawnTriangles": 40000000}}))

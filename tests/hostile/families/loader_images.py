@@ -115,5 +115,5 @@ def cases(work):
         result.append(Case(name, [model] + head_on + small, 0, output=out, lit=grey_lit if "jpeg" in name else LIT,
                            max_seconds=30 if big else 60,
                            max_mb=1024 if big else 2048, check=warned("decoded at 1/") if big else None,
-                           editor_args=[model] if name == "png_16384_grey" else None))
+                           editor_args=[model] if name == "png_9000x3" else None))
     return result
