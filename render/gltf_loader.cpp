@@ -59,7 +59,6 @@ void parseModel(const std::string& path, const std::vector<unsigned char>& bytes
                 gltf::ImageDecoding& images, std::vector<std::string>& warnings) {
   gltf::FileAccess access = gltf::fileAccessFor(path, options.allowExternalUris);
   images.model = &model;
-  images.budgetBytes = std::uint64_t(std::max(options.budget.textureMB, 0)) * kMiB;
   tinygltf::TinyGLTF loader;
   gltf::setImageDecoder(loader, images);
   loader.SetFsCallbacks(gltf::fileCallbacks(access));
@@ -70,15 +69,15 @@ void parseModel(const std::string& path, const std::vector<unsigned char>& bytes
                       : loader.LoadASCIIFromString(&model, &err, &warn, json.data(),
                                                    static_cast<unsigned int>(json.size()), access.baseDir);
   if (!access.refusedUris.empty()) throw Error(path, access.refusedUris.front());
-  if (images.outOfMemory) throw std::bad_alloc();
-  if (!images.budgetError.empty()) throw Error(path, images.budgetError);
+  const std::string overBudget =
+      gltf::checkTextureBudget(images, std::uint64_t(std::max(options.budget.textureMB, 0)) * kMiB);
+  if (!overBudget.empty()) throw Error(path, overBudget);
   // tinygltf 2.7 sometimes returns true with an error set (e.g. primitives without attributes).
   if (!ok || !err.empty()) {
     const std::string reason = gltf::oneLine(err);
     throw Error(path, reason.empty() ? "tinygltf could not parse the file" : reason);
   }
   if (!warn.empty()) warnings.push_back("tinygltf: " + gltf::oneLine(warn));
-  warnings.insert(warnings.end(), images.warnings.begin(), images.warnings.end());
 }
 
 // `needBytes` is the estimate of what the load takes, raised as each step learns more.
@@ -96,14 +95,11 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   tinygltf::Model model;
   gltf::ImageDecoding images;
   std::vector<std::string> warnings;
-  try {
-    parseModel(path, bytes, binary, json, options, model, images, warnings);
-  } catch (const std::bad_alloc&) {
-    needBytes += images.decodedBytes;
-    throw;
-  }
+  parseModel(path, bytes, binary, json, options, model, images, warnings);
   needBytes += images.decodedBytes;
   if (options.onParsed) options.onParsed(predictShadingNeeds(model));
+  gltf::decodePendingImages(images);
+  warnings.insert(warnings.end(), images.warnings.begin(), images.warnings.end());
 
   Scene scene;
   scene.source = path;

@@ -365,9 +365,31 @@ TEST(LoaderBudget, TextureBytesAreCountedFromTheDeclaredSize) {
   writePng((dir / "b.png").string(), 513, 512, std::vector<std::uint8_t>(513 * 512 * 4, 9), "", 1);
   EXPECT_EQ(loadError(save(dir, "a.gltf", textured(triangle(dir), "a.png")), options), "");
   const std::string over = save(dir, "b.gltf", textured(triangle(dir), "b.png"));
-  EXPECT_NE(loadError(over, options).find(over + ": the textures need more than the texture budget of 1 MB"),
-            std::string::npos)
+  EXPECT_EQ(loadError(over, options)
+                .find(over + ": the textures need 2 MB decoded (1 image, the largest image 0 (b.png) "
+                             "at 513x512), over the texture budget of 1 MB"),
+            0u)
       << loadError(over, options);
+}
+
+// Nine images, each within the budget, together over it: refused before any is decoded, so even a file
+// whose pixels would not decode is refused for its declared sizes.
+TEST(LoaderBudget, TextureTotalIsCheckedBeforeAnyImageIsDecoded) {
+  const fs::path dir = scratch();
+  writePng((dir / "a.png").string(), 256, 256, std::vector<std::uint8_t>(256 * 256 * 4, 9), "", 1);
+  std::vector<unsigned char> header = readBytes(dir / "a.png");
+  header.resize(33);  // signature and IHDR only: decoding it would fail
+  writeBytes(dir / "header.png", header);
+  json model = textured(triangle(dir), "header.png");
+  for (int i = 1; i < 9; ++i) model["images"].push_back({{"uri", "header.png"}});
+  LoadOptions options;
+  options.budget.textureMB = 2;  // 9 x 256 KB = 2.25 MB
+  const std::string path = save(dir, "nine.gltf", model);
+  EXPECT_NE(loadError(path, options).find("the textures need 3 MB decoded (9 images"), std::string::npos)
+      << loadError(path, options);
+  options.budget.textureMB = 3;
+  const Scene scene = loadGltf(path, options);
+  EXPECT_TRUE(hasWarning(scene, "image 8 (header.png) could not be decoded (a truncated or corrupt PNG"));
 }
 
 /// `instances` nodes showing a mesh of one TRIANGLE_STRIP primitive of `stripIndices` indices.

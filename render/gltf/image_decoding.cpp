@@ -56,7 +56,6 @@ bool checkBufferView(const ImageDecoding& state, const tinygltf::Image& image, c
 bool decodeCallback(tinygltf::Image* image, const int imageIndex, std::string* err, std::string*, int, int,
                     const unsigned char* bytes, int size, void* user) {
   auto& state = *static_cast<ImageDecoding*>(user);
-  if (!state.budgetError.empty() || state.outOfMemory) return false;  // the load has failed already
   const std::string label = imageLabel(*image, imageIndex);
   if (!checkBufferView(state, *image, label, err)) return false;
   ImageHeader header;
@@ -70,33 +69,16 @@ bool decodeCallback(tinygltf::Image* image, const int imageIndex, std::string* e
                         " PNG: interlaced images larger than " + std::to_string(kMaxDecodedSide) +
                         " per side are not decoded");
   }
-  const std::uint64_t need = decodedBytes(header, reduction);
-  if (state.decodedBytes + need > state.budgetBytes) {
-    state.budgetError = "the textures need more than the texture budget of " +
-                        std::to_string(state.budgetBytes / kMiB) + " MB decoded (" + label + ", " +
-                        std::to_string(header.width) + "x" + std::to_string(header.height) +
-                        ", brings them to " + std::to_string((state.decodedBytes + need + kMiB - 1) / kMiB) +
-                        " MB); raise it with --max-texture-mb or the setting load.textureMB";
-    return false;
-  }
-  state.decodedBytes += need;
   try {
-    DecodedImage decoded;
-    if (!decodeImage(bytes, std::size_t(size), header, reduction, &decoded, &why))
-      return useWhite(state, image, imageIndex, why);
-    if (reduction > 1) {
-      state.warnings.push_back(label + " is " + std::to_string(header.width) + "x" +
-                               std::to_string(header.height) + "; decoded at 1/" + std::to_string(reduction) +
-                               " size (" + std::to_string(decoded.width) + "x" +
-                               std::to_string(decoded.height) + ")");
-    }
-    describe(image, decoded.width, decoded.height);
-    store(state, imageIndex, std::move(decoded));
-    return true;
+    state.pending.push_back(
+        {imageIndex, label, header, reduction, std::vector<unsigned char>(bytes, bytes + size)});
   } catch (const std::bad_alloc&) {
-    state.outOfMemory = true;
+    if (err) *err += label + ": out of memory";
     return false;
   }
+  state.decodedBytes += decodedBytes(header, reduction);
+  describe(image, reducedSide(header.width, reduction), reducedSide(header.height, reduction));
+  return true;
 }
 
 }  // namespace
@@ -114,6 +96,40 @@ std::string imageLabel(const tinygltf::Image& image, int index) {
 
 void setImageDecoder(tinygltf::TinyGLTF& loader, ImageDecoding& state) {
   loader.SetImageLoader(decodeCallback, &state);
+}
+
+std::string checkTextureBudget(const ImageDecoding& state, std::uint64_t budgetBytes) {
+  if (state.decodedBytes <= budgetBytes) return "";
+  const PendingImage* largest = &state.pending.front();
+  for (const PendingImage& p : state.pending)
+    if (decodedBytes(p.header, p.reduction) > decodedBytes(largest->header, largest->reduction)) largest = &p;
+  return "the textures need " + std::to_string((state.decodedBytes + kMiB - 1) / kMiB) + " MB decoded (" +
+         std::to_string(state.pending.size()) + (state.pending.size() == 1 ? " image" : " images") +
+         ", the largest " + largest->label + " at " + std::to_string(largest->header.width) + "x" +
+         std::to_string(largest->header.height) + "), over the texture budget of " +
+         std::to_string(budgetBytes / kMiB) +
+         " MB (raise it with --max-texture-mb or the setting load.textureMB)";
+}
+
+void decodePendingImages(ImageDecoding& state) {
+  for (PendingImage& p : state.pending) {
+    DecodedImage decoded;
+    std::string why;
+    const bool ok = decodeImage(p.encoded.data(), p.encoded.size(), p.header, p.reduction, &decoded, &why);
+    p.encoded = {};
+    if (!ok) {
+      state.warnings.push_back(p.label + " could not be decoded (" + why + "); using a white 1x1 image");
+      decoded.width = decoded.height = 1;
+      decoded.rgba.assign(4, 255);
+    } else if (p.reduction > 1) {
+      state.warnings.push_back(p.label + " is " + std::to_string(p.header.width) + "x" +
+                               std::to_string(p.header.height) + "; decoded at 1/" +
+                               std::to_string(p.reduction) + " size (" + std::to_string(decoded.width) + "x" +
+                               std::to_string(decoded.height) + ")");
+    }
+    store(state, p.index, std::move(decoded));
+  }
+  state.pending.clear();
 }
 
 }  // namespace lightlab::gltf

@@ -1,7 +1,7 @@
 #pragma once
-// Internal to the render library: the image decoder tinygltf calls. Every image is checked against the
-// texture budget from its declared size before it is decoded; a failure to decode is a warning and a
-// white placeholder, the budget or memory running out fails the load.
+// Internal to the render library: the image decoder tinygltf calls, which only reads each image's header,
+// so the texture budget is checked against every image's declared size before any is decoded; a failure
+// to decode is then a warning and a white placeholder.
 #include <tiny_gltf.h>
 
 #include <cstdint>
@@ -16,18 +16,32 @@ namespace lightlab::gltf {
 /// "image N 'name' (uri)", as messages name an image.
 std::string imageLabel(const tinygltf::Image& image, int index);
 
+/// An image whose header was read while tinygltf parsed, decoded once every image's size is known.
+struct PendingImage {
+  int index = 0;
+  std::string label;
+  ImageHeader header;
+  int reduction = 1;
+  std::vector<unsigned char> encoded;  // a copy: tinygltf frees its own after the callback
+};
+
 /// State of the decoder tinygltf calls; it cannot throw through tinygltf, so it records.
 struct ImageDecoding {
   const tinygltf::Model* model = nullptr;  // being parsed, for the bufferView check
-  std::uint64_t budgetBytes = 0;           // decoded bytes all images may take together
-  std::uint64_t decodedBytes = 0;          // what the images decoded so far take
+  std::uint64_t decodedBytes = 0;          // what the pending images will take decoded
   std::vector<std::string> warnings;
+  std::vector<PendingImage> pending;
   std::vector<DecodedImage> images;  // by image index; tinygltf's own Image keeps no pixels
-  std::string budgetError;           // set when an image would go over the budget
-  bool outOfMemory = false;          // set when decoding ran out of memory
 };
 
-/// Makes `loader` decode images into `state`, which must outlive the load.
+/// Makes `loader` read image headers into `state`, which must outlive the load; nothing is decoded yet.
 void setImageDecoder(tinygltf::TinyGLTF& loader, ImageDecoding& state);
+
+/// The texture budget against every image's declared size: "" when within it, else the reason.
+std::string checkTextureBudget(const ImageDecoding& state, std::uint64_t budgetBytes);
+
+/// Decodes the pending images into state.images; a failure is a warning and a white image. Throws
+/// std::bad_alloc when memory runs out.
+void decodePendingImages(ImageDecoding& state);
 
 }  // namespace lightlab::gltf
