@@ -221,7 +221,9 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
   std::map<std::string, double> ms;
   try {
     // The model loads on the other core while this one creates the context, the target and the shaders.
-    Loading loading = startLoading(job.model, job.loadOptions);
+    LoadOptions loadOptions = job.loadOptions;
+    loadOptions.budget = settings.load;
+    Loading loading = startLoading(job.model, loadOptions);
     auto start = Clock::now();
     HeadlessContext context;
     TiledRender tiles(settings, job.tilePixels);  // binds the first tile's target
