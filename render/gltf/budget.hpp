@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 #include "gltf/validation.hpp"
 #include "load_budget.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 
 namespace lightlab::gltf {
 

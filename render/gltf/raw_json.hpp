@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "gltf/internal.hpp"
+#include "internal.hpp"
 
 namespace lightlab::gltf {
 
