@@ -366,7 +366,7 @@ TEST(LoaderBudget, TextureBytesAreCountedFromTheDeclaredSize) {
   EXPECT_EQ(loadError(save(dir, "a.gltf", textured(triangle(dir), "a.png")), options), "");
   const std::string over = save(dir, "b.gltf", textured(triangle(dir), "b.png"));
   EXPECT_EQ(loadError(over, options)
-                .find(over + ": the textures need 2 MB decoded (1 image, the largest image 0 (b.png) "
+                .find(over + ": the textures need 2 MB decoded (1 image, the largest image 0 (\"b.png\") "
                              "at 513x512), over the texture budget of 1 MB"),
             0u)
       << loadError(over, options);
@@ -389,7 +389,7 @@ TEST(LoaderBudget, TextureTotalIsCheckedBeforeAnyImageIsDecoded) {
       << loadError(path, options);
   options.budget.textureMB = 3;
   const Scene scene = loadGltf(path, options);
-  EXPECT_TRUE(hasWarning(scene, "image 8 (header.png) could not be decoded (a truncated or corrupt PNG"));
+  EXPECT_TRUE(hasWarning(scene, "image 8 (\"header.png\") could not be decoded (a truncated or corrupt PNG"));
 }
 
 /// `instances` nodes showing a mesh of one TRIANGLE_STRIP primitive of `stripIndices` indices.
