@@ -20,6 +20,7 @@ add_library(lightlab_render STATIC
   normals.cpp
   normals/accumulate.cpp
   normals/arrow_lines.cpp
+  normals/local_frame.cpp
   normals/parallel.cpp
   normals/shaded_mesh.cpp
   normals/weld.cpp

@@ -2,6 +2,7 @@
 // maths, the kernels, the threading helpers, welding, creasing and the arrows live in normals/.
 #include "normals.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <functional>
 #include <thread>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "normals/accumulate.hpp"
+#include "normals/local_frame.hpp"
 #include "normals/parallel.hpp"
 #include "normals/shaded_mesh.hpp"
 #include "normals/triangle_weights.hpp"
@@ -35,7 +37,7 @@ std::vector<std::vector<Spill>>& pooledSpills(unsigned n) {
 
 // What the threads of one smoothing pass share.
 struct SmoothPass {
-  const std::vector<glm::vec3>& positions;
+  const glm::vec3* positions;
   const std::vector<std::uint32_t>& indices;
   const std::uint32_t* remap;
   std::size_t triangles;
@@ -47,6 +49,8 @@ struct SmoothPass {
   std::vector<std::vector<Spill>>& spills;
   SpinBarrier& barrier;
   std::vector<glm::vec3>& out;
+  std::vector<std::vector<std::uint32_t>> fellBack;  // per thread
+  std::vector<unsigned char> unfaithful;             // per thread
 };
 
 // Thread t's share of a pass: its triangles summed, the others' spills into its vertex range taken in,
@@ -65,8 +69,11 @@ void smoothPart(const SmoothPass& p, unsigned t) {
     p.spills[t].clear();
     p.spills[t].reserve(4096);
   }
-  p.accumulate(p.positions.data(), p.indices.data(), p.remap, p.triangles * t / threads,
+  p.accumulate(p.positions, p.indices.data(), p.remap, p.triangles * t / threads,
                p.triangles * (t + 1) / threads, a);
+  SmoothPass& mine = const_cast<SmoothPass&>(p);  // each thread writes only its own slots
+  mine.unfaithful[t] = a.unfaithful;
+  mine.fellBack[t].clear();
   if (threads > 1) {
     p.barrier.arriveAndWait();
     // In thread order, so the result does not depend on scheduling.
@@ -80,9 +87,9 @@ void smoothPart(const SmoothPass& p, unsigned t) {
     if (p.remap) p.barrier.arriveAndWait();
   }
   if (p.remap)
-    normals_detail::finalizeRange<true>(acc, p.remap, p.out.data(), lo, hi);
+    normals_detail::finalizeRange<true>(acc, p.remap, p.out.data(), lo, hi, mine.fellBack[t]);
   else
-    normals_detail::finalizeRange<false>(acc, p.remap, p.out.data(), lo, hi);
+    normals_detail::finalizeRange<false>(acc, p.remap, p.out.data(), lo, hi, mine.fellBack[t]);
 }
 
 // Runs smoothPart for every thread of `p`: on the pool when the caller holds it (and releases it),
@@ -106,10 +113,11 @@ void runPass(SmoothPass& p, WorkerPool* pool) {
 }
 
 // Vertex normals, optionally accumulated over welded groups (remap[v] = the group's representative,
-// remap[r] == r); every vertex gets its representative's normal.
+// remap[r] == r); every vertex gets its representative's normal. Appends to fellBack (when given) the
+// vertices that got kFallbackNormal for want of a usable sum.
 void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
                    const std::uint32_t* remap, Weighting weighting, unsigned requestedThreads,
-                   std::vector<glm::vec3>& out) {
+                   std::vector<glm::vec3>& out, std::vector<std::uint32_t>* fellBack = nullptr) {
   const std::size_t vertexCount = positions.size();
   const std::size_t triangles = indices.size() / 3;
   if (vertexCount == 0) {
@@ -133,21 +141,85 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
   if (threads > 1 && !pool) localSpills.resize(threads);
   std::vector<std::vector<Spill>>& spills = pool ? pooledSpills(threads) : localSpills;
   SpinBarrier barrier(threads);
-  SmoothPass pass{positions, indices,           remap,      triangles, vertexCount, threads,
-                  acc,       std::move(bounds), accumulate, spills,    barrier,     out};
+  SmoothPass pass{positions.data(),
+                  indices,
+                  remap,
+                  triangles,
+                  vertexCount,
+                  threads,
+                  acc,
+                  std::move(bounds),
+                  accumulate,
+                  spills,
+                  barrier,
+                  out,
+                  std::vector<std::vector<std::uint32_t>>(threads),
+                  std::vector<unsigned char>(threads, 0)};
   runPass(pass, pool);
+  // Area and Max weights scale with the mesh: beyond about 1e19 or below 1e-19 some no longer fit a
+  // float. The same mesh in a local frame about unit size gives the normals it has at unit scale.
+  std::vector<glm::vec3> local;
+  if (std::find(pass.unfaithful.begin(), pass.unfaithful.end(), 1) != pass.unfaithful.end())
+    local = normals_detail::localFramePositions(positions, 2);
+  if (!local.empty()) {
+    if (threads > 1 && WorkerPool::instance().acquire())
+      pool = &WorkerPool::instance();
+    else
+      pool = nullptr;
+    if (threads > 1 && !pool) localSpills.resize(threads);
+    SmoothPass again{local.data(),
+                     indices,
+                     remap,
+                     triangles,
+                     vertexCount,
+                     threads,
+                     acc,
+                     pass.bounds,
+                     accumulate,
+                     pool ? pooledSpills(threads) : localSpills,
+                     barrier,
+                     out,
+                     std::vector<std::vector<std::uint32_t>>(threads),
+                     std::vector<unsigned char>(threads, 0)};
+    runPass(again, pool);
+    pass.fellBack = std::move(again.fellBack);
+  }
+  if (fellBack)
+    for (const std::vector<std::uint32_t>& f : pass.fellBack)
+      fellBack->insert(fellBack->end(), f.begin(), f.end());
 }
 
 }  // namespace
 
+void normals_detail::countedVertexNormals(const std::vector<glm::vec3>& positions,
+                                          const std::vector<std::uint32_t>& indices, Weighting weighting,
+                                          bool weld, std::vector<glm::vec3>& out,
+                                          std::vector<std::uint32_t>& fellBack) {
+  std::vector<std::uint32_t> rep;
+  if (weld) rep = weldMap(positions);
+  std::vector<std::uint32_t> all;
+  smoothNormals(positions, indices, weld ? rep.data() : nullptr, weighting, 0, out, &all);
+  fellBack.clear();
+  if (all.empty()) return;
+  // Rare (a mesh with fallbacks): only then find which vertices a triangle uses; an unused vertex
+  // is never drawn, so its fallback is nobody's concern.
+  std::vector<unsigned char> used(positions.size(), 0);
+  for (std::uint32_t i : indices) used[i] = 1;
+  std::sort(all.begin(), all.end());
+  for (std::uint32_t v : all)
+    if (used[v]) fellBack.push_back(v);
+}
+
 std::vector<glm::vec3> faceNormals(const std::vector<glm::vec3>& positions,
-                                   const std::vector<std::uint32_t>& indices) {
+                                   const std::vector<std::uint32_t>& indices, std::size_t* degenerate) {
   const std::size_t triangles = indices.size() / 3;
   std::vector<glm::vec3> out(triangles);
   for (std::size_t f = 0; f < triangles; ++f) {
-    const normals_detail::TriangleGeometry t = normals_detail::triangleGeometry<true>(
-        positions.data(), indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]);
-    out[f] = t.valid ? t.n * (1.0f / std::sqrt(t.n2)) : kFallbackNormal;
+    const std::uint32_t i0 = indices[3 * f], i1 = indices[3 * f + 1], i2 = indices[3 * f + 2];
+    const normals_detail::TriangleGeometry t =
+        normals_detail::triangleGeometry<true>(positions.data(), i0, i1, i2);
+    out[f] = normals_detail::unitFaceNormal(positions.data(), i0, i1, i2, t);
+    if (degenerate && !t.valid && !t.wide) ++*degenerate;
   }
   return out;
 }
@@ -192,11 +264,11 @@ ShadedMesh buildShadedMesh(const Mesh& mesh, const NormalSettings& settings) {
     normals_detail::creasedStreams(mesh, settings, out);
   } else {
     std::vector<glm::vec3> normals;
-    if (settings.weld)
-      weldedVertexNormals(mesh.positions, mesh.indices, settings.weighting, normals);
-    else
-      vertexNormals(mesh.positions, mesh.indices, settings.weighting, normals);
+    std::vector<std::uint32_t> fellBack;
+    normals_detail::countedVertexNormals(mesh.positions, mesh.indices, settings.weighting, settings.weld,
+                                         normals, fellBack);
     normals_detail::indexedStreams(mesh, normals, out);
+    out.fallbackNormals = fellBack.size();
   }
   return out;
 }

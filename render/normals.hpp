@@ -28,12 +28,17 @@ struct ShadedMesh {
   std::vector<glm::vec4> colors;  ///< per vertex, empty when the mesh has no COLOR_0
   std::vector<std::uint32_t> indices;
   NormalMode mode = NormalMode::Vertex;  ///< the mode actually used (File resolved)
+  /// Vertices used by a triangle whose normal fell back to kFallbackNormal (only degenerate faces
+  /// around it, or contributions that cancel; in face mode, the corners of degenerate triangles).
+  std::size_t fallbackNormals = 0;
 };
 
 /// Unit face normal of each triangle (right-handed, counter-clockwise front); a degenerate triangle
-/// gets kFallbackNormal. Scale- and translation-invariant to float precision.
+/// gets kFallbackNormal (counted into *degenerate when given). Scale- and translation-invariant to float
+/// precision for any finite float positions: the degeneracy test is relative and never over- or underflows.
 std::vector<glm::vec3> faceNormals(const std::vector<glm::vec3>& positions,
-                                   const std::vector<std::uint32_t>& indices);
+                                   const std::vector<std::uint32_t>& indices,
+                                   std::size_t* degenerate = nullptr);
 
 /// Unit vertex normals by the chosen weighting. Degenerate triangles contribute nothing; the result
 /// never holds NaN, Inf or a zero vector. threads: 0 = choose (both cores above ~200k triangles).

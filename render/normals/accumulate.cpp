@@ -48,13 +48,49 @@ LIGHTLAB_FORCE_INLINE void addCorner(std::uint32_t v, Packed c, const std::uint3
   add4(sum[r], c);
 }
 
+template <Weighting W, bool kRemap, bool kSplit>
+LIGHTLAB_FORCE_INLINE void addCorners(std::uint32_t v0, std::uint32_t v1, std::uint32_t v2,
+                                      const glm::vec4& base, const float scale[3], const std::uint32_t* remap,
+                                      glm::vec4* sum, std::uint32_t lo, std::uint32_t span,
+                                      Accumulator& acc) {
+  const Packed b4 = pack(glm::vec3(base), base.w);
+  if constexpr (W == Weighting::Uniform || W == Weighting::Area) {
+    if (W == Weighting::Uniform || scale[0] == 1.0f) {
+      addCorner<kRemap, kSplit>(v0, b4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v1, b4, remap, sum, lo, span, acc);
+      addCorner<kRemap, kSplit>(v2, b4, remap, sum, lo, span, acc);
+      return;
+    }
+  }
+  addCorner<kRemap, kSplit>(v0, scaled(b4, scale[0]), remap, sum, lo, span, acc);
+  addCorner<kRemap, kSplit>(v1, scaled(b4, scale[1]), remap, sum, lo, span, acc);
+  addCorner<kRemap, kSplit>(v2, scaled(b4, scale[2]), remap, sum, lo, span, acc);
+}
+
+// A triangle the float path could not take (wide, or Max weights out of float range); off the hot path.
+template <Weighting W, bool kRemap, bool kSplit>
+__attribute__((noinline)) void accumulateWide(std::uint32_t v0, std::uint32_t v1, std::uint32_t v2,
+                                              const glm::vec3* pos, const std::uint32_t* remap,
+                                              glm::vec4* sum, std::uint32_t lo, std::uint32_t span,
+                                              Accumulator& acc) {
+  glm::vec4 base;
+  float scale[3];
+  if (wideWeights<W>(pos, v0, v1, v2, base, scale))
+    addCorners<W, kRemap, kSplit>(v0, v1, v2, base, scale, remap, sum, lo, span, acc);
+  else
+    acc.unfaithful = true;
+}
+
 template <Weighting W, bool kRemap, bool kSplit, bool kAllEdges>
 LIGHTLAB_FORCE_INLINE void accumulateOne(const glm::vec3* pos, const std::uint32_t* idx,
                                          const std::uint32_t* remap, std::size_t f, glm::vec4* sum,
                                          std::uint32_t lo, std::uint32_t span, Accumulator& acc) {
   const std::uint32_t v0 = idx[3 * f], v1 = idx[3 * f + 1], v2 = idx[3 * f + 2];
   const TriangleGeometry t = triangleGeometry<kAllEdges>(pos, v0, v1, v2);
-  if (!t.valid) return;
+  if (__builtin_expect(!t.valid, 0)) {
+    if (t.wide) accumulateWide<W, kRemap, kSplit>(v0, v1, v2, pos, remap, sum, lo, span, acc);
+    return;
+  }
 #if defined(__SSE2__)
   if constexpr (W == Weighting::Uniform) {
     // (n, |n|) / |n| gives the unit normal and the unit count in one division.
@@ -68,7 +104,10 @@ LIGHTLAB_FORCE_INLINE void accumulateOne(const glm::vec3* pos, const std::uint32
 #endif
   glm::vec4 base;
   float scale[3];
-  faceWeights<W>(t, base, scale);
+  if (!faceWeights<W>(t, base, scale)) {
+    accumulateWide<W, kRemap, kSplit>(v0, v1, v2, pos, remap, sum, lo, span, acc);
+    return;
+  }
   const Packed b4 = pack(glm::vec3(base), base.w);
   if constexpr (W == Weighting::Uniform || W == Weighting::Area) {
     addCorner<kRemap, kSplit>(v0, b4, remap, sum, lo, span, acc);
@@ -157,8 +196,9 @@ LIGHTLAB_FORCE_INLINE bool accumulateFour(const glm::vec3* pos, const std::uint3
   const __m128 nz = _mm_sub_ps(_mm_mul_ps(e2x, e0y), _mm_mul_ps(e2y, e0x));
   const __m128 n2 = dot(nx, ny, nz, nx, ny, nz);
   const __m128 fltMax = _mm_set1_ps(std::numeric_limits<float>::max());
-  __m128 fast = _mm_and_ps(_mm_cmpgt_ps(n2, _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(1e-4f), l0), l2)),
-                           _mm_cmple_ps(n2, fltMax));
+  const __m128 floor = _mm_max_ps(_mm_mul_ps(_mm_mul_ps(_mm_set1_ps(1e-4f), l0), l2),
+                                  _mm_set1_ps(std::numeric_limits<float>::min()));
+  __m128 fast = _mm_and_ps(_mm_cmpgt_ps(n2, floor), _mm_cmple_ps(n2, fltMax));
   __m128 s0, s1, s2;
   if constexpr (W == Weighting::Max) {
     const __m128 e1x = _mm_sub_ps(cx, bx), e1y = _mm_sub_ps(cy, by), e1z = _mm_sub_ps(cz, bz);
@@ -246,7 +286,13 @@ AccumulateFn pickAccumulate(Weighting w, bool remap, bool split) {
 // otherwise those four go through finalizeNormal itself. Writes nothing outside [lo, hi).
 template <bool kRemap>
 void finalizeRange(const glm::vec4* acc, const std::uint32_t* remap, glm::vec3* out, std::uint32_t lo,
-                   std::uint32_t hi) {
+                   std::uint32_t hi, std::vector<std::uint32_t>& fellBack) {
+  auto finalizeOne = [&](std::uint32_t v) {
+    const glm::vec4& s = acc[kRemap ? remap[v] : v];
+    bool fb;
+    out[v] = finalizeNormal(glm::vec3(s), s.w, fb);
+    if (fb) fellBack.push_back(v);
+  };
   std::uint32_t v = lo;
 #if defined(__SSE2__)
   const __m128 cancel = _mm_set1_ps(kCancelRel2);
@@ -266,10 +312,7 @@ void finalizeRange(const glm::vec4* acc, const std::uint32_t* remap, glm::vec3* 
         _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(len2, _mm_mul_ps(cancel, mm)), _mm_cmpge_ps(mm, tiny)),
                    _mm_and_ps(_mm_cmpge_ps(len2, tiny), _mm_cmple_ps(len2, huge)));
     if (_mm_movemask_ps(ok) != 0xF) {
-      for (std::uint32_t k = 0; k < 4; ++k) {
-        const glm::vec4& s = acc[kRemap ? remap[v + k] : v + k];
-        out[v + k] = finalizeNormal(glm::vec3(s), s.w);
-      }
+      for (std::uint32_t k = 0; k < 4; ++k) finalizeOne(v + k);
       continue;
     }
     const __m128 inv = _mm_div_ps(one, _mm_sqrt_ps(len2));
@@ -287,15 +330,12 @@ void finalizeRange(const glm::vec4* acc, const std::uint32_t* remap, glm::vec3* 
     _mm_store_ss(o + 11, _mm_movehl_ps(r3, r3));
   }
 #endif
-  for (; v < hi; ++v) {
-    const glm::vec4& s = acc[kRemap ? remap[v] : v];
-    out[v] = finalizeNormal(glm::vec3(s), s.w);
-  }
+  for (; v < hi; ++v) finalizeOne(v);
 }
 
 template void finalizeRange<true>(const glm::vec4*, const std::uint32_t*, glm::vec3*, std::uint32_t,
-                                  std::uint32_t);
+                                  std::uint32_t, std::vector<std::uint32_t>&);
 template void finalizeRange<false>(const glm::vec4*, const std::uint32_t*, glm::vec3*, std::uint32_t,
-                                   std::uint32_t);
+                                   std::uint32_t, std::vector<std::uint32_t>&);
 
 }  // namespace lightlab::normals_detail

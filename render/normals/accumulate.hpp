@@ -24,6 +24,7 @@ struct Accumulator {
   std::uint32_t lo = 0, hi = 0;  // the vertex range this thread owns
   std::vector<Spill>* spill = nullptr;
   std::uint32_t loadLimit = 0;  // corners below this index can be read as 16 bytes (vertexCount - 1)
+  bool unfaithful = false;      // a contribution (area or Max) was dropped: it does not fit a float
 };
 
 /// Sums the contributions of triangles [f0, f1) into acc.sum; see pickAccumulate.
@@ -36,10 +37,11 @@ AccumulateFn pickAccumulate(Weighting w, bool remap, bool split);
 
 /// out[v] = finalizeNormal(acc[remap[v]]) for v in [lo, hi). Four vertices at a time: when all four
 /// take finalizeNormal's first branch the same operations run in four lanes (identical results);
-/// otherwise those four go through finalizeNormal itself. Writes nothing outside [lo, hi).
+/// otherwise those four go through finalizeNormal itself. Writes nothing outside [lo, hi). Appends
+/// to fellBack each vertex that got kFallbackNormal for want of a usable sum.
 /// Instantiated for kRemap true and false.
 template <bool kRemap>
 void finalizeRange(const glm::vec4* acc, const std::uint32_t* remap, glm::vec3* out, std::uint32_t lo,
-                   std::uint32_t hi);
+                   std::uint32_t hi, std::vector<std::uint32_t>& fellBack);
 
 }  // namespace lightlab::normals_detail

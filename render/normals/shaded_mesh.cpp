@@ -5,32 +5,38 @@
 #include <cstring>
 #include <limits>
 
+#include "local_frame.hpp"
 #include "triangle_weights.hpp"
+#include "unit_vector.hpp"
 
 namespace lightlab::normals_detail {
 namespace {
+
+// Below this squared length (2^-100) a float normal's own square loses precision: normalised in double.
+constexpr float kSafeLen2 = 7.8886091e-31f;
 
 // Normals per corner with a crease angle: each corner sums the contributions of the faces around its
 // (welded) vertex whose normal is within the crease angle of its own face's.
 template <Weighting W>
 void creasedCornerNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
                           const std::vector<std::uint32_t>& rep, float cosCrease,
-                          std::vector<glm::vec3>& cornerNormal) {
+                          std::vector<glm::vec3>& cornerNormal, std::vector<unsigned char>& fellBack) {
   const std::size_t triangles = indices.size() / 3;
   const std::size_t corners = 3 * triangles;
   std::vector<glm::vec3> unit(triangles, glm::vec3(0.0f));
   std::vector<glm::vec3> contrib(corners, glm::vec3(0.0f));
   std::vector<float> contribMag(corners, 0.0f);
   std::vector<unsigned char> valid(triangles, 0);
+  bool unfaithful = false;
   for (std::size_t f = 0; f < triangles; ++f) {
-    const TriangleGeometry t =
-        triangleGeometry<true>(positions.data(), indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]);
-    if (!t.valid) continue;
+    const std::uint32_t i0 = indices[3 * f], i1 = indices[3 * f + 1], i2 = indices[3 * f + 2];
+    const TriangleGeometry t = triangleGeometry<true>(positions.data(), i0, i1, i2);
+    if (!t.valid && !t.wide) continue;
     valid[f] = 1;
-    unit[f] = t.n * (1.0f / std::sqrt(t.n2));
+    unit[f] = unitFaceNormal(positions.data(), i0, i1, i2, t);
     glm::vec4 base;
     float scale[3];
-    faceWeights<W>(t, base, scale);
+    if (!anyWeights<W>(positions.data(), i0, i1, i2, t, base, scale, unfaithful)) continue;
     for (int k = 0; k < 3; ++k) {
       contrib[3 * f + k] = glm::vec3(base) * scale[k];
       contribMag[3 * f + k] = base.w * scale[k];
@@ -70,7 +76,9 @@ void creasedCornerNormals(const std::vector<glm::vec3>& positions, const std::ve
         s += contrib[c2];
         m += contribMag[c2];
       }
-      cornerNormal[c] = finalizeNormal(s, m);
+      bool fb;
+      cornerNormal[c] = finalizeNormal(s, m, fb);
+      if (fb) fellBack[indices[c]] = 1;
       haveLast = valid[f];
       lastUnit = unit[f];
       lastNormal = cornerNormal[c];
@@ -127,22 +135,34 @@ void fileStreams(const Mesh& mesh, Weighting weighting, ShadedMesh& out) {
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     const glm::vec3 n = mesh.normals[v];
     const float len2 = dot3(n, n);
-    const bool usable = len2 > 0.0f && len2 <= std::numeric_limits<float>::max();
-    repair |= !usable;
-    out.vertices.push_back({mesh.positions[v], texcoordOf(mesh, static_cast<std::uint32_t>(v)),
-                            usable ? n * (1.0f / std::sqrt(len2)) : glm::vec3(0.0f)});
+    glm::vec3 unit;
+    if (len2 >= kSafeLen2 && len2 <= std::numeric_limits<float>::max()) {
+      unit = n * (1.0f / std::sqrt(len2));
+    } else if (!scaleSafeNormalize(n, unit)) {
+      // Tiny (1e-22) and huge normals are directions too; only zero and non-finite ones are repaired.
+      unit = glm::vec3(0.0f);
+      repair = true;
+    }
+    out.vertices.push_back({mesh.positions[v], texcoordOf(mesh, static_cast<std::uint32_t>(v)), unit});
   }
   if (repair) {
-    const std::vector<glm::vec3> computed = vertexNormals(mesh.positions, mesh.indices, weighting);
+    std::vector<glm::vec3> computed;
+    std::vector<std::uint32_t> fellBack;
+    countedVertexNormals(mesh.positions, mesh.indices, weighting, false, computed, fellBack);
     for (std::size_t v = 0; v < out.vertices.size(); ++v)
       if (out.vertices[v].m_normal == glm::vec3(0.0f)) out.vertices[v].m_normal = computed[v];
+    glm::vec3 unused;
+    for (std::uint32_t v : fellBack)
+      if (!scaleSafeNormalize(mesh.normals[v], unused)) ++out.fallbackNormals;
   }
   out.colors = mesh.colors;
   out.indices = mesh.indices;
 }
 
 void faceStreams(const Mesh& mesh, ShadedMesh& out) {
-  const std::vector<glm::vec3> fn = faceNormals(mesh.positions, mesh.indices);
+  std::size_t degenerate = 0;
+  const std::vector<glm::vec3> fn = faceNormals(mesh.positions, mesh.indices, &degenerate);
+  out.fallbackNormals = 3 * degenerate;
   const std::size_t corners = mesh.indices.size();
   out.vertices.resize(corners);
   out.indices.resize(corners);
@@ -173,22 +193,31 @@ void creasedStreams(const Mesh& mesh, const NormalSettings& settings, ShadedMesh
     for (std::size_t v = 0; v < rep.size(); ++v) rep[v] = static_cast<std::uint32_t>(v);
   }
   const float cosCrease = std::cos(std::max(0.0f, settings.creaseDeg) * (kPi / 180.0f));
+  // Area and Max weights grow and shrink with the mesh; in a local frame about unit size (a similarity,
+  // which changes no normal) they fit a float for any finite mesh. Only taken for meshes beyond 2^+-16
+  // in size, so ordinary meshes keep their exact positions.
+  std::vector<glm::vec3> local;
+  if (settings.weighting == Weighting::Area || settings.weighting == Weighting::Max)
+    local = localFramePositions(mesh.positions, 16);
+  const std::vector<glm::vec3>& pos = local.empty() ? mesh.positions : local;
   std::vector<glm::vec3> cornerNormal;
+  std::vector<unsigned char> fellBack(mesh.positions.size(), 0);
   switch (settings.weighting) {
     case Weighting::Uniform:
-      creasedCornerNormals<Weighting::Uniform>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      creasedCornerNormals<Weighting::Uniform>(pos, mesh.indices, rep, cosCrease, cornerNormal, fellBack);
       break;
     case Weighting::Area:
-      creasedCornerNormals<Weighting::Area>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      creasedCornerNormals<Weighting::Area>(pos, mesh.indices, rep, cosCrease, cornerNormal, fellBack);
       break;
     case Weighting::Angle:
-      creasedCornerNormals<Weighting::Angle>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      creasedCornerNormals<Weighting::Angle>(pos, mesh.indices, rep, cosCrease, cornerNormal, fellBack);
       break;
     case Weighting::Max:
-      creasedCornerNormals<Weighting::Max>(mesh.positions, mesh.indices, rep, cosCrease, cornerNormal);
+      creasedCornerNormals<Weighting::Max>(pos, mesh.indices, rep, cosCrease, cornerNormal, fellBack);
       break;
   }
   splitByCornerNormal(mesh, cornerNormal, out);
+  out.fallbackNormals = static_cast<std::size_t>(std::count(fellBack.begin(), fellBack.end(), 1));
 }
 
 }  // namespace lightlab::normals_detail

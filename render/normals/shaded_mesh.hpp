@@ -9,6 +9,12 @@
 
 namespace lightlab::normals_detail {
 
+/// vertexNormals or weldedVertexNormals into out; fellBack gets the vertices used by a triangle whose
+/// normal fell back to kFallbackNormal, in increasing order.
+void countedVertexNormals(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                          Weighting weighting, bool weld, std::vector<glm::vec3>& out,
+                          std::vector<std::uint32_t>& fellBack);
+
 /// File mode: the file's normals renormalized, any zero or non-finite one replaced by the computed
 /// vertex normal (by `weighting`). Vertex order kept.
 void fileStreams(const Mesh& mesh, Weighting weighting, ShadedMesh& out);

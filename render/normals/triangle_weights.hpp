@@ -45,6 +45,10 @@ struct TriangleGeometry {
   glm::vec3 n;           // twice the area times the unit normal
   float n2;
   bool valid;
+  // Not valid in float, but valid by the same relative test in double: a triangle whose squared sizes
+  // leave float range (huge, tiny, or a needle far thinner than float's range). Its weights come from
+  // wideWeights instead.
+  bool wide;
 };
 
 inline float dot3(const glm::vec3& a, const glm::vec3& b) {
@@ -83,9 +87,54 @@ static inline __attribute__((noinline, noclone)) CarefulCross carefulCross(const
     lb = l1;
   }
   const float n2 = dot3(n, n);
-  // Written so that NaN or infinite positions count as degenerate too.
-  const bool valid = n2 > kDegenerateSin2 * la * lb && n2 <= std::numeric_limits<float>::max();
+  // Written so that NaN or infinite positions count as degenerate too; a valid n2 is a normal float, so
+  // its square root and the unit normal keep full precision.
+  const bool valid = n2 > std::max(kDegenerateSin2 * la * lb, std::numeric_limits<float>::min()) &&
+                     n2 <= std::numeric_limits<float>::max();
   return {n, valid ? n2 : -1.0f};
+}
+
+// A triangle's geometry in double, where no float position's squares or fourth powers over- or
+// underflow, so the degeneracy test is the same relative test at any scale.
+struct WideGeometry {
+  glm::dvec3 e0, e1, e2;
+  double l0, l1, l2;
+  glm::dvec3 n;  // the cross product at the largest angle, as in carefulCross
+  double len;    // |n|
+  bool valid;
+};
+
+inline WideGeometry wideGeometry(const glm::vec3* pos, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+  const glm::dvec3 p0(pos[i0]), p1(pos[i1]), p2(pos[i2]);
+  WideGeometry w;
+  // Exact: the difference of two floats always fits a double.
+  w.e0 = p1 - p0;
+  w.e1 = p2 - p1;
+  w.e2 = p0 - p2;
+  w.l0 = glm::dot(w.e0, w.e0);
+  w.l1 = glm::dot(w.e1, w.e1);
+  w.l2 = glm::dot(w.e2, w.e2);
+  double la = w.l2, lb = w.l0;
+  w.n = glm::cross(w.e2, w.e0);
+  if (w.l0 >= w.l1 && w.l0 >= w.l2) {
+    w.n = glm::cross(w.e1, w.e2);
+    la = w.l1;
+    lb = w.l2;
+  } else if (w.l2 > w.l1) {
+    w.n = glm::cross(w.e0, w.e1);
+    la = w.l0;
+    lb = w.l1;
+  }
+  const double n2 = glm::dot(w.n, w.n);
+  w.len = std::sqrt(n2);
+  w.valid = n2 > double(kDegenerateSin2) * la * lb && n2 <= std::numeric_limits<double>::max();
+  return w;
+}
+
+// Whether a float careful-path rejection was float's range, not the triangle's shape.
+static inline __attribute__((noinline, noclone)) bool wideValid(const glm::vec3* pos, std::uint32_t i0,
+                                                                std::uint32_t i1, std::uint32_t i2) {
+  return wideGeometry(pos, i0, i1, i2).valid;
 }
 
 // kAllEdges: also e1 and l1 (angle and Max weights need them).
@@ -107,13 +156,18 @@ LIGHTLAB_FORCE_INLINE TriangleGeometry triangleGeometry(const glm::vec3* pos, st
   t.n = cross3(t.e2, t.e0);
   t.n2 = dot3(t.n, t.n);
   t.valid = true;
-  // Fast path: corner 0's angle has sin^2 > 1e-4, so its cross product is good to ~1e-5 relative.
+  t.wide = false;
+  // Fast path: corner 0's angle has sin^2 > 1e-4, so its cross product is good to ~1e-5 relative, and
+  // n2 is a normal float (below FLT_MIN it loses precision: a tiny mesh takes the careful path).
   // The comparison is false for NaN, which takes the careful path and is rejected there.
-  if (__builtin_expect(!(t.n2 > 1e-4f * t.l0 * t.l2 && t.n2 <= std::numeric_limits<float>::max()), 0)) {
+  if (__builtin_expect(!(t.n2 > std::max(1e-4f * t.l0 * t.l2, std::numeric_limits<float>::min()) &&
+                         t.n2 <= std::numeric_limits<float>::max()),
+                       0)) {
     const CarefulCross c = carefulCross(pos, i0, i1, i2);
     t.n = c.n;
     t.n2 = c.n2;
     t.valid = c.n2 >= 0.0f;
+    if (!t.valid) t.wide = wideValid(pos, i0, i1, i2);
   }
   return t;
 }
@@ -180,9 +234,10 @@ LIGHTLAB_FORCE_INLINE void cornerAngles(float y, float x0, float x1, float x2, f
 
 // The weighted contribution of a valid triangle to its corner k is base * scale[k]: base holds a
 // direction (unit or not) and its magnitude (an upper bound within sqrt(3), used only for the
-// relative cancellation test), so corners differ only by a scalar.
+// relative cancellation test), so corners differ only by a scalar. Returns false (Max weights only)
+// when the weights leave float's normal range: wideWeights then gives them.
 template <Weighting W>
-LIGHTLAB_FORCE_INLINE void faceWeights(const TriangleGeometry& t, glm::vec4& base, float scale[3]) {
+LIGHTLAB_FORCE_INLINE bool faceWeights(const TriangleGeometry& t, glm::vec4& base, float scale[3]) {
   if constexpr (W == Weighting::Uniform) {
     const float len = std::sqrt(t.n2);
     // Divided, not multiplied by 1 / len: the same rounding as the packed path in accumulateFaces.
@@ -209,30 +264,106 @@ LIGHTLAB_FORCE_INLINE void faceWeights(const TriangleGeometry& t, glm::vec4& bas
       scale[1] = t.l2 * r;
       scale[2] = t.l0 * r;
     } else {
-      // Very small or very large meshes: the triple product leaves float range, the pairs do not.
-      scale[0] = static_cast<float>(1.0 / (double(t.l0) * t.l2));
-      scale[1] = static_cast<float>(1.0 / (double(t.l0) * t.l1));
-      scale[2] = static_cast<float>(1.0 / (double(t.l1) * t.l2));
+      // Very small or very large meshes: the triple product leaves float range, the pairs may not.
+      const double w0 = 1.0 / (double(t.l0) * t.l2), w1 = 1.0 / (double(t.l0) * t.l1),
+                   w2 = 1.0 / (double(t.l1) * t.l2);
+      const double lo = std::min({w0, w1, w2}), hi = std::max({w0, w1, w2});
+      if (!(lo >= std::numeric_limits<float>::min() && hi <= std::numeric_limits<float>::max())) return false;
+      scale[0] = static_cast<float>(w0);
+      scale[1] = static_cast<float>(w1);
+      scale[2] = static_cast<float>(w2);
     }
     base = glm::vec4(t.n, l1Norm(t.n));
   }
+  return true;
+}
+
+// Whether every component of v, as a float, is finite and either zero or at least FLT_MIN in size:
+// a contribution that float holds faithfully.
+inline bool fitsFloat(double v) {
+  const double a = std::fabs(v);
+  return a <= std::numeric_limits<float>::max() && (a == 0.0 || a >= std::numeric_limits<float>::min());
+}
+
+// faceWeights for a wide triangle (see TriangleGeometry::wide), computed in double. Uniform and angle
+// weights are scale-free and always fit; area and Max weights grow with the mesh's size squared or
+// shrink with it, and false means they do not fit a float: the caller then sees a mesh beyond float's
+// range (smoothNormals reruns it in a local frame) and drops the contribution.
+template <Weighting W>
+static inline __attribute__((noinline)) bool wideWeights(const glm::vec3* pos, std::uint32_t i0,
+                                                         std::uint32_t i1, std::uint32_t i2, glm::vec4& base,
+                                                         float scale[3]) {
+  const WideGeometry g = wideGeometry(pos, i0, i1, i2);
+  if (!g.valid) return false;
+  const glm::dvec3 u = g.n / g.len;
+  const glm::vec3 uf(u);
+  base = glm::vec4(uf, 1.0f);
+  scale[0] = scale[1] = scale[2] = 1.0f;
+  if constexpr (W == Weighting::Angle) {
+    scale[0] = static_cast<float>(std::atan2(g.len, -glm::dot(g.e0, g.e2)));
+    scale[1] = static_cast<float>(std::atan2(g.len, -glm::dot(g.e0, g.e1)));
+    scale[2] = static_cast<float>(std::atan2(g.len, -glm::dot(g.e1, g.e2)));
+  } else if constexpr (W == Weighting::Area) {
+    base = glm::vec4(uf, l1Norm(uf));
+    scale[0] = scale[1] = scale[2] = static_cast<float>(g.len);
+    return fitsFloat(g.len) && g.len > 0.0;
+  } else if constexpr (W == Weighting::Max) {
+    base = glm::vec4(uf, l1Norm(uf));
+    const double w[3] = {g.len / (g.l0 * g.l2), g.len / (g.l0 * g.l1), g.len / (g.l1 * g.l2)};
+    for (int k = 0; k < 3; ++k) {
+      if (!fitsFloat(w[k]) || !(w[k] > 0.0)) return false;
+      scale[k] = static_cast<float>(w[k]);
+    }
+  }
+  return true;
+}
+
+// The contribution of a triangle through whichever of faceWeights and wideWeights applies; false when
+// there is none (degenerate) and `unfaithful` set when there would be one that float cannot hold.
+template <Weighting W>
+LIGHTLAB_FORCE_INLINE bool anyWeights(const glm::vec3* pos, std::uint32_t i0, std::uint32_t i1,
+                                      std::uint32_t i2, const TriangleGeometry& t, glm::vec4& base,
+                                      float scale[3], bool& unfaithful) {
+  if (t.valid && faceWeights<W>(t, base, scale)) return true;
+  if (!t.valid && !t.wide) return false;
+  if (wideWeights<W>(pos, i0, i1, i2, base, scale)) return true;
+  unfaithful = true;
+  return false;
+}
+
+// A triangle's unit normal (valid or wide), or the fallback.
+inline glm::vec3 unitFaceNormal(const glm::vec3* pos, std::uint32_t i0, std::uint32_t i1, std::uint32_t i2,
+                                const TriangleGeometry& t) {
+  if (t.valid) return t.n * (1.0f / std::sqrt(t.n2));
+  if (!t.wide) return kFallbackNormal;
+  const WideGeometry g = wideGeometry(pos, i0, i1, i2);
+  return glm::vec3(g.n / g.len);
 }
 
 // m is the summed magnitude of the contributions (the count for uniform weighting, whose contributions
 // are unit, so there m = 1 stands for "at least one").
-inline glm::vec3 finalizeNormal(const glm::vec3& s, float m) {
+// fellBack tells whether the result is kFallbackNormal for want of a usable sum (a sum that is +Z
+// itself does not count).
+inline glm::vec3 finalizeNormal(const glm::vec3& s, float m, bool& fellBack) {
   const float len2 = dot3(s, s);
   const float mm = m * m;
+  fellBack = false;
   if (len2 > kCancelRel2 * mm && mm >= std::numeric_limits<float>::min() &&
       len2 >= std::numeric_limits<float>::min() && len2 <= std::numeric_limits<float>::max()) {
     return s * (1.0f / std::sqrt(len2));
   }
   // Tiny or huge meshes: dividing by the magnitude first keeps the test free of underflow.
+  fellBack = true;
   if (!(m > 0.0f)) return kFallbackNormal;
   const glm::vec3 u = s * (1.0f / m);
   const float ulen2 = dot3(u, u);
   if (!(ulen2 > kCancelRel2) || !(ulen2 <= std::numeric_limits<float>::max())) return kFallbackNormal;
+  fellBack = false;
   return u * (1.0f / std::sqrt(ulen2));
+}
+inline glm::vec3 finalizeNormal(const glm::vec3& s, float m) {
+  bool fellBack;
+  return finalizeNormal(s, m, fellBack);
 }
 
 }  // namespace lightlab::normals_detail
