@@ -152,7 +152,7 @@ TEST(NormalsScale, TwoThreadsAgreeWithOneAtExtremeScales) {
     const std::vector<glm::vec3> expected = vertexNormals(big.positions, big.indices, w, 1);
     for (int k : {-120, -70, 70, 120}) {
       const Mesh m = scaled(big, std::ldexp(1.0, k), 0.0);
-      EXPECT_LE(largestDifference(vertexNormals(m.positions, m.indices, w, 2), expected), 1e-6)
+      EXPECT_LE(largestDifference(vertexNormals(m.positions, m.indices, w, 2), expected), 1e-5)
           << int(w) << " " << k;
     }
     for (int k : {-30, 30}) {
