@@ -8,7 +8,8 @@
 
 namespace lightlab::normals_detail {
 
-/// (p - c) * 2^-k, with c the centre of the finite positions' box and 2^k about its largest half side,
+/// (p - c) * 2^-k, with 2^k about the largest half side of the finite positions' box and c its centre
+/// (or 0 where the scaled positions stay below 2^64: then the frame is exact),
 /// computed in double and rounded once: a similarity, so it changes no normal, and it brings any finite
 /// float mesh to about [-1, 1]. Non-finite positions stay non-finite. Empty when the box is empty or
 /// its largest half side is within 2^-keepExp .. 2^keepExp already (the weights fit as they are; where
