@@ -176,7 +176,10 @@ void Editor::drawViewport() {
     if (m_msaa) m_msaa->bind();
     m_renderer->draw(s, size.x, size.y);
     if (m_msaa) m_msaa->blitTo(0);
-    if (m_renderer->stats().normalsRecomputed) m_normalsMs = m_renderer->stats().normalsMs;
+    if (m_renderer->stats().normalsRecomputed) {
+      m_normalsMs = m_renderer->stats().normalsMs;
+      reportFallbackNormals(m_renderer->stats().fallbackNormals);
+    }
   } catch (const std::exception& e) {
     setMessage(e.what(), true);
   }
@@ -362,6 +365,18 @@ void Editor::messageOverlay() {
   ImGui::SameLine();
   if (ImGui::SmallButton("x")) m_message.clear();
   ImGui::End();
+}
+
+void Editor::reportFallbackNormals(std::size_t count) {
+  if (count == m_fallbackNormals) return;
+  m_fallbackNormals = count;
+  if (count == 0) return;
+  const std::string text =
+      std::to_string(count) +
+      " vertices have only degenerate triangles around them and face +Z (float positions "
+      "far from the origin lose their shape)";
+  std::cerr << "lightlab: warning: " << text << "\n";
+  setMessage(m_message.empty() ? text : m_message + "\n" + text, false);
 }
 
 void Editor::setMessage(const std::string& text, bool error) {

@@ -56,6 +56,8 @@ class Editor : public CommandHost {
   void viewportOverlay();
   void dialogs();
   void messageOverlay();
+  // Says in the message line how many vertices fell back to +Z normals, when that count changes.
+  void reportFallbackNormals(std::size_t count);
   void accuracyWindow();
   void runAccuracy();
   void updateFollowCamera();
@@ -139,6 +141,7 @@ class Editor : public CommandHost {
 
   std::chrono::steady_clock::time_point m_frameStart;
   double m_frameMs = 0.0, m_normalsMs = 0.0;
+  std::size_t m_fallbackNormals = 0;  // last reported by reportFallbackNormals
   int m_maxShotSize = 4096;
   std::string m_glRenderer;
 };

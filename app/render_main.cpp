@@ -158,11 +158,12 @@ std::vector<std::pair<const SettingField*, CLI::Option*>> addSettingOptions(CLI:
 }
 
 std::string statsJson(const std::map<std::string, double>& ms, std::size_t triangles,
-                      const std::string& renderer) {
+                      std::size_t fallbackNormals, const std::string& renderer) {
   std::ostringstream out;
   out << "{";
   for (const auto& [name, value] : ms) out << "\"" << name << "_ms\": " << value << ", ";
-  out << "\"triangles\": " << triangles << ", \"renderer\": \"" << renderer << "\"}\n";
+  out << "\"triangles\": " << triangles << ", \"fallback_normals\": " << fallbackNormals
+      << ", \"renderer\": \"" << renderer << "\"}\n";
   return out.str();
 }
 
@@ -307,7 +308,7 @@ int main(int argc, char** argv) {
     }
     ms["total"] = msSince(processStart);
     if (stats)
-      std::cout << statsJson(ms, rs.triangles, Renderer::glRendererName());
+      std::cout << statsJson(ms, rs.triangles, rs.fallbackNormals, Renderer::glRendererName());
     else
       // With --accuracy, stdout holds only JSON so a script can parse it.
       (accuracy ? std::cerr : std::cout) << "lightlab-render: wrote " << output << " (" << target.width()

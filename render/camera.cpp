@@ -4,44 +4,110 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "unit_vector.hpp"
+
 namespace lightlab {
 namespace {
 
 // Room around the bounding sphere for normal arrows and the light gizmo, which reach past the model.
-constexpr float kDepthMargin = 1.5f;
+constexpr double kDepthMargin = 1.5;
 // The framed bounding sphere fills this share of the view's smaller side, leaving a margin around it.
-constexpr float kFramingFill = 0.9f;
+constexpr double kFramingFill = 0.9;
 // Near never closer than far / this: keeps 24-bit depth precise inside the scene.
-constexpr float kMaxDepthRatio = 1e4f;
+constexpr double kMaxDepthRatio = 1e4;
+// The smallest radius framed: the smallest positive float, so a single point still gets a camera.
+constexpr double kMinRadius = 1.4e-45;
+
+glm::dvec3 centerOf(const Bounds& b) {
+  return b.empty() ? glm::dvec3(0.0) : 0.5 * (glm::dvec3(b.min) + glm::dvec3(b.max));
+}
+
+double radiusOf(const Bounds& b) {
+  if (b.empty()) return 1.0;
+  if (b.sphereRadius >= 0.0f) return std::max(double(b.sphereRadius), kMinRadius);
+  return std::max(0.5 * glm::length(glm::dvec3(b.max) - glm::dvec3(b.min)), kMinRadius);
+}
+
+double framingDistance(double radius, float fovDeg, float aspect) {
+  const double halfV = glm::radians(double(fovDeg)) * 0.5;
+  const double halfH = std::atan(std::tan(halfV) * std::max(double(aspect), 1e-3));
+  return radius / (kFramingFill * std::sin(std::min(halfV, halfH)));
+}
+
+// glm::lookAt in double, with the axes normalised scale-safely (eye 1e20 from the target, or 1e-30).
+glm::dmat4 lookAt(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up) {
+  glm::dvec3 f, s, u;
+  if (!scaleSafeNormalize(target - eye, f)) f = glm::dvec3(0.0, 0.0, -1.0);
+  if (!scaleSafeNormalize(glm::cross(f, up), s)) s = glm::dvec3(1.0, 0.0, 0.0);
+  u = glm::cross(s, f);
+  glm::dmat4 m(1.0);
+  m[0][0] = s.x;
+  m[1][0] = s.y;
+  m[2][0] = s.z;
+  m[0][1] = u.x;
+  m[1][1] = u.y;
+  m[2][1] = u.z;
+  m[0][2] = -f.x;
+  m[1][2] = -f.y;
+  m[2][2] = -f.z;
+  m[3][0] = -glm::dot(s, eye);
+  m[3][1] = -glm::dot(u, eye);
+  m[3][2] = glm::dot(f, eye);
+  return m;
+}
 
 }  // namespace
 
 CameraSettings framingCamera(const Bounds& bounds, float fovDeg, float aspect) {
-  const float radius = std::max(bounds.radius(), 1e-30f);
-  const float halfV = glm::radians(fovDeg) * 0.5f;
-  const float halfH = std::atan(std::tan(halfV) * std::max(aspect, 1e-3f));
-  const float distance = radius / (kFramingFill * std::sin(std::min(halfV, halfH)));
+  const glm::dvec3 target = centerOf(bounds);
+  const double distance = framingDistance(radiusOf(bounds), fovDeg, aspect);
   CameraSettings camera;
   camera.automatic = false;
   camera.fovDeg = fovDeg;
-  camera.target = bounds.center();
-  camera.eye = camera.target + glm::vec3(0.0f, 0.0f, distance);
+  camera.target = glm::vec3(target);
+  camera.eye = glm::vec3(target + glm::dvec3(0.0, 0.0, distance));
   camera.up = {0.0f, 1.0f, 0.0f};
   return camera;
 }
 
 CameraMatrices cameraMatrices(const CameraSettings& settings, const Bounds& bounds, float aspect) {
-  const CameraSettings camera =
-      settings.automatic ? framingCamera(bounds, settings.fovDeg, aspect) : settings;
+  const glm::dvec3 center = centerOf(bounds);
+  const double radius = radiusOf(bounds);
+  glm::dvec3 eye, target, up;
+  if (settings.automatic) {
+    // Straight from double: the float eye of framingCamera may round a tiny distance away.
+    target = center;
+    eye = center + glm::dvec3(0.0, 0.0, framingDistance(radius, settings.fovDeg, aspect));
+    up = glm::dvec3(0.0, 1.0, 0.0);
+  } else {
+    eye = glm::dvec3(settings.eye);
+    target = glm::dvec3(settings.target);
+    up = glm::dvec3(settings.up);
+  }
   CameraMatrices m;
-  m.eye = camera.eye;
-  m.view = glm::lookAt(camera.eye, camera.target, camera.up);
-  const float radius = std::max(bounds.radius(), 1e-30f) * kDepthMargin;
-  const float distance = glm::length(camera.eye - bounds.center());
-  m.farPlane = distance + radius;
-  m.nearPlane = std::max(distance - radius, m.farPlane / kMaxDepthRatio);
-  m.proj = glm::perspective(glm::radians(camera.fovDeg), std::max(aspect, 1e-3f), m.nearPlane, m.farPlane);
+  m.eye = glm::vec3(eye);
+  const glm::dmat4 view = lookAt(eye, target, up);
+  const double depthRadius = radius * kDepthMargin;
+  const double distance = glm::length(eye - center);
+  const double farPlane = distance + depthRadius;
+  const double nearPlane = std::max(distance - depthRadius, farPlane / kMaxDepthRatio);
+  const glm::dmat4 proj = glm::perspective(glm::radians(double(settings.fovDeg)),
+                                           std::max(double(aspect), 1e-3), nearPlane, farPlane);
+  m.view = glm::mat4(view);
+  m.proj = glm::mat4(proj);
+  m.viewProj = proj * view;
+  m.nearPlane = nearPlane;
+  m.farPlane = farPlane;
   return m;
+}
+
+glm::mat4 clipMatrix(const CameraMatrices& camera, const glm::mat4& world) {
+  glm::dmat4 m = camera.viewProj * glm::dmat4(world);
+  // Clip w of a point near the scene is about the far plane; a power of two keeps the rounding of
+  // ordinary scenes exactly as it was and only rescales beyond 2^+-16.
+  const int k = std::ilogb(std::max(camera.farPlane, 1e-300));
+  if (k < -16 || k > 16) m *= std::ldexp(1.0, -k);
+  return glm::mat4(m);
 }
 
 }  // namespace lightlab

@@ -7,12 +7,15 @@
 
 namespace lightlab {
 
+/// A camera's matrices. Computed in double, so any finite float scene (1e-30 or 1e30 across) frames;
+/// view and proj are their float roundings, for the UI's picking and gizmo.
 struct CameraMatrices {
   glm::mat4 view{1.0f};
   glm::mat4 proj{1.0f};
+  glm::dmat4 viewProj{1.0};  ///< proj * view in double, what the renderer composes with each world matrix
   glm::vec3 eye{0.0f};
-  float nearPlane = 0.1f;
-  float farPlane = 100.0f;
+  double nearPlane = 0.1;
+  double farPlane = 100.0;
 };
 
 /// The camera that frames `bounds`' bounding sphere from +Z at the settings' field of view.
@@ -21,5 +24,10 @@ CameraSettings framingCamera(const Bounds& bounds, float fovDeg, float aspect);
 /// Matrices for `camera` (framing `bounds` when automatic); near and far hug the bounding sphere so
 /// huge and tiny scenes keep their depth precision.
 CameraMatrices cameraMatrices(const CameraSettings& camera, const Bounds& bounds, float aspect);
+
+/// viewProj * world as a float matrix for the GPU, scaled by a power of two so clip coordinates of
+/// the scene are about 1 whatever its size: a homogeneous scale, which changes no pixel, keeps the
+/// GPU's float arithmetic away from over- and underflow (clip w of 1e30 squared, 1e-30 squared).
+glm::mat4 clipMatrix(const CameraMatrices& camera, const glm::mat4& world);
 
 }  // namespace lightlab

@@ -9,6 +9,7 @@
 
 #include "lightlab/lightlab_shaders.hpp"
 #include "shader_program.hpp"
+#include "unit_vector.hpp"
 
 namespace lightlab {
 namespace {
@@ -79,8 +80,8 @@ const Material& materialOf(const Scene& scene, const Mesh& mesh) {
 ShadingNeeds shadingNeeds(const Scene& scene, const Mesh& mesh) {
   const Material& material = materialOf(scene, mesh);
   ShadingNeeds needs;
-  needs.texture = material.baseColorTexture >= 0 && std::size_t(material.baseColorTexture) < scene.images.size() &&
-                  !mesh.texcoords.empty();
+  needs.texture = material.baseColorTexture >= 0 &&
+                  std::size_t(material.baseColorTexture) < scene.images.size() && !mesh.texcoords.empty();
   needs.color = !mesh.colors.empty();
   needs.doubleSided = material.doubleSided;
   return needs;
@@ -91,6 +92,7 @@ struct GpuMesh {
   NormalSettings key;
   ShadedMesh shaded;  ///< the CPU copy; emptied after upload unless RendererOptions::keepCpuStreams
   GLsizei indexCount = 0;
+  std::size_t fallbackNormals = 0;  ///< the shaded mesh's, kept when its CPU copy is released
   ShadingNeeds needs;
   gl::VertexArray vao;
   gl::Buffer vertices, colors, indices;
@@ -260,6 +262,7 @@ void Renderer::ensureUploaded(int mesh, const NormalSettings& settings) {
   g.built = true;
   g.key = key;
   g.indexCount = GLsizei(g.shaded.indices.size());
+  g.fallbackNormals = g.shaded.fallbackNormals;
   if (!m_options.keepCpuStreams) g.shaded = ShadedMesh{};
   m_impl->arrowKey.valid = false;
 }
@@ -326,15 +329,13 @@ void Renderer::draw(const Settings& settings, int width, int height) {
 
   const Bounds& bounds = m_scene->bounds;
   m_camera = cameraMatrices(settings.camera, bounds, float(width) / float(std::max(height, 1)));
-  const glm::mat4 viewProj = m_camera.proj * m_camera.view;
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   const DirectionalLight& light = settings.light;
-  const float dirLength = glm::length(light.direction);
-  // validateSettings refuses a zero direction; this only keeps a stray one from reaching the shader.
-  const glm::vec3 direction = dirLength > 0.0f && std::isfinite(dirLength) ? light.direction / dirLength
-                                                                           : glm::vec3(1.0f, 0.0f, 0.0f);
+  // validateSettings refuses a zero direction; the fallback only keeps a stray one from the shader.
+  glm::vec3 direction(1.0f, 0.0f, 0.0f);
+  if (!scaleSafeNormalize(light.direction, direction)) direction = glm::vec3(1.0f, 0.0f, 0.0f);
 
   for (const MeshInstance& instance : m_scene->instances) {
     const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
@@ -358,7 +359,8 @@ void Renderer::draw(const Settings& settings, int width, int height) {
       glBindTexture(GL_TEXTURE_2D, t.texture.id());
     }
 
-    const glm::mat4 wvp = viewProj * instance.world;
+    // Composed in double and scaled for float (see clipMatrix): any finite float scene draws.
+    const glm::mat4 wvp = clipMatrix(m_camera, instance.world);
     const glm::mat3 nm = normalMatrix(instance.world, settings.normalMatrix);
     glUniformMatrix4fv(p.wvp, 1, GL_FALSE, glm::value_ptr(wvp));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(nm));
@@ -369,7 +371,8 @@ void Renderer::draw(const Settings& settings, int width, int height) {
     glUniform3fv(p.direction, 1, glm::value_ptr(direction));
 
     // A mirroring transform reverses the screen-space winding of every triangle.
-    glFrontFace(glm::determinant(glm::mat3(instance.world)) < 0.0f ? GL_CW : GL_CCW);
+    // In double: a node scale of 1e-20 makes a float determinant underflow to zero.
+    glFrontFace(glm::determinant(glm::dmat3(glm::mat3(instance.world))) < 0.0 ? GL_CW : GL_CCW);
     if (material.doubleSided)
       glDisable(GL_CULL_FACE);
     else
@@ -381,8 +384,10 @@ void Renderer::draw(const Settings& settings, int width, int height) {
   }
   glBindVertexArray(0);
   glFrontFace(GL_CCW);
+  for (const GpuMesh& g : m_impl->meshes)
+    if (g.built) m_stats.fallbackNormals += g.fallbackNormals;
 
-  if (settings.arrows.show) drawArrows(settings, viewProj);
+  if (settings.arrows.show) drawArrows(settings, clipMatrix(m_camera, glm::mat4(1.0f)));
   m_stats.drawMs = msSince(drawStart) - m_stats.uploadMs - m_stats.normalsMs;
 }
 

@@ -20,6 +20,9 @@ struct RenderStats {
   double uploadMs = 0.0;   ///< buffer and texture uploads this frame
   double drawMs = 0.0;     ///< CPU time issuing the draw calls (GPU work is asynchronous)
   std::size_t triangles = 0;
+  /// Vertices of the drawn meshes (each mesh once) whose normal fell back to kFallbackNormal: only
+  /// degenerate triangles around them, as geometry far from the origin in float gets.
+  std::size_t fallbackNormals = 0;
   bool normalsRecomputed = false;
   int programsBuilt = 0;  ///< lighting shader variants compiled and linked this frame
 };

@@ -1,5 +1,6 @@
 #pragma once
 // The CPU-side scene: meshes in object space, their instances, materials and images.
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <limits>
@@ -72,10 +73,13 @@ struct Bounds {
     max = glm::max(max, p);
     sphereRadius = -1.0f;
   }
-  glm::vec3 center() const { return empty() ? glm::vec3(0.0f) : 0.5f * (min + max); }
+  // Halved before adding (the same rounding) so a box out to +-FLT_MAX has a finite centre.
+  glm::vec3 center() const { return empty() ? glm::vec3(0.0f) : 0.5f * min + 0.5f * max; }
   float radius() const {
     if (empty()) return 1.0f;
-    return sphereRadius >= 0.0f ? sphereRadius : 0.5f * glm::length(max - min);
+    if (sphereRadius >= 0.0f) return sphereRadius;
+    const glm::dvec3 d = glm::dvec3(max) - glm::dvec3(min);  // a float length squares past 1e19
+    return float(0.5 * std::sqrt(glm::dot(d, d)));
   }
 };
 

@@ -17,6 +17,7 @@
 #include "error.hpp"
 #include "png_io.hpp"
 #include "settings_schema.hpp"
+#include "unit_vector.hpp"
 
 namespace lightlab {
 namespace {
@@ -243,11 +244,10 @@ bool nonNegative(const glm::vec<N, float>& v) {
   return true;
 }
 
-// Zero, non-finite, or so large or small that float normalization would fail.
+// Any finite non-zero vector: it is normalised scale-safely (1e-30 and 3e38 components alike).
 bool usableDirection(const glm::vec3& v) {
-  if (!finite(v)) return false;
-  const float len2 = glm::dot(v, v);
-  return std::isfinite(len2) && len2 > std::numeric_limits<float>::min();
+  glm::vec3 unit;
+  return scaleSafeNormalize(v, unit);
 }
 
 std::string str(double v) {
@@ -360,10 +360,13 @@ void validateSettings(const Settings& s, const std::string& source) {
   // What no single field can say: a manual camera's geometry.
   const CameraSettings& c = s.camera;
   if (!c.automatic) {
-    if (!usableDirection(c.target - c.eye)) fail("camera.eye and camera.target must differ");
-    if (!usableDirection(c.up)) fail("camera.up must be a non-zero vector");
-    const glm::vec3 axis = glm::cross(glm::normalize(c.target - c.eye), glm::normalize(c.up));
-    if (glm::length(axis) < 1e-4f) fail("camera.up must not be parallel to the view direction");
+    // In double: eye and target far apart (1e20, or +-3e38) differ by more than a float holds.
+    glm::dvec3 forward, up;
+    if (!scaleSafeNormalize(glm::dvec3(c.target) - glm::dvec3(c.eye), forward))
+      fail("camera.eye and camera.target must differ");
+    if (!scaleSafeNormalize(glm::dvec3(c.up), up)) fail("camera.up must be a non-zero vector");
+    if (glm::length(glm::cross(forward, up)) < 1e-4)
+      fail("camera.up must not be parallel to the view direction");
   }
 }
 

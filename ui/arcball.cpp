@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "unit_vector.hpp"
+
 namespace lightlab {
 
 namespace {
@@ -65,13 +67,8 @@ glm::vec3 snapDirection(const glm::vec3& direction, float stepDeg) {
 }
 
 bool normalizedDirection(const glm::vec3& v, glm::vec3& out) {
-  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
-  // Scale first so tiny but valid vectors do not underflow when squared.
-  const float m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (!(m > 0.0f) || !std::isfinite(m)) return false;
-  const glm::vec3 s = v / m;
-  out = s / std::sqrt(glm::dot(s, s));
-  return true;
+  // The renderer's and the settings file's own rule, so the editor accepts exactly what they do.
+  return scaleSafeNormalize(v, out);
 }
 
 void ArcballDrag::begin(glm::vec2 disc, const glm::vec3& direction, float side) {

@@ -1,0 +1,111 @@
+"""Any finite scale: a sphere 1e-30 to 1e30 across (in its positions or by its node's scale), far from
+the origin, seen from 1e20 away, lit from tiny and huge light directions: each renders, lit."""
+import json
+import math
+import struct
+
+from case import Case
+
+BACKGROUND = "0.2,0.4,0.6"
+BACKGROUND_RGB = (51, 102, 153)
+# Ambient 0.1 on a white surface is 25.5; a NaN normal or a flat +Z fallback facing away shows darker.
+LIT = (BACKGROUND_RGB, 0.15, 24)
+SIZE = ["--size", "160x120"]
+
+
+def sphere(radius, offset, rings=16, segments=32):
+    """UV sphere positions (float32-rounded by struct) and triangle indices."""
+    pos = []
+    for r in range(rings + 1):
+        theta = math.pi * r / rings
+        for s in range(segments + 1):
+            phi = 2.0 * math.pi * s / segments
+            pos.append((offset[0] + radius * math.sin(theta) * math.cos(phi),
+                        offset[1] + radius * math.cos(theta),
+                        offset[2] + radius * math.sin(theta) * math.sin(phi)))
+    idx = []
+    for r in range(rings):
+        for s in range(segments):
+            a = r * (segments + 1) + s
+            b = a + segments + 1
+            # Counter-clockwise seen from outside.
+            idx += [a, a + 1, b, a + 1, b + 1, b]
+    return pos, idx
+
+
+def write_gltf(path, radius=1.0, offset=(0.0, 0.0, 0.0), node_scale=None, normals=None):
+    pos, idx = sphere(radius, offset)
+    blob = b"".join(struct.pack("<3f", *p) for p in pos)
+    idx_bytes = b"".join(struct.pack("<I", i) for i in idx)
+    views = [{"buffer": 0, "byteOffset": 0, "byteLength": len(blob)},
+             {"buffer": 0, "byteOffset": len(blob), "byteLength": len(idx_bytes)}]
+    data = blob + idx_bytes
+    f32 = [struct.unpack("<3f", struct.pack("<3f", *p)) for p in pos]
+    lo = [min(p[i] for p in f32) for i in range(3)]
+    hi = [max(p[i] for p in f32) for i in range(3)]
+    accessors = [{"bufferView": 0, "componentType": 5126, "count": len(pos), "type": "VEC3", "min": lo, "max": hi},
+                 {"bufferView": 1, "componentType": 5125, "count": len(idx), "type": "SCALAR"}]
+    attributes = {"POSITION": 0}
+    if normals is not None:
+        nb = b"".join(struct.pack("<3f", *normals(p)) for p in pos)
+        views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(nb)})
+        data += nb
+        accessors.append({"bufferView": 2, "componentType": 5126, "count": len(pos), "type": "VEC3"})
+        attributes["NORMAL"] = 2
+    node = {"mesh": 0}
+    if node_scale is not None:
+        node["scale"] = [node_scale] * 3
+    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [node],
+           "meshes": [{"primitives": [{"attributes": attributes, "indices": 1}]}],
+           "accessors": accessors, "bufferViews": views,
+           "buffers": [{"byteLength": len(data), "uri": path.stem + ".bin"}]}
+    (path.parent / (path.stem + ".bin")).write_bytes(data)
+    path.write_text(json.dumps(doc))
+    return str(path)
+
+
+def render_case(name, model, work, extra=(), editor=False):
+    out = str(work / (name + ".png"))
+    return Case(name, [model, "-o", out, "--background", BACKGROUND] + SIZE + list(extra), 0, output=out,
+                lit=LIT, editor_args=[model] if editor else None)
+
+
+def cases(work):
+    result = []
+    for k in range(-30, 31, 3):
+        model = write_gltf(work / ("positions_1e%d.gltf" % k), radius=10.0 ** k)
+        result.append(render_case("positions_1e%d" % k, model, work, editor=k in (-30, 30)))
+        model = write_gltf(work / ("node_1e%d.gltf" % k), node_scale=10.0 ** k)
+        result.append(render_case("node_scale_1e%d" % k, model, work, editor=k in (-27, 27)))
+    for k in (-30, 30):
+        model = str(work / ("positions_1e%d.gltf" % k))
+        result.append(render_case("face_normals_1e%d" % k, model, work, ["--normals", "face"]))
+        for w in ("area", "max"):
+            result.append(render_case("%s_weighting_1e%d" % (w, k), model, work, ["--weighting", w]))
+    for e in range(3, 8):
+        model = write_gltf(work / ("offset_1e%d.gltf" % e), offset=(10.0 ** e, 0.5 * 10.0 ** e, 0.0))
+        result.append(render_case("offset_1e%d" % e, model, work, editor=e == 5))
+    # File normals 1e-22 long: renormalised, not repaired, and lit like analytic ones.
+    tiny = write_gltf(work / "tiny_normals.gltf", normals=lambda p: tuple(1e-22 * c for c in p))
+    result.append(render_case("tiny_file_normals", tiny, work))
+    # A camera 1e20 from the target (the sphere 1e19 across): not "equal to the target".
+    big = str(work / "positions_1e18.gltf")
+    result.append(render_case("camera_eye_1e20", big, work,
+                              ["--camera-eye", "0,0,1e20", "--camera-target", "0,0,0", "--fov", "10"]))
+    unit = str(work / "positions_1e0.gltf")
+    for i, d in enumerate(("0,0,-1e-30", "3e38,3e38,3e38", "-1e-45,0,0")):
+        result.append(render_case("light_dir_cli_%d" % i, unit, work, ["--light-dir", d]))
+        settings = work / ("light_%d.json" % i)
+        settings.write_text('{"light": {"direction": [%s]}}' % d)
+        result.append(render_case("light_dir_settings_%d" % i, unit, work, ["--settings", str(settings)],
+                                  editor=i == 1))
+        result[-1].editor_args = [unit, "--settings", str(settings)] if i == 1 else None
+    # Still refused: zero and non-finite directions (usage on the command line, the file in a settings file).
+    for i, d in enumerate(("0,0,0", "0,nan,1", "inf,0,0", "0,0,-0")):
+        result.append(Case("light_dir_refused_%d" % i, [unit, "-o", str(work / "refused.png"), "--light-dir", d],
+                           2, names="light direction", output=str(work / "refused.png")))
+    zero = work / "zero_light.json"
+    zero.write_text('{"light": {"direction": [0, 0, 0]}}')
+    result.append(Case("light_dir_refused_in_file", [unit, "-o", str(work / "refused.png"), "--settings", str(zero)],
+                       1, names="zero_light.json", output=str(work / "refused.png")))
+    return result
