@@ -5,6 +5,7 @@
 #endif
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <iostream>
 #include <memory>
@@ -81,14 +82,11 @@ bool parseNumbers(const std::string& text, glm::vec<N, float>& out, bool lastOpt
   glm::vec<N, float> v = out;
   while (std::getline(in, item, ',')) {
     if (count == N) return false;
-    try {
-      std::size_t used = 0;
-      const float f = std::stof(item, &used);
-      if (used != item.size() || !std::isfinite(f)) return false;
-      v[count++] = f;
-    } catch (const std::exception&) {
-      return false;
-    }
+    // strtof, not stof: stof refuses subnormals (1e-40, ERANGE), which are finite floats.
+    char* end = nullptr;
+    const float f = std::strtof(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(f)) return false;
+    v[count++] = f;
   }
   if (count != N && !(lastOptional && count == N - 1)) return false;
   out = v;

@@ -103,9 +103,16 @@ CameraMatrices cameraMatrices(const CameraSettings& settings, const Bounds& boun
 
 glm::mat4 clipMatrix(const CameraMatrices& camera, const glm::mat4& world) {
   glm::dmat4 m = camera.viewProj * glm::dmat4(world);
-  // Clip w of a point near the scene is about the far plane; a power of two keeps the rounding of
-  // ordinary scenes exactly as it was and only rescales beyond 2^+-16.
-  const int k = std::ilogb(std::max(camera.farPlane, 1e-300));
+  // The linear entries meet positions (as large as the scene), the translation entries stand alone:
+  // scaled so the two are reciprocal around 1, a 1e38 scene keeps linear entries of 1e-19 (not 1e-38,
+  // which a GPU flushes to zero as subnormal) and clip coordinates of 1e19. A power of two keeps the
+  // rounding, and ordinary scenes (within 2^+-16) are not touched at all.
+  double linear = 0.0, translation = 0.0;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      (c < 3 ? linear : translation) = std::max(c < 3 ? linear : translation, std::fabs(m[c][r]));
+  if (!(linear > 0.0) || !(translation > 0.0) || !std::isfinite(linear + translation)) return glm::mat4(m);
+  const int k = (std::ilogb(linear) + std::ilogb(translation)) / 2;
   if (k < -16 || k > 16) m *= std::ldexp(1.0, -k);
   return glm::mat4(m);
 }

@@ -25,9 +25,9 @@ CameraSettings framingCamera(const Bounds& bounds, float fovDeg, float aspect);
 /// huge and tiny scenes keep their depth precision.
 CameraMatrices cameraMatrices(const CameraSettings& camera, const Bounds& bounds, float aspect);
 
-/// viewProj * world as a float matrix for the GPU, scaled by a power of two so clip coordinates of
-/// the scene are about 1 whatever its size: a homogeneous scale, which changes no pixel, keeps the
-/// GPU's float arithmetic away from over- and underflow (clip w of 1e30 squared, 1e-30 squared).
+/// viewProj * world as a float matrix for the GPU, scaled by a power of two so its entries stay well
+/// inside float range whatever the scene's size: a homogeneous scale, which changes no pixel, keeps the
+/// GPU's float arithmetic away from over- and underflow (1e30 squared, 1e-30 squared, subnormals).
 glm::mat4 clipMatrix(const CameraMatrices& camera, const glm::mat4& world);
 
 }  // namespace lightlab

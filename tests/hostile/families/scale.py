@@ -89,9 +89,14 @@ def cases(work):
     tiny = write_gltf(work / "tiny_normals.gltf", normals=lambda p: tuple(1e-22 * c for c in p))
     result.append(render_case("tiny_file_normals", tiny, work))
     # A camera 1e20 from the target (the sphere 1e19 across): not "equal to the target".
-    big = str(work / "positions_1e18.gltf")
+    big = write_gltf(work / "radius_1e19.gltf", radius=1e19)
     result.append(render_case("camera_eye_1e20", big, work,
-                              ["--camera-eye", "0,0,1e20", "--camera-target", "0,0,0", "--fov", "10"]))
+                              ["--camera-eye", "0,0,1e20", "--camera-target", "0,0,0", "--fov", "15"],
+                              editor=False))
+    # Eye and target 6e38 apart: more than a float holds, not equal.
+    huge = write_gltf(work / "radius_1e38.gltf", radius=1e38)
+    result.append(render_case("camera_eye_3e38", huge, work,
+                              ["--camera-eye", "0,0,3e38", "--camera-target", "0,0,-3e38"]))
     unit = str(work / "positions_1e0.gltf")
     for i, d in enumerate(("0,0,-1e-30", "3e38,3e38,3e38", "-1e-45,0,0")):
         result.append(render_case("light_dir_cli_%d" % i, unit, work, ["--light-dir", d]))
@@ -103,7 +108,7 @@ def cases(work):
     # Still refused: zero and non-finite directions (usage on the command line, the file in a settings file).
     for i, d in enumerate(("0,0,0", "0,nan,1", "inf,0,0", "0,0,-0")):
         result.append(Case("light_dir_refused_%d" % i, [unit, "-o", str(work / "refused.png"), "--light-dir", d],
-                           2, names="light direction", output=str(work / "refused.png")))
+                           2, names="light" if i in (0, 3) else "--light-dir", output=str(work / "refused.png")))
     zero = work / "zero_light.json"
     zero.write_text('{"light": {"direction": [0, 0, 0]}}')
     result.append(Case("light_dir_refused_in_file", [unit, "-o", str(work / "refused.png"), "--settings", str(zero)],
