@@ -373,8 +373,8 @@ void Editor::reportFallbackNormals(std::size_t count) {
   if (count == 0) return;
   const std::string text =
       std::to_string(count) +
-      " vertices have only degenerate triangles around them and face +Z (float positions "
-      "far from the origin lose their shape)";
+      " vertices have only degenerate triangles around them: drawn with the +Z fallback normal "
+      "(float positions far from the origin lose their shape)";
   std::cerr << "lightlab: warning: " << text << "\n";
   setMessage(m_message.empty() ? text : m_message + "\n" + text, false);
 }

@@ -5,10 +5,12 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <glm/glm.hpp>
 #include <random>
 #include <vector>
 
+#include "builtin_models.hpp"
 #include "normals.hpp"
 #include "unit_vector.hpp"
 
@@ -249,6 +251,41 @@ TEST(NormalsScale, VerticesWhoseNormalFellBackAreCounted) {
   const ShadedMesh f = buildShadedMesh(m, s);
   EXPECT_EQ(f.fallbackNormals, 1u);
   EXPECT_EQ(f.vertices[3].m_normal, glm::vec3(0, 0, 1));
+}
+
+TEST(NormalsScale, PrecisionFarFromTheOriginFollowsFloatSpacing) {
+  // A unit sphere (32 x 64: edges about 0.05) baked at offset D in float positions: each position is
+  // rounded by up to D * 2^-24, so a normal turns by at most about D * 6e-8 / 0.05 rad on top of the
+  // mesh's own discretisation error (uniform weights against the analytic normals, 0.06 degrees).
+  // Vertices fall back only once the rounding reaches the edge length (D = 1e7 here).
+  const Mesh unit = makeUvSphere(32, 64);
+  std::printf("offset  mean deg  max deg  fallbacks\n");
+  double baseline = 0.0;
+  for (int e = 0; e <= 7; ++e) {
+    const double d = std::pow(10.0, e);
+    Mesh m = unit;
+    for (glm::vec3& p : m.positions) p = glm::vec3(glm::dvec3(p) + glm::dvec3(d, 0.5 * d, 0.0));
+    NormalSettings s;
+    s.mode = NormalMode::Vertex;
+    const ShadedMesh out = buildShadedMesh(m, s);
+    double sum = 0.0, worst = 0.0;
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      const glm::dvec3 a(out.vertices[v].m_normal), b(unit.normals[v]);
+      const double deg = std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 57.29577951308232;
+      sum += deg;
+      worst = std::max(worst, deg);
+    }
+    const double mean = sum / double(m.positions.size());
+    std::printf("1e%d  %9.4f  %7.2f  %zu\n", e, mean, worst, out.fallbackNormals);
+    if (e == 0) baseline = mean;
+    EXPECT_LE(mean, baseline + d * 6e-8 / 0.05 * 57.29577951308232) << "offset 1e" << e;
+    if (e <= 6) {
+      EXPECT_EQ(out.fallbackNormals, 0u) << "offset 1e" << e;
+    } else {
+      EXPECT_GT(out.fallbackNormals, 0u) << "offset 1e" << e;
+    }
+  }
+  EXPECT_LT(baseline, 0.1);
 }
 
 }  // namespace
