@@ -24,8 +24,12 @@ glm::dvec3 centerOf(const Bounds& b) {
 
 double radiusOf(const Bounds& b) {
   if (b.empty()) return 1.0;
-  if (b.sphereRadius >= 0.0f) return std::max(double(b.sphereRadius), kMinRadius);
-  return std::max(0.5 * glm::length(glm::dvec3(b.max) - glm::dvec3(b.min)), kMinRadius);
+  const double r = b.sphereRadius >= 0.0f ? double(b.sphereRadius)
+                                          : 0.5 * glm::length(glm::dvec3(b.max) - glm::dvec3(b.min));
+  // A model that float spacing collapsed to a point far out (a unit sphere at 1e21) is framed as
+  // large as that spacing, so the eye stays distinguishable from the target.
+  const glm::dvec3 c = glm::abs(centerOf(b));
+  return std::max({r, kMinRadius, 0x1p-23 * std::max({c.x, c.y, c.z})});
 }
 
 double framingDistance(double radius, float fovDeg, float aspect) {
