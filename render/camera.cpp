@@ -60,6 +60,29 @@ glm::dmat4 lookAt(const glm::dvec3& eye, const glm::dvec3& target, const glm::dv
   return m;
 }
 
+// The float arithmetic cameraMatrices always had, for scenes of ordinary size where none of it can
+// over- or underflow: their pictures stay the same to the byte.
+void ordinaryCamera(const CameraSettings& settings, const Bounds& bounds, float aspect, CameraMatrices& m) {
+  CameraSettings camera = settings;
+  if (settings.automatic) {
+    const float radius = std::max(bounds.radius(), 1e-30f);
+    const float halfV = glm::radians(settings.fovDeg) * 0.5f;
+    const float halfH = std::atan(std::tan(halfV) * std::max(aspect, 1e-3f));
+    const float distance = radius / (float(kFramingFill) * std::sin(std::min(halfV, halfH)));
+    camera.target = bounds.center();
+    camera.eye = camera.target + glm::vec3(0.0f, 0.0f, distance);
+    camera.up = {0.0f, 1.0f, 0.0f};
+  }
+  m.eye = camera.eye;
+  m.view = glm::lookAt(camera.eye, camera.target, camera.up);
+  const float radius = std::max(bounds.radius(), 1e-30f) * float(kDepthMargin);
+  const float distance = glm::length(camera.eye - bounds.center());
+  const float farPlane = distance + radius;
+  const float nearPlane = std::max(distance - radius, farPlane / float(kMaxDepthRatio));
+  m.proj = glm::perspective(glm::radians(camera.fovDeg), std::max(aspect, 1e-3f), nearPlane, farPlane);
+  m.ordinary = true;
+}
+
 }  // namespace
 
 CameraSettings framingCamera(const Bounds& bounds, float fovDeg, float aspect) {
@@ -102,10 +125,18 @@ CameraMatrices cameraMatrices(const CameraSettings& settings, const Bounds& boun
   m.viewProj = proj * view;
   m.nearPlane = nearPlane;
   m.farPlane = farPlane;
+  const double extent = std::max({farPlane, std::fabs(eye.x), std::fabs(eye.y), std::fabs(eye.z),
+                                  std::fabs(target.x), std::fabs(target.y), std::fabs(target.z)});
+  if (extent <= 0x1p16 && radius >= 0x1p-16 && (farPlane - nearPlane) >= 0x1p-16)
+    ordinaryCamera(settings, bounds, aspect, m);
   return m;
 }
 
 glm::mat4 clipMatrix(const CameraMatrices& camera, const glm::mat4& world) {
+  float worldLargest = 0.0f;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) worldLargest = std::max(worldLargest, std::fabs(world[c][r]));
+  if (camera.ordinary && worldLargest <= 0x1p16f) return camera.proj * camera.view * world;
   glm::dmat4 m = camera.viewProj * glm::dmat4(world);
   // The linear entries meet positions (as large as the scene), the translation entries stand alone:
   // scaled so the two are reciprocal around 1, a 1e38 scene keeps linear entries of 1e-19 (not 1e-38,

@@ -16,6 +16,9 @@ struct CameraMatrices {
   glm::vec3 eye{0.0f};
   double nearPlane = 0.1;
   double farPlane = 100.0;
+  /// The scene is of ordinary size (2^-16 .. 2^16): view and proj were computed in float as they
+  /// always were, and clipMatrix composes them in float, so ordinary pictures keep every byte.
+  bool ordinary = false;
 };
 
 /// The camera that frames `bounds`' bounding sphere from +Z at the settings' field of view.
