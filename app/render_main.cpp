@@ -7,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <future>
 #include <iostream>
@@ -87,14 +88,11 @@ bool parseNumbers(const std::string& text, glm::vec<N, float>& out, bool lastOpt
   glm::vec<N, float> v = out;
   while (std::getline(in, item, ',')) {
     if (count == N) return false;
-    try {
-      std::size_t used = 0;
-      const float f = std::stof(item, &used);
-      if (used != item.size() || !std::isfinite(f)) return false;
-      v[count++] = f;
-    } catch (const std::exception&) {
-      return false;
-    }
+    // strtof, not stof: stof refuses subnormals (1e-40, ERANGE), which are finite floats.
+    char* end = nullptr;
+    const float f = std::strtof(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(f)) return false;
+    v[count++] = f;
   }
   if (count != N && !(lastOptional && count == N - 1)) return false;
   out = v;
@@ -194,11 +192,12 @@ std::string usageProblem(const std::string& model, const std::string& output, bo
 }
 
 std::string statsJson(const std::map<std::string, double>& ms, std::size_t triangles,
-                      const std::string& renderer) {
+                      std::size_t fallbackNormals, const std::string& renderer) {
   std::ostringstream out;
   out << "{";
   for (const auto& [name, value] : ms) out << "\"" << name << "_ms\": " << value << ", ";
-  out << "\"triangles\": " << triangles << ", \"renderer\": \"" << renderer << "\"}\n";
+  out << "\"triangles\": " << triangles << ", \"fallback_normals\": " << fallbackNormals
+      << ", \"renderer\": \"" << renderer << "\"}\n";
   return out.str();
 }
 
@@ -259,7 +258,7 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
     }
     ms["total"] = msSince(processStart);
     if (job.stats)
-      std::cout << statsJson(ms, ts.triangles, Renderer::glRendererName());
+      std::cout << statsJson(ms, ts.triangles, ts.fallbackNormals, Renderer::glRendererName());
     else
       // With --accuracy, stdout holds only JSON so a script can parse it.
       (job.accuracy ? std::cerr : std::cout)

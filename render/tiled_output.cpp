@@ -84,6 +84,7 @@ TiledStats TiledRender::run(Renderer& renderer, const Settings& settings, const 
       stats.uploadMs += rs.uploadMs;
       stats.renderMs += msSince(start) - rs.normalsMs - rs.uploadMs;
       stats.triangles = rs.triangles;
+      stats.fallbackNormals = rs.fallbackNormals;
       ++stats.tiles;
 
       start = Clock::now();

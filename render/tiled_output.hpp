@@ -37,7 +37,8 @@ struct TiledStats {
   double readbackMs = 0.0;  ///< reading the tiles back and assembling rows
   double sinkMs = 0.0;      ///< the row sink (the PNG encoder)
   double normalsMs = 0.0, uploadMs = 0.0;
-  std::size_t triangles = 0;  ///< per frame (a tile draws the whole scene)
+  std::size_t triangles = 0;        ///< per frame (a tile draws the whole scene)
+  std::size_t fallbackNormals = 0;  ///< vertices whose normal fell back to +Z (RenderStats::fallbackNormals)
   int tiles = 0;
 };
 
