@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <csignal>
 #include <iostream>
 
@@ -23,6 +24,8 @@ static_assert(kKeyEscape == GLFW_KEY_ESCAPE && kKeyRight == GLFW_KEY_RIGHT && kK
 static_assert(kModShift == GLFW_MOD_SHIFT && kModCtrl == GLFW_MOD_CONTROL);
 static_assert(kMouseLeft == GLFW_MOUSE_BUTTON_LEFT && kMouseRight == GLFW_MOUSE_BUTTON_RIGHT &&
               kMouseMiddle == GLFW_MOUSE_BUTTON_MIDDLE);
+static_assert(GLFW_KEY_LEFT_SHIFT == 340 && GLFW_KEY_LEFT_CONTROL == 341 && GLFW_KEY_RIGHT_SHIFT == 344 &&
+              GLFW_KEY_RIGHT_CONTROL == 345);  // ui/input_trickle.cpp's modifier keys
 static_assert(int(InputAction::Release) == GLFW_RELEASE && int(InputAction::Press) == GLFW_PRESS &&
               int(InputAction::Repeat) == GLFW_REPEAT);
 
@@ -111,7 +114,7 @@ bool EditorWindow::shouldClose() const {
 }
 
 bool EditorWindow::waitForFrame() {
-  if (m_framesToDraw > 0) {
+  if (m_framesToDraw > 0 || m_queue.pending()) {
     glfwPollEvents();
   } else if (ImGui::GetIO().WantTextInput) {
     // A text field is being edited: wake twice a second for its cursor blink, nothing more.
@@ -120,6 +123,7 @@ bool EditorWindow::waitForFrame() {
   } else {
     glfwWaitEvents();  // idle: sleep until input
   }
+  if (m_queue.pending()) requestFrames(1);  // events still wait for their frame
   if (m_framesToDraw <= 0) return false;
   --m_framesToDraw;
   return true;
@@ -127,14 +131,39 @@ bool EditorWindow::waitForFrame() {
 
 void EditorWindow::newFrame() {
   ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
+  ImGui_ImplGlfw_NewFrame();  // display size, time, cursor shape; the input is ours, below
+  feedImGui();
   ImGui::NewFrame();
-  // The releases held back by onKey reach ImGui now, a frame after their presses.
-  m_pressedSinceFrame.clear();
-  for (const HeldRelease& r : m_heldReleases)
-    ImGui_ImplGlfw_KeyCallback(m_window, r.key, r.scancode, GLFW_RELEASE, r.mods);
-  if (!m_heldReleases.empty()) requestFrames(2);
-  m_heldReleases.clear();
+}
+
+// Everything ImGui learns of keys, text, buttons and the wheel reaches it here, before NewFrame, one
+// frame's share at a time: nothing changes its input state within a frame (ImGui 1.86 asserts on a
+// modifier changing after NewFrame), and a tap shorter than a frame still spans one.
+void EditorWindow::feedImGui() {
+  m_frameEvents = m_queue.nextFrame();
+  for (const InputEvent& e : m_frameEvents) {
+    switch (e.kind) {
+      case InputEvent::Key:
+        ImGui_ImplGlfw_KeyCallback(m_window, e.rawKey, 0, int(e.action), e.mods);
+        break;
+      case InputEvent::Char:
+        ImGui_ImplGlfw_CharCallback(m_window, e.codepoint);
+        break;
+      case InputEvent::Scroll:
+        ImGui_ImplGlfw_ScrollCallback(m_window, e.x, e.y);
+        break;
+      case InputEvent::Button:
+      case InputEvent::Move:
+        m_mouseX = e.x;
+        m_mouseY = e.y;
+        break;
+    }
+  }
+  // The backend read the buttons and the cursor live from GLFW; ImGui gets the queue's instead.
+  ImGuiIO& io = ImGui::GetIO();
+  for (int i = 0; i < IM_ARRAYSIZE(io.MouseDown); ++i) io.MouseDown[i] = m_queue.buttonDown(i);
+  if (io.MousePos.x != -FLT_MAX && m_mouseX >= 0.0) io.MousePos = ImVec2(float(m_mouseX), float(m_mouseY));
+  if (m_queue.pending()) requestFrames(1);
 }
 
 void EditorWindow::present() {
@@ -175,14 +204,16 @@ void EditorWindow::setTitle(const std::string& title) {
 }
 
 // ---- the input queue ----------------------------------------------------------------------------
-// Every GLFW callback lands here: it forwards to ImGui's backend (whose own callbacks are not
-// installed) and queues a plain InputEvent for the editor. What ImGui sees of the keyboard and
-// when is decided in onKey, onChar and newFrame, and nowhere else.
+// Every GLFW input callback lands here and only queues a plain InputEvent: ImGui's backend (whose own
+// callbacks are not installed) and the editor both get it from the queue, in the same frame.
 
 std::vector<InputEvent> EditorWindow::takeEvents() {
-  std::vector<InputEvent> events = std::move(m_events);
-  m_events.clear();
-  return events;
+  return std::move(m_frameEvents);
+}
+
+void EditorWindow::queue(const InputEvent& event) {
+  m_queue.push(event);
+  requestFrames(3);
 }
 
 std::vector<std::string> EditorWindow::takeDrops() {
@@ -196,7 +227,6 @@ EditorWindow* EditorWindow::self(GLFWwindow* w) {
 }
 
 void EditorWindow::onMouseButton(GLFWwindow* w, int button, int action, int mods) {
-  ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
   double x, y;
   glfwGetCursorPos(w, &x, &y);
   InputEvent ev{InputEvent::Button};
@@ -206,41 +236,26 @@ void EditorWindow::onMouseButton(GLFWwindow* w, int button, int action, int mods
   ev.x = x;
   ev.y = y;
   ev.time = glfwGetTime();
-  self(w)->m_events.push_back(ev);
-  self(w)->requestFrames(3);
+  self(w)->queue(ev);
 }
 
 void EditorWindow::onCursorPos(GLFWwindow* w, double x, double y) {
-  InputEvent ev{InputEvent::Move};
+  InputEvent ev{InputEvent::Move};  // its modifiers are the queue's, as held at its turn
   ev.x = x;
   ev.y = y;
-  // Shift snaps a light drag; GLFW's motion events carry no modifiers.
-  if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS)
-    ev.mods = kModShift;
-  self(w)->m_events.push_back(ev);
-  self(w)->requestFrames(3);
+  self(w)->queue(ev);
 }
 
 void EditorWindow::onScroll(GLFWwindow* w, double dx, double dy) {
-  ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
   InputEvent ev{InputEvent::Scroll};
   ev.x = dx;
   ev.y = dy;
-  self(w)->m_events.push_back(ev);
-  self(w)->requestFrames(3);
+  self(w)->queue(ev);
 }
 
 void EditorWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
-  EditorWindow* e = self(w);
-  // ImGui 1.86 samples key state once per frame, so a tap that goes down and up between two frames
-  // (fast typists, xdotool) would never reach it: hold such a release until after the next NewFrame.
-  std::vector<int>& pressed = e->m_pressedSinceFrame;
-  if (action == GLFW_RELEASE && std::find(pressed.begin(), pressed.end(), key) != pressed.end())
-    e->m_heldReleases.push_back({key, scancode, mods});
-  else
-    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
-  if (action == GLFW_PRESS) pressed.push_back(key);
   InputEvent ev{InputEvent::Key};
+  ev.rawKey = key;
   ev.key = key;
   // Letters by what the layout prints on the key, so Z is Z on a German keyboard too.
   if (const char* name = glfwGetKeyName(key, scancode)) {
@@ -248,17 +263,18 @@ void EditorWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int m
   }
   ev.action = InputAction(action);
   ev.mods = mods;
-  e->m_events.push_back(ev);
-  e->requestFrames(3);
+  self(w)->queue(ev);
 }
 
 void EditorWindow::onChar(GLFWwindow* w, unsigned int c) {
-  ImGui_ImplGlfw_CharCallback(w, c);
-  self(w)->requestFrames(3);
+  InputEvent ev{InputEvent::Char};
+  ev.codepoint = c;
+  self(w)->queue(ev);
 }
 
 void EditorWindow::onFocus(GLFWwindow* w, int focused) {
-  ImGui_ImplGlfw_WindowFocusCallback(w, focused);
+  ImGui_ImplGlfw_WindowFocusCallback(w, focused);  // acted on in NewFrame: it releases every key
+  if (!focused) self(w)->m_queue.releaseAll();
   self(w)->requestFrames(3);
 }
 

@@ -6,13 +6,15 @@
 #include <vector>
 
 #include "input_event.hpp"
+#include "input_trickle.hpp"
 
 struct GLFWwindow;
 
 namespace lightlab {
 
-/// One GLFW window with ImGui over it. Input reaches ImGui's backend at once and the editor through
-/// takeEvents(), after the next NewFrame, so ImGui's capture flags are current when it is handled.
+/// One GLFW window with ImGui over it. Input is queued; each newFrame() feeds ImGui's backend the
+/// events its frame takes (InputTrickle) before ImGui::NewFrame, and takeEvents() hands the same
+/// events to the editor after it, so ImGui's capture flags are current when they are handled.
 class EditorWindow {
  public:
   EditorWindow() = default;
@@ -24,16 +26,16 @@ class EditorWindow {
   bool open(int width, int height, const std::string& iniPath);
   /// The window was closed, or SIGINT/SIGTERM asked the program to end.
   bool shouldClose() const;
-  /// Polls while frames are due, else sleeps until input. True when a frame should be drawn.
+  /// Polls while frames are due or input waits, else sleeps until input. True when a frame is due.
   bool waitForFrame();
-  /// Starts an ImGui frame.
+  /// Feeds ImGui this frame's share of the queued input, then starts an ImGui frame.
   void newFrame();
   /// Draws ImGui over what the frame rendered and shows it.
   void present();
   /// Ends a frame that an exception cut short, so the next one starts clean.
   void abandonFrame();
 
-  /// The input since the last call, in order.
+  /// The events the current frame took, in order (each frame's once).
   std::vector<InputEvent> takeEvents();
   /// Paths dropped on the window since the last call.
   std::vector<std::string> takeDrops();
@@ -59,17 +61,15 @@ class EditorWindow {
   static void onRefresh(GLFWwindow* w);
   static void onFramebufferSize(GLFWwindow* w, int, int);
 
-  /// A key release held back from ImGui until after the next NewFrame.
-  struct HeldRelease {
-    int key = 0, scancode = 0, mods = 0;
-  };
+  void feedImGui();
+  void queue(const InputEvent& event);
 
   GLFWwindow* m_window = nullptr;
   bool m_glfwReady = false, m_imguiReady = false;
   std::string m_iniPath;  ///< ImGui keeps the pointer: it must outlive the context
-  std::vector<InputEvent> m_events;
-  std::vector<int> m_pressedSinceFrame;
-  std::vector<HeldRelease> m_heldReleases;
+  InputTrickle m_queue;
+  std::vector<InputEvent> m_frameEvents;
+  double m_mouseX = -1.0, m_mouseY = -1.0;  ///< where the events fed so far left the mouse
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
 };

@@ -9,6 +9,7 @@ add_library(lightlab_ui STATIC
   edit_state.cpp
   editor_files.cpp
   gizmo.cpp
+  input_trickle.cpp
   orbit_camera.cpp
   panels.cpp
   probe.cpp

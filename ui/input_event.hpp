@@ -42,14 +42,17 @@ inline constexpr int kMouseRight = 1;
 inline constexpr int kMouseMiddle = 2;
 enum class InputAction : int { Release = 0, Press = 1, Repeat = 2 };
 
-/// One input event as it arrived, replayed after ImGui's NewFrame so its capture flags are current.
+/// One input event as it arrived. The window hands each to ImGui before the NewFrame of the frame that
+/// takes it (ui/input_trickle.hpp) and to the editor after, so ImGui's capture flags are current.
 struct InputEvent {
-  enum Kind { Button, Move, Scroll, Key } kind = Move;
+  enum Kind { Button, Move, Scroll, Key, Char } kind = Move;
   int button = 0;
   InputAction action = InputAction::Press;
-  int mods = 0;    ///< kModShift | kModCtrl; on Move, whether Shift is held
-  int key = 0;     ///< a Key code; letters as the keyboard layout prints them
-  double x = 0.0;  ///< window pixels (Button, Move), or the wheel offsets (Scroll)
+  int mods = 0;            ///< kModShift | kModCtrl; on Move, whether Shift is held
+  int key = 0;             ///< a Key code; letters as the keyboard layout prints them
+  int rawKey = 0;          ///< Key: the code as the window reported it (what ImGui's key state is indexed by)
+  unsigned codepoint = 0;  ///< Char: the Unicode character typed
+  double x = 0.0;          ///< window pixels (Button, Move), or the wheel offsets (Scroll)
   double y = 0.0;
   double time = 0.0;  ///< seconds, for double clicks
 };

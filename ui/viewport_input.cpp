@@ -34,6 +34,7 @@ void ViewportInput::handle(const InputEvent& e, ViewportTarget& t) {
       }
       break;
     case InputEvent::Key:
+    case InputEvent::Char:
       break;
   }
 }

@@ -5,6 +5,7 @@ add_executable(ui_logic_test
   arcball_test.cpp
   commands_test.cpp
   edit_state_test.cpp
+  input_trickle_test.cpp
   editor_files_test.cpp
   orbit_camera_test.cpp
   probe_test.cpp

@@ -1,0 +1,51 @@
+#include "input_trickle.hpp"
+
+namespace lightlab {
+
+namespace {
+
+// GLFW's modifier key codes (the window static_asserts the values it passes through).
+constexpr int kLeftShift = 340, kLeftCtrl = 341, kRightShift = 344, kRightCtrl = 345;
+
+// Whether a key or button event leaves it down (a repeat keeps it down).
+bool wantsDown(const InputEvent& e) {
+  return e.action == InputAction::Press || e.action == InputAction::Repeat;
+}
+
+}  // namespace
+
+std::vector<InputEvent> InputTrickle::nextFrame() {
+  std::vector<InputEvent> frame;
+  std::set<int> keysChanged, buttonsChanged;
+  while (!m_queue.empty()) {
+    InputEvent e = m_queue.front();
+    if (e.kind == InputEvent::Key || e.kind == InputEvent::Button) {
+      const bool key = e.kind == InputEvent::Key;
+      const int id = key ? e.rawKey : e.button;
+      std::set<int>& down = key ? m_keysDown : m_buttonsDown;
+      std::set<int>& changed = key ? keysChanged : buttonsChanged;
+      const bool isDown = down.count(id) != 0;
+      if (wantsDown(e) != isDown) {
+        if (changed.count(id)) break;  // its second change this frame: the next frame's
+        changed.insert(id);
+        if (isDown)
+          down.erase(id);
+        else
+          down.insert(id);
+      }
+    } else if (e.kind == InputEvent::Move) {
+      if (keyDown(kLeftShift) || keyDown(kRightShift)) e.mods |= kModShift;
+      if (keyDown(kLeftCtrl) || keyDown(kRightCtrl)) e.mods |= kModCtrl;
+    }
+    frame.push_back(e);
+    m_queue.pop_front();
+  }
+  return frame;
+}
+
+void InputTrickle::releaseAll() {
+  m_keysDown.clear();
+  m_buttonsDown.clear();
+}
+
+}  // namespace lightlab

@@ -1,0 +1,36 @@
+#pragma once
+// Splitting queued input into frames, as ImGui 1.87+ does with io.ConfigInputTrickleEventQueue: ImGui
+// 1.86 samples key and button state once per frame, so a tap that goes down and up within one frame
+// would be lost, and a change fed after NewFrame trips its modifier assertion.
+#include <deque>
+#include <set>
+#include <vector>
+
+#include "input_event.hpp"
+
+namespace lightlab {
+
+/// The input queue between the window and a frame: events wait here and each frame takes, in arrival
+/// order, those up to (not including) the first that would change a key or mouse button already
+/// changed in this frame. Tracks which keys and buttons are down after the events handed out so far.
+class InputTrickle {
+ public:
+  void push(const InputEvent& event) { m_queue.push_back(event); }
+  bool pending() const { return !m_queue.empty(); }
+  std::size_t queued() const { return m_queue.size(); }
+
+  /// Removes and returns the next frame's events. Move events get kModShift / kModCtrl as held at
+  /// that point of the sequence (the window system's motion events carry no modifiers).
+  std::vector<InputEvent> nextFrame();
+
+  bool keyDown(int rawKey) const { return m_keysDown.count(rawKey) != 0; }
+  bool buttonDown(int button) const { return m_buttonsDown.count(button) != 0; }
+  /// Forgets what is down (the window lost focus: ImGui releases every key then too).
+  void releaseAll();
+
+ private:
+  std::deque<InputEvent> m_queue;
+  std::set<int> m_keysDown, m_buttonsDown;
+};
+
+}  // namespace lightlab
