@@ -242,7 +242,8 @@ bool normalsPanel(Settings& settings) {
   ImGui::PushItemWidth(-90.0f);
   static const NormalMode modes[] = {NormalMode::File, NormalMode::Face, NormalMode::Vertex};
   static const char* const modeNames[] = {"file", "face (flat)", "vertex (smooth)"};
-  changed |= enumCombo("Normals", n.mode, modes, modeNames);
+  // "##mode": the section header above is "Normals" too, and one ID for both kept the combo shut.
+  changed |= enumCombo("Normals##mode", n.mode, modes, modeNames);
   helpMarker(
       "file: the model's NORMAL attribute (vertex normals when it has none). face: one normal per "
       "triangle. vertex: smoothed from the faces around each vertex. Key: N toggles face/vertex.");

@@ -12,6 +12,9 @@ add_executable(ui_logic_test
   session_recovery_test.cpp
   undo_history_test.cpp
   viewport_input_test.cpp
+  widget_ids_test.cpp
 )
+# The widget-ID check reads the sources that lay the windows out.
+target_compile_definitions(ui_logic_test PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ui_logic_test PRIVATE lightlab_ui GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(ui_logic_test DISCOVERY_TIMEOUT 60)
