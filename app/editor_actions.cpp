@@ -1,10 +1,12 @@
-// The editor's file actions: open, load and save setups, export, screenshot, dropped files.
+// The editor's file actions: open, load and save setups, export, screenshot, dropped files, and the
+// crash recovery's autosave and restore.
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "atomic_file.hpp"
 #include "editor_app.hpp"
 #include "editor_window.hpp"
 #include "error.hpp"
@@ -114,17 +116,8 @@ bool Editor::saveSettings(const std::string& path) {
   try {
     Settings s = m_settings;
     s.camera = m_orbit.toSettings();
-    const std::string json = settingsToJson(s);
-    const fs::path tmp = path + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::trunc | std::ios::binary);
-      out << json;
-      if (!out.good()) throw Error(path, "cannot write the file");
-    }
     // Written beside and renamed, so a failed write never leaves half a setup behind.
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) throw Error(path, ec.message());
+    writeFileAtomically(path, settingsToJson(s));
     setMessage("Saved light setup " + path, false);
     return true;
   } catch (const std::exception& e) {
@@ -187,6 +180,97 @@ void Editor::takeScreenshot() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     setMessage(e.what(), true);
   }
+}
+
+// ---- crash recovery -----------------------------------------------------------------------------
+
+namespace {
+
+// "12:04:31 (3 min ago)", or with the date when not today.
+std::string savedWhen(const fs::path& file) {
+  std::error_code ec;
+  const fs::file_time_type written = fs::last_write_time(file, ec);
+  if (ec) return "at an unknown time";
+  const auto sinceNow = fs::file_time_type::clock::now() - written;
+  const std::time_t when = std::chrono::system_clock::to_time_t(
+      std::chrono::system_clock::now() -
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(sinceNow));
+  std::tm local{};
+  localtime_r(&when, &local);
+  char text[64];
+  std::strftime(text, sizeof text, "on %Y-%m-%d at %H:%M:%S", &local);
+  const long minutes = long(std::chrono::duration_cast<std::chrono::minutes>(sinceNow).count());
+  return std::string(text) + " (" + (minutes < 1 ? "less than a minute" : std::to_string(minutes) + " min") +
+         " ago)";
+}
+
+std::string describeSetup(const Settings& s) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "light direction (%.3f, %.3f, %.3f), ambient %.3f, diffuse %.3f\n"
+                "normals %s, %s shading, view %s",
+                s.light.direction.x, s.light.direction.y, s.light.direction.z, s.light.ambientIntensity,
+                s.light.diffuseIntensity, toString(s.normals.mode), toString(s.shading), toString(s.view));
+  return text;
+}
+
+}  // namespace
+
+void Editor::commitEdit() {
+  if (m_edits.commit(m_settings, m_lightUi.followCamera)) autosave();
+}
+
+void Editor::autosave() {
+  if (!m_recovery) return;
+  try {
+    Settings s = m_settings;
+    s.camera = m_orbit.toSettings();
+    m_recovery->autosave(settingsToJson(s));
+    m_autosaveError.clear();
+  } catch (const std::exception& e) {
+    // Said once, not after every edit; the editor carries on without a safety net.
+    if (m_autosaveError != e.what()) setMessage(std::string("autosave: ") + e.what(), true);
+    m_autosaveError = e.what();
+  }
+}
+
+void Editor::offerRestore() {
+  try {
+    m_recovery = std::make_unique<SessionRecovery>(editorConfigDir());
+  } catch (const std::exception& e) {
+    setMessage(std::string("crash recovery is off: ") + e.what(), true);
+    return;
+  }
+  if (!m_recovery->recoverable()) return;
+  try {
+    const Settings s = settingsFromJson(*m_recovery->recoverable(), m_recovery->recoverablePath().string());
+    m_restoreWhat = describeSetup(s);
+    m_restoreWhen = savedWhen(m_recovery->recoverablePath());
+  } catch (const std::exception& e) {
+    setMessage(std::string("the previous session's autosave cannot be restored: ") + e.what(), true);
+    m_recovery->discardRecoverable();
+  }
+}
+
+void Editor::restoreDialogFrame() {
+  if (m_restoreWhat.empty() || !m_recovery) return;
+  const RestoreChoice choice = restoreDialog(m_restoreWhat, m_restoreWhen);
+  if (choice == RestoreChoice::Pending) return;
+  m_restoreWhat.clear();
+  if (choice == RestoreChoice::Restore && m_recovery->recoverable()) {
+    try {
+      const std::string source = m_recovery->recoverablePath().string();
+      const Settings s = settingsFromJson(*m_recovery->recoverable(), source, m_settings);
+      m_settings = s;
+      if (!s.camera.automatic) m_orbit = OrbitCamera::fromSettings(s.camera);
+      m_lightUi.anglesOf = glm::vec3(0.0f);
+      commitEdit();  // one undo step: Ctrl+Z returns to what the editor started with
+      setMessage("Restored the previous session's light setup", false);
+    } catch (const std::exception& e) {
+      setMessage(e.what(), true);
+    }
+  }
+  m_recovery->discardRecoverable();
 }
 
 }  // namespace lightlab

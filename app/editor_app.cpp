@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "accuracy.hpp"
@@ -12,12 +13,17 @@
 #include "editor_window.hpp"
 #include "gizmo.hpp"
 #include "gl.hpp"
+#include "ui_map.hpp"
 
 namespace lightlab {
 
+namespace fs = std::filesystem;
+
 Editor::Editor(const EditorOptions& options, EditorWindow& window) : m_options(options), m_window(window) {
-  m_recentPath = (editorConfigDir() / "recent.txt").string();
-  m_recent.load(m_recentPath);
+  // JSON since names may hold newlines; the plain-text list of older versions is read once.
+  const fs::path config = editorConfigDir();
+  m_recentPath = (config / "recent.json").string();
+  m_recent.load(fs::exists(m_recentPath) ? fs::path(m_recentPath) : config / "recent.txt");
   m_renderer = std::make_unique<Renderer>();
   m_glRenderer = Renderer::glRendererName();
   m_maxShotSize = OffscreenTarget::maxSize();
@@ -35,6 +41,7 @@ Editor::Editor(const EditorOptions& options, EditorWindow& window) : m_options(o
     if (loadSettings(m_options.settingsFile)) m_settingsPath = m_options.settingsFile;
   }
   m_edits.reset(m_settings, m_lightUi.followCamera);
+  offerRestore();
 }
 
 Editor::~Editor() {
@@ -71,8 +78,10 @@ void Editor::afterPresent() {
     m_window.requestFrames(2);
   }
   // One undo step per finished edit: commit only once no widget or gizmo drag is in progress.
-  m_edits.endFrame(m_settings, m_lightUi.followCamera,
-                   ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive);
+  if (m_edits.endFrame(m_settings, m_lightUi.followCamera,
+                       ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive))
+    autosave();
+  UiMap::endFrame();
   m_frameMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_frameStart).count();
 }
@@ -104,8 +113,7 @@ void Editor::processInput() {
       m_input.handle(e, viewport);
     } else if (!io.WantCaptureKeyboard && dispatchKey(commands, e)) {
       // Each key press is its own undo step, even when several arrive within one frame.
-      if (!m_input.dragging() && !ImGui::IsAnyItemActive())
-        m_edits.commit(m_settings, m_lightUi.followCamera);
+      if (!m_input.dragging() && !ImGui::IsAnyItemActive()) commitEdit();
     }
   }
 }
@@ -204,6 +212,7 @@ void Editor::buildUi() {
     ImGui::End();
   }
   messageOverlay();
+  restoreDialogFrame();
 }
 
 // The gizmo over the scene (and the probe's ring), under every window.
@@ -359,6 +368,7 @@ void Editor::messageOverlay() {
   ImGui::TextColored(m_messageError ? ImVec4(1.0f, 0.5f, 0.4f, 1.0f) : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
                      m_message.c_str());
   ImGui::PopTextWrapPos();
+  UiMap::value("message", m_message);
   ImGui::SameLine();
   if (ImGui::SmallButton("x")) m_message.clear();
   ImGui::End();
@@ -378,10 +388,12 @@ void Editor::frameScene() {
 
 void Editor::undo() {
   m_edits.undo(m_settings, m_lightUi.followCamera);
+  autosave();
 }
 
 void Editor::redo() {
   m_edits.redo(m_settings, m_lightUi.followCamera);
+  autosave();
 }
 
 }  // namespace lightlab

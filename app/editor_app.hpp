@@ -16,6 +16,7 @@
 #include "panels.hpp"
 #include "probe.hpp"
 #include "renderer.hpp"
+#include "session_recovery.hpp"
 #include "viewport_input.hpp"
 
 namespace lightlab {
@@ -87,6 +88,12 @@ class Editor : public CommandHost {
   void exportModel(const std::string& path);
   void takeScreenshot();
   void addRecent(const std::string& path);
+  // Crash recovery (editor_actions.cpp): the setup autosaved after each finished edit, and the offer
+  // to restore what a session that died left behind.
+  void commitEdit();
+  void autosave();
+  void offerRestore();
+  void restoreDialogFrame();
 
   void frameScene();
   void setMessage(const std::string& text, bool error);
@@ -99,6 +106,9 @@ class Editor : public CommandHost {
   EditorOptions m_options;
   EditorWindow& m_window;
   std::string m_recentPath;
+  std::unique_ptr<SessionRecovery> m_recovery;
+  std::string m_restoreWhat, m_restoreWhen;  ///< the restore offer while it is shown
+  std::string m_autosaveError;               ///< the last autosave failure, reported once
 
   std::unique_ptr<Scene> m_scene;
   std::unique_ptr<Renderer> m_renderer;

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "atomic_file.hpp"
 #include "gl.hpp"
 
 namespace lightlab {
@@ -70,8 +71,10 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
+  // ImGui would rewrite imgui.ini in place; it goes through writeFileAtomically instead (saveLayout).
   m_iniPath = iniPath;
-  ImGui::GetIO().IniFilename = m_iniPath.c_str();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::LoadIniSettingsFromDisk(m_iniPath.c_str());
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 4.0f;
@@ -99,9 +102,10 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
 
 EditorWindow::~EditorWindow() {
   if (m_imguiReady) {
+    saveLayout();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();  // also writes imgui.ini
+    ImGui::DestroyContext();
   }
   if (m_window) glfwDestroyWindow(m_window);
   if (m_glfwReady) glfwTerminate();
@@ -172,6 +176,18 @@ void EditorWindow::present() {
   glViewport(0, 0, fb.x, fb.y);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glfwSwapBuffers(m_window);
+  if (ImGui::GetIO().WantSaveIniSettings) saveLayout();  // ImGui asks at most every io.IniSavingRate
+}
+
+void EditorWindow::saveLayout() {
+  ImGui::GetIO().WantSaveIniSettings = false;
+  std::size_t size = 0;
+  const char* ini = ImGui::SaveIniSettingsToMemory(&size);
+  try {
+    writeFileAtomically(m_iniPath, std::string_view(ini, size));
+  } catch (const std::exception& e) {
+    std::cerr << "lightlab: warning: the window layout is not saved: " << e.what() << "\n";
+  }
 }
 
 void EditorWindow::abandonFrame() {

@@ -20,7 +20,7 @@ class EditorWindow {
   EditorWindow() = default;
   EditorWindow(const EditorWindow&) = delete;
   EditorWindow& operator=(const EditorWindow&) = delete;
-  ~EditorWindow();  ///< shuts ImGui down (writing imgui.ini), then the window
+  ~EditorWindow();  ///< saves the layout (imgui.ini), shuts ImGui down, then the window
 
   /// Opens the window and ImGui, the layout kept in `iniPath`. False (said on stderr) without a display.
   bool open(int width, int height, const std::string& iniPath);
@@ -62,11 +62,12 @@ class EditorWindow {
   static void onFramebufferSize(GLFWwindow* w, int, int);
 
   void feedImGui();
+  void saveLayout();  ///< imgui.ini, atomically
   void queue(const InputEvent& event);
 
   GLFWwindow* m_window = nullptr;
   bool m_glfwReady = false, m_imguiReady = false;
-  std::string m_iniPath;  ///< ImGui keeps the pointer: it must outlive the context
+  std::string m_iniPath;  ///< the layout file, read at open and written by saveLayout
   InputTrickle m_queue;
   std::vector<InputEvent> m_frameEvents;
   double m_mouseX = -1.0, m_mouseY = -1.0;  ///< where the events fed so far left the mouse

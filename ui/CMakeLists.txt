@@ -14,9 +14,10 @@ add_library(lightlab_ui STATIC
   panels.cpp
   probe.cpp
   session_recovery.cpp
+  ui_map.cpp
   viewport_input.cpp
 )
 target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_ui
   PUBLIC lightlab_render PkgConfig::IMGUI glfw
-  PRIVATE lightlab_warnings)
+  PRIVATE lightlab_warnings nlohmann_json::nlohmann_json)

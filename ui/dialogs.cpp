@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "ui_map.hpp"
+
 namespace lightlab {
 
 void PathDialog::open(std::string title, std::string confirm, std::string path) {
@@ -31,6 +33,8 @@ bool PathDialog::draw(const std::vector<std::string>* recent, std::string& path)
     }
     ImGui::SetNextItemWidth(-1.0f);
     if (ImGui::InputText("##path", &m_path, ImGuiInputTextFlags_EnterReturnsTrue)) confirmed = true;
+    UiMap::item("path");
+    UiMap::value("pathDialog", m_title);
     if (recent && !recent->empty()) {
       ImGui::TextDisabled("Recent");
       if (ImGui::BeginListBox("##recent",
@@ -75,18 +79,22 @@ bool screenshotDialog(bool* open, ScreenshotOptions& o, int maxSize, int viewpor
         o.width = std::clamp(wh[0], 1, std::max(1, maxSize));
         o.height = std::clamp(wh[1], 1, std::max(1, maxSize));
       }
+      UiMap::item("shotSize");
       ImGui::SameLine();
       ImGui::TextDisabled("max %d", maxSize);
     }
     ImGui::SetNextItemWidth(200.0f);
     ImGui::Combo("Normal arrows", &o.arrows, "as in the viewport\0without\0with\0");
+    UiMap::item("Normal arrows");
     ImGui::Checkbox("Transparent background", &o.transparent);
     ImGui::Checkbox("Name after the model (<model>_NNN.png)", &o.autoName);
     ImGui::SetNextItemWidth(-60.0f);
     if (o.autoName) {
       ImGui::InputText("Folder", &o.folder);
+      UiMap::item("shotFolder");
     } else {
       ImGui::InputText("File", &o.path);
+      UiMap::item("shotFile");
     }
     ImGui::TextDisabled("The PNG carries the settings: lightlab-render --settings FILE.png");
     if (ImGui::Button("Take (F12)", ImVec2(120.0f, 0.0f))) take = true;
@@ -95,6 +103,32 @@ bool screenshotDialog(bool* open, ScreenshotOptions& o, int maxSize, int viewpor
   }
   ImGui::End();
   return take;
+}
+
+RestoreChoice restoreDialog(const std::string& what, const std::string& when) {
+  constexpr const char* kTitle = "Restore unsaved work?";
+  if (!ImGui::IsPopupOpen(kTitle)) ImGui::OpenPopup(kTitle);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.4f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  RestoreChoice choice = RestoreChoice::Pending;
+  if (ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("The last editor session did not end normally.");
+    ImGui::Text("Its light setup was saved %s:", when.c_str());
+    ImGui::Indent();
+    ImGui::TextUnformatted(what.c_str());
+    ImGui::Unindent();
+    ImGui::TextDisabled("Restore applies it as an edit (Ctrl+Z takes it back). Discard forgets it.");
+    if (ImGui::Button("Restore", ImVec2(120.0f, 0.0f))) choice = RestoreChoice::Restore;
+    UiMap::item("restore");
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(120.0f, 0.0f))) choice = RestoreChoice::Discard;
+    UiMap::item("discard");
+    if (choice != RestoreChoice::Pending) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  UiMap::value("restoreOffer", choice == RestoreChoice::Pending ? what : "");
+  return choice;
 }
 
 }  // namespace lightlab

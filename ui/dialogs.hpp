@@ -1,5 +1,6 @@
 #pragma once
-// The editor's small dialogs (ImGui windows): a path prompt with recent files, and screenshot options.
+// The editor's small dialogs (ImGui windows): a path prompt with recent files, screenshot options, and
+// the offer to restore a crashed session's work.
 #include <string>
 #include <vector>
 
@@ -36,5 +37,12 @@ struct ScreenshotOptions {
 /// The screenshot options window; returns true when "Take" is pressed.
 bool screenshotDialog(bool* open, ScreenshotOptions& options, int maxSize, int viewportWidth,
                       int viewportHeight);
+
+/// What the user answered the restore offer.
+enum class RestoreChoice { Pending, Restore, Discard };
+
+/// A modal offering back the setup a session that ended abnormally autosaved: `what` describes the
+/// setup, `when` says when it was saved. Returns the choice the frame a button is pressed.
+RestoreChoice restoreDialog(const std::string& what, const std::string& when);
 
 }  // namespace lightlab

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <system_error>
+
+#include "atomic_file.hpp"
 
 namespace lightlab {
 
@@ -50,21 +54,38 @@ void RecentFiles::remove(const std::string& path) {
 
 void RecentFiles::load(const fs::path& file) {
   m_items.clear();
-  std::ifstream in(file);
-  std::string line;
-  std::vector<std::string> lines;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) lines.push_back(line);
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  std::vector<std::string> paths;
+  const std::size_t first = content.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && content[first] == '[') {
+    // A JSON array of strings; anything else in it (or a damaged file) is skipped, not fatal.
+    const nlohmann::json list = nlohmann::json::parse(content, nullptr, false);
+    if (list.is_array())
+      for (const nlohmann::json& item : list)
+        if (item.is_string() && !item.get<std::string>().empty()) paths.push_back(item.get<std::string>());
+  } else {
+    // The plain list of older versions: one path per line.
+    std::istringstream lines(content);
+    std::string line;
+    while (std::getline(lines, line)) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (!line.empty()) paths.push_back(line);
+    }
   }
   // Re-adding oldest first keeps the order and drops duplicates.
-  for (auto it = lines.rbegin(); it != lines.rend(); ++it) add(*it);
+  for (auto it = paths.rbegin(); it != paths.rend(); ++it) add(*it);
 }
 
 bool RecentFiles::save(const fs::path& file) const {
-  std::ofstream out(file, std::ios::trunc);
-  for (const std::string& item : m_items) out << item << '\n';
-  return static_cast<bool>(out);
+  try {
+    writeFileAtomically(file.string(), nlohmann::json(m_items).dump(1) + "\n");
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 fs::path editorConfigDir() {

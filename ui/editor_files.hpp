@@ -22,9 +22,10 @@ class RecentFiles {
   void add(const std::string& path);
   void remove(const std::string& path);
   const std::vector<std::string>& items() const { return m_items; }
-  /// One path per line; a missing or unreadable file gives an empty list.
+  /// A JSON array of paths (so a name may hold a newline), or the older plain list of one path per
+  /// line; a missing or unreadable file gives an empty list.
   void load(const std::filesystem::path& file);
-  /// Returns false if the file cannot be written (the editor carries on).
+  /// As a JSON array, replaced atomically. Returns false if it cannot be written (the editor carries on).
   bool save(const std::filesystem::path& file) const;
 
  private:

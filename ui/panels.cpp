@@ -8,6 +8,7 @@
 #include <string>
 
 #include "arcball.hpp"
+#include "ui_map.hpp"
 
 namespace lightlab {
 
@@ -47,8 +48,9 @@ bool enumCombo(const char* label, Enum& value, const Enum (&values)[N], const ch
       }
       if (selected) ImGui::SetItemDefaultFocus();
     }
-    ImGui::EndCombo();
+    ImGui::EndCombo();  // restores the combo as the last item
   }
+  UiMap::item(label);
   return changed;
 }
 
@@ -194,6 +196,7 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
     if (i > 0) ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
     ImGui::SetNextItemWidth(std::max(w, 30.0f));
     ImGui::InputFloat(ids[i], &st.xyz[i], 0.0f, 0.0f, "%.4f");
+    UiMap::item(ids[i]);
     anyActive |= ImGui::IsItemActive();
   }
   ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
@@ -217,6 +220,7 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
     }
   }
   st.xyzWasActive = anyActive;
+  UiMap::value("lightMessage", st.message);
   if (!st.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", st.message.c_str());
 
   ImGui::Checkbox("Light follows camera", &st.followCamera);
@@ -318,6 +322,7 @@ bool shadingPanel(Settings& settings) {
     }
     ImGui::EndCombo();
   }
+  UiMap::item("MSAA");
   helpMarker(
       "Multisampled anti-aliasing of the viewport and screenshots: smoother edges for an extra pass and "
       "a resolve. The driver may round the count (llvmpipe has only 4x). See Accuracy & cost.");

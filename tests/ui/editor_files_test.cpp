@@ -39,7 +39,8 @@ TEST(RecentFiles, MostRecentFirstWithoutDuplicatesAndPersisted) {
   r.add("c.glb");
   r.add("d.glb");
   ASSERT_EQ(r.items(), (std::vector<std::string>{"d.glb", "c.glb", "a.glb"}));
-  const fs::path file = fs::temp_directory_path() / ("lightlab_ui_recent_test_" + std::to_string(::getpid()) + ".txt");
+  const fs::path file =
+      fs::temp_directory_path() / ("lightlab_ui_recent_test_" + std::to_string(::getpid()) + ".txt");
   ASSERT_TRUE(r.save(file));
   RecentFiles back(3);
   back.load(file);
@@ -47,6 +48,37 @@ TEST(RecentFiles, MostRecentFirstWithoutDuplicatesAndPersisted) {
   fs::remove(file);
   back.load(file);  // missing: empty, no throw
   EXPECT_TRUE(back.items().empty());
+}
+
+TEST(RecentFiles, ANewlineInANameStaysOneEntry) {
+  const fs::path file = fs::temp_directory_path() / ("lightlab_ui_recent_nl_" + std::to_string(::getpid()));
+  RecentFiles r;
+  r.add("two\nlines.glb");
+  r.add("quote\"and\\slash.glb");
+  ASSERT_TRUE(r.save(file));
+  RecentFiles back;
+  back.load(file);
+  EXPECT_EQ(back.items(), (std::vector<std::string>{"quote\"and\\slash.glb", "two\nlines.glb"}));
+  fs::remove(file);
+}
+
+TEST(RecentFiles, TheOlderPlainListStillLoads) {
+  const fs::path file = fs::temp_directory_path() / ("lightlab_ui_recent_old_" + std::to_string(::getpid()));
+  {
+    std::ofstream out(file);
+    out << "newest.glb\r\n\nolder.gltf\nnewest.glb\n";  // CRLF, a blank line, a duplicate
+  }
+  RecentFiles back;
+  back.load(file);
+  EXPECT_EQ(back.items(), (std::vector<std::string>{"newest.glb", "older.gltf"}));
+  // A damaged JSON list loads as empty rather than as garbage entries.
+  {
+    std::ofstream out(file);
+    out << "[\"a.glb\", ";
+  }
+  back.load(file);
+  EXPECT_TRUE(back.items().empty());
+  fs::remove(file);
 }
 
 TEST(ConfigDir, FollowsXdgConfigHome) {
