@@ -6,6 +6,9 @@ namespace {
 
 // GLFW's modifier key codes (the window static_asserts the values it passes through).
 constexpr int kLeftShift = 340, kLeftCtrl = 341, kRightShift = 344, kRightCtrl = 345;
+bool isModifier(int rawKey) {
+  return rawKey >= 340 && rawKey <= 347;  // Shift, Ctrl, Alt, Super; left and right
+}
 
 // Whether a key or button event leaves it down (a repeat keeps it down).
 bool wantsDown(const InputEvent& e) {
@@ -17,6 +20,7 @@ bool wantsDown(const InputEvent& e) {
 std::vector<InputEvent> InputTrickle::nextFrame() {
   std::vector<InputEvent> frame;
   std::set<int> keysChanged, buttonsChanged;
+  bool keyPressed = false;  // a key that is no modifier went down (a shortcut's key)
   while (!m_queue.empty()) {
     InputEvent e = m_queue.front();
     if (e.kind == InputEvent::Key || e.kind == InputEvent::Button) {
@@ -27,6 +31,10 @@ std::vector<InputEvent> InputTrickle::nextFrame() {
       const bool isDown = down.count(id) != 0;
       if (wantsDown(e) != isDown) {
         if (changed.count(id)) break;  // its second change this frame: the next frame's
+        // Ctrl let go in the frame A went down would turn Ctrl+A into a plain A: ImGui reads the
+        // modifiers once a frame, so a modifier change after another key's press waits too.
+        if (key && isModifier(id) && keyPressed) break;
+        if (key && !isModifier(id) && !isDown) keyPressed = true;
         changed.insert(id);
         if (isDown)
           down.erase(id);

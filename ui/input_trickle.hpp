@@ -12,7 +12,8 @@ namespace lightlab {
 
 /// The input queue between the window and a frame: events wait here and each frame takes, in arrival
 /// order, those up to (not including) the first that would change a key or mouse button already
-/// changed in this frame. Tracks which keys and buttons are down after the events handed out so far.
+/// changed in this frame, or a modifier (Shift, Ctrl, Alt, Super) after another key went down in it.
+/// Tracks which keys and buttons are down after the events handed out so far.
 class InputTrickle {
  public:
   void push(const InputEvent& event) { m_queue.push_back(event); }

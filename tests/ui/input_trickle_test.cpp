@@ -90,6 +90,19 @@ TEST(InputTrickle, CtrlStaysHeldWhileAIsPressedInTheFirstFrame) {
   EXPECT_FALSE(q.pending());
 }
 
+// xdotool's `key ctrl+a` may let Ctrl go before A: A's frame must still see Ctrl down.
+TEST(InputTrickle, CtrlLetGoInTheFrameAWentDownWaitsForTheNext) {
+  InputTrickle q;
+  for (const InputEvent& e :
+       {press(kCtrl), press('A'), release(kCtrl), release('A'), press('B'), press(kShift)})
+    q.push(e);
+  EXPECT_EQ(frames(q), (std::vector<std::string>{"+Ctrl +A", "-Ctrl -A +B", "+Shift"}));
+  // A modifier before the key is the key's own: Shift then A go together.
+  q.push(press(kShift));
+  q.push(press('A'));
+  EXPECT_EQ(frames(q), (std::vector<std::string>{"+Shift +A"}));
+}
+
 TEST(InputTrickle, CtrlHeldAcrossTheSplitOfTwoCtrlATaps) {
   InputTrickle q;
   for (const InputEvent& e :
