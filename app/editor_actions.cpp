@@ -40,26 +40,33 @@ void Editor::handleDrops() {
   }
 }
 
+// One path dialog at a time: the one asked for takes the keyboard.
 void Editor::openModelDialog() {
+  closeDialogs();
   m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : "");
 }
 
 void Editor::loadSetupDialog() {
+  closeDialogs();
   m_loadDialog.open("Load light setup", "Load", m_settingsPath);
 }
 
 void Editor::saveSetup() {
-  if (m_settingsPath.empty())
+  if (m_settingsPath.empty()) {
+    closeDialogs();
     m_saveDialog.open("Save light setup", "Save", "light.json");
-  else
+  } else {
     saveSettings(m_settingsPath);
+  }
 }
 
 void Editor::saveSetupAs() {
+  closeDialogs();
   m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath);
 }
 
 void Editor::exportDialog() {
+  closeDialogs();
   m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb");
 }
 

@@ -8,6 +8,7 @@
 
 #include "arcball.hpp"
 #include "builtin_models.hpp"
+#include "ui_map.hpp"
 
 namespace lightlab {
 
@@ -239,7 +240,10 @@ float commandMenuBar(CommandContext& context, const std::string& rightLabel) {
   if (!ImGui::BeginMainMenuBar()) return 0.0f;
   const float height = ImGui::GetWindowSize().y;
   for (const char* menu : menuNames()) {
-    if (!ImGui::BeginMenu(menu)) continue;
+    if (!ImGui::BeginMenu(menu)) {
+      UiMap::item(menu);  // shut: ImGui's last item is the menu's title
+      continue;
+    }
     for (const Command* c : menuCommands(menu)) {
       if (c->separatorBefore) ImGui::Separator();
       const std::string shortcut = c->keys[0].key ? chordText(c->keys[0]) : std::string();
@@ -247,6 +251,7 @@ float commandMenuBar(CommandContext& context, const std::string& rightLabel) {
       const bool enabled = !c->enabled || c->enabled(context);
       if (ImGui::MenuItem(c->label, shortcut.empty() ? nullptr : shortcut.c_str(), checked, enabled))
         c->action(context, 0);
+      UiMap::item((std::string("menu:") + c->id).c_str());
       if (std::string(c->id) == "open") {  // the two lists that are data, not commands
         const std::vector<std::string> recent = context.host.recentFiles();
         if (ImGui::BeginMenu("Open recent", !recent.empty())) {

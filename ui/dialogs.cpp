@@ -25,7 +25,9 @@ bool PathDialog::draw(const std::vector<std::string>* recent, std::string& path)
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.3f),
                           ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(560.0f, 0.0f), ImGuiCond_Appearing);
-  const std::string id = m_title + "###pathdialog";
+  // The title may change (Save / Save as); the ID stays, and differs between the dialogs so two open
+  // at once are two windows, not one with two "##path" fields fighting over one ID.
+  const std::string id = m_title + "###pathdialog-" + m_confirm;
   if (ImGui::Begin(id.c_str(), &m_open, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
     if (m_focus) {
       ImGui::SetKeyboardFocusHere();
