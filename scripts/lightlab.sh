@@ -2,8 +2,8 @@
 # LightLab's one entry point on a Debian 12 machine: installs what is missing, builds, then runs.
 #   lightlab.sh run   [MODEL]  the editor on MODEL (default: the seed's pyramid); without a display,
 #                              renders it headless to lightlab-default.png and says where
-#   lightlab.sh test           every test (unit, headless render, GUI under Xvfb) through ctest, then the
-#                              headless ones again under the address and undefined-behaviour sanitizers
+#   lightlab.sh test           every test (unit, headless render, GUI under Xvfb) through ctest, then all
+#                              of them again under the address and undefined-behaviour sanitizers
 #   lightlab.sh build          set up and build only
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,9 +49,10 @@ case "${1:-run}" in
   test)
     build
     ctest --test-dir build --output-on-failure -j2
-    # The headless tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+    # Every test again under AddressSanitizer + UndefinedBehaviorSanitizer, the editor's GUI tests (the
+    # monkey among them) included: one build tree, so the library is compiled once more, not twice.
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DLIGHTLAB_SANITIZE=ON \
-      -DLIGHTLAB_BUILD_EDITOR=OFF -DLIGHTLAB_WERROR=ON >/dev/null
+      -DLIGHTLAB_BUILD_EDITOR=ON -DLIGHTLAB_WERROR=ON >/dev/null
     cmake --build build-sanitize
     LSAN_OPTIONS="suppressions=$(pwd)/tests/sanitizer/lsan.supp:print_suppressions=0" \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
