@@ -14,6 +14,7 @@
 
 #include "atomic_file.hpp"
 #include "gl.hpp"
+#include "ui_map.hpp"
 
 namespace lightlab {
 
@@ -168,6 +169,7 @@ void EditorWindow::feedImGui() {
   for (int i = 0; i < IM_ARRAYSIZE(io.MouseDown); ++i) io.MouseDown[i] = m_queue.buttonDown(i);
   if (io.MousePos.x != -FLT_MAX && m_mouseX >= 0.0) io.MousePos = ImVec2(float(m_mouseX), float(m_mouseY));
   if (m_queue.pending()) requestFrames(1);
+  UiMap::value("inputQueued", std::to_string(m_queue.queued()));  // the GUI tests wait for 0
 }
 
 void EditorWindow::present() {

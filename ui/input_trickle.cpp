@@ -21,8 +21,15 @@ std::vector<InputEvent> InputTrickle::nextFrame() {
   std::vector<InputEvent> frame;
   std::set<int> keysChanged, buttonsChanged;
   bool keyPressed = false;  // a key that is no modifier went down (a shortcut's key)
+  std::size_t unsplit = m_queue.size() > kMaxBacklog ? m_queue.size() - kMaxBacklog : 0;
   while (!m_queue.empty()) {
     InputEvent e = m_queue.front();
+    if (unsplit > 0) {
+      --unsplit;
+      keysChanged.clear();  // the flood's events do not split the frame
+      buttonsChanged.clear();
+      keyPressed = false;
+    }
     if (e.kind == InputEvent::Key || e.kind == InputEvent::Button) {
       const bool key = e.kind == InputEvent::Key;
       const int id = key ? e.rawKey : e.button;

@@ -16,12 +16,17 @@ namespace lightlab {
 /// Tracks which keys and buttons are down after the events handed out so far.
 class InputTrickle {
  public:
+  /// Past this many waiting events (a flood, e.g. a test tool at full speed, outruns a frame a change),
+  /// a frame takes the excess unsplit, so the queue cannot fall ever further behind; taps inside it
+  /// may then go unseen by ImGui, which is still fed before NewFrame only.
+  static constexpr std::size_t kMaxBacklog = 512;
+
   void push(const InputEvent& event) { m_queue.push_back(event); }
   bool pending() const { return !m_queue.empty(); }
   std::size_t queued() const { return m_queue.size(); }
 
-  /// Removes and returns the next frame's events. Move events get kModShift / kModCtrl as held at
-  /// that point of the sequence (the window system's motion events carry no modifiers).
+  /// Removes and returns the next frame's events (see kMaxBacklog). Move events get kModShift / kModCtrl as
+  /// held at that point of the sequence (the window system's motion events carry no modifiers).
   std::vector<InputEvent> nextFrame();
 
   bool keyDown(int rawKey) const { return m_keysDown.count(rawKey) != 0; }

@@ -6,7 +6,6 @@ NaN or infinity anywhere.
 
 usage: editor_monkey_test.py LIGHTLAB OUTPUT_DIR [SECONDS] [SEED]
 """
-import glob
 import json
 import math
 import os
@@ -100,21 +99,16 @@ def main():
         for _ in range(3):
             ed.xdo("mousemove", 450, 700, "click", 1, "key", "Escape")
             time.sleep(0.3)
-        # The setup as Ctrl+S saves it (to the --settings file, unless the monkey chose another with
-        # Save as), else as the autosave holds it: the same JSON, written after the last finished edit.
-        # (After some monkey runs the editor ignores keys and clicks although it keeps drawing; not
-        # understood yet, so the autosave stands in for Ctrl+S then, and the run says so.)
+        # ImGui takes input a frame's share at a time, so the monkey outruns the editor: let it catch up
+        # (every event is handled, none dropped), then save as the user would.
+        t0 = time.time()
+        ed.wait_for(lambda: ed.value("inputQueued") == "0", "the input queue to drain", timeout=300)
+        print("the editor caught up with the queued input %.1f s after the monkey stopped" % (time.time() - t0))
         before = os.path.getmtime(setup_path)
+        ed.xdo("mousemove", 450, 700)
         ed.xdo("key", "ctrl+s")
-        try:
-            ed.wait_for(lambda: os.path.getmtime(setup_path) != before, "Ctrl+S", timeout=5)
-            final = setup_path
-        except RuntimeError:
-            ed.grab("monkey_end.png")
-            autosaves = glob.glob(os.path.join(out_dir, "config", "lightlab", "autosave-*.json"))
-            print("NOTE: Ctrl+S did not rewrite %s; checking the autosave %s" % (setup_path, autosaves))
-            check(bool(autosaves), "the editor autosaved its setup")
-            final = autosaves[0]
+        ed.wait_for(lambda: os.path.getmtime(setup_path) != before, "Ctrl+S", timeout=20)
+        final = setup_path
         text = open(final).read()
         try:
             setup = json.loads(text, parse_constant=lambda c: float("nan"))

@@ -65,7 +65,8 @@ class Editor:
         self.log = open(self.log_path, "w")
         self.proc = subprocess.Popen([lightlab] + list(args) + ["--size", "1280x800"], env=self.env, cwd=out_dir,
                                      stdout=self.log, stderr=subprocess.STDOUT)
-        self.wait_for(lambda: self.map() is not None, "the editor's first frame", timeout=60)
+        self.wait_for(lambda: self.map() is not None, "the editor's first frame",
+                      timeout=float(os.environ.get("LIGHTLAB_GUI_START_TIMEOUT", "60")))
         self.xdo("mousemove", 300, 700)  # onto the window, so keys go to it (there is no window manager)
         time.sleep(0.3)
 

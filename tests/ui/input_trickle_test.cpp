@@ -148,6 +148,21 @@ TEST(InputTrickle, MovesCarryTheModifiersHeldAtTheirTurn) {
   EXPECT_EQ(f[4].mods, kModShift | kModCtrl);
 }
 
+TEST(InputTrickle, AFloodIsTakenUnsplitDownToTheBacklogLimit) {
+  InputTrickle q;
+  const std::size_t taps = InputTrickle::kMaxBacklog;  // 2 events each: twice the limit
+  for (std::size_t i = 0; i < taps; ++i) {
+    q.push(press('A'));
+    q.push(release('A'));
+  }
+  // The excess goes at once; what is left is split as usual, one change of A per frame.
+  const std::vector<InputEvent> first = q.nextFrame();
+  EXPECT_EQ(first.size(), 2 * taps - InputTrickle::kMaxBacklog);
+  EXPECT_EQ(q.queued(), InputTrickle::kMaxBacklog);
+  EXPECT_FALSE(q.keyDown('A'));
+  EXPECT_EQ(q.nextFrame().size(), 1u);
+}
+
 TEST(InputTrickle, ReleaseAllForgetsWhatIsDown) {
   InputTrickle q;
   q.push(press(kCtrl));
