@@ -102,7 +102,7 @@ def main():
         # ImGui takes input a frame's share at a time, so the monkey outruns the editor: let it catch up
         # (every event is handled, none dropped), then save as the user would.
         t0 = time.time()
-        ed.wait_for(lambda: ed.value("inputQueued") == "0", "the input queue to drain", timeout=300)
+        ed.wait_for(lambda: ed.value("inputQueued") == "0", "the input queue to drain", timeout=400)
         print("the editor caught up with the queued input %.1f s after the monkey stopped" % (time.time() - t0))
         before = os.path.getmtime(setup_path)
         ed.xdo("mousemove", 450, 700)

@@ -61,6 +61,12 @@ class Editor:
             os.remove(self.map_path)
         self.env = dict(os.environ, DISPLAY=":%d" % display.number, XDG_CONFIG_HOME=os.path.join(out_dir, "config"),
                         LIGHTLAB_UI_MAP=self.map_path)
+        # Under AddressSanitizer the editor runs without LeakSanitizer: Mesa's GLX driver (dlopen'ed, no
+        # frame pointers) leaks a few bytes that LSan can only attribute to the executable itself, so no
+        # suppression could name them without hiding LightLab's own. ASan and UBSan stay on; the unit
+        # tests cover the editor's logic with LSan. LIGHTLAB_GUI_LSAN=1 turns it back on.
+        if os.environ.get("LIGHTLAB_GUI_LSAN") != "1":
+            self.env["ASAN_OPTIONS"] = (os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
         self.log_path = os.path.join(out_dir, name + ".log")
         self.log = open(self.log_path, "w")
         self.proc = subprocess.Popen([lightlab] + list(args) + ["--size", "1280x800"], env=self.env, cwd=out_dir,
