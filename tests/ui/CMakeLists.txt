@@ -5,12 +5,16 @@ add_executable(ui_logic_test
   arcball_test.cpp
   commands_test.cpp
   edit_state_test.cpp
+  input_trickle_test.cpp
   editor_files_test.cpp
   orbit_camera_test.cpp
   probe_test.cpp
   session_recovery_test.cpp
   undo_history_test.cpp
   viewport_input_test.cpp
+  widget_ids_test.cpp
 )
+# The widget-ID check reads the sources that lay the windows out.
+target_compile_definitions(ui_logic_test PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ui_logic_test PRIVATE lightlab_ui GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(ui_logic_test DISCOVERY_TIMEOUT 60)
