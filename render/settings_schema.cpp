@@ -69,7 +69,7 @@ void manualCamera(Settings& s) {
 }
 
 // The rows, in the JSON's order. Width and height have no option of their own: --size sets both.
-// Longer than 80 lines because it is the table itself, one row per setting.
+// Long function: it is the table itself, one row per setting.
 std::vector<SettingField> makeSchema() {
   using S = Settings;
   using L = DirectionalLight;

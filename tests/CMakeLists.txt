@@ -46,6 +46,10 @@ add_test(NAME cli.lightlab_render_corpus
 set_tests_properties(cli.lightlab_render_corpus PROPERTIES SKIP_RETURN_CODE 77)
 
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
+# The layout rules (include directions, no include cycle, file and function lengths) on the source tree.
+add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py
+                                     ${PROJECT_SOURCE_DIR})
+
 # Hostile and extreme input, one test a family (tests/hostile/families/*.py), each writing its own
 # fixtures; with the editor built, the cases that ask for it are opened in the editor under Xvfb too.
 file(GLOB hostile_families CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/families/*.py)

@@ -1,4 +1,6 @@
 // The glTF loader against the shared corpus and hand-made fixtures (no GL).
+// Long file: one independent case after another over the loader's features, sharing this file's corpus
+// fixtures; the error catalogue and the hostile cases live in loader_errors_test and loader_hostile_test.
 #include "gltf_loader.hpp"
 
 #include <gtest/gtest.h>

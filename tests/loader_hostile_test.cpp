@@ -1,5 +1,6 @@
 // The loader against hostile input: JSON nesting, wrongly typed fields, foreign and broken images,
 // reduced decoding, the load budget and running out of memory. Fixtures are written here, at test time.
+// Long file: independent cases over one concern (hostile input), sharing the fixture writers at the top.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>

@@ -1,5 +1,7 @@
 // Face and vertex normals: accuracy against analytic normals, degenerate input, invariance, welding,
 // creasing, threading and the arrow lines.
+// Long file: independent cases sharing the analytic meshes at the top; scale invariance is in
+// normals_scale_test.
 #include "normals.hpp"
 
 #include <gtest/gtest.h>

@@ -61,38 +61,10 @@ float stepIntensity(float value, float delta, float max) {
   return std::round(v * 1e4f) / 1e4f;
 }
 
-bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& settings,
-                       const glm::mat3& viewRotation, float radius) {
-  const float R = radius;
-  const ImVec2 size(4.0f * R + 8.0f, 4.0f * R + 8.0f);
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const ImVec2 c(p0.x + 0.5f * size.x, p0.y + 0.5f * size.y);
-  ImGui::InvisibleButton(id, size);
-  bool changed = false;
-  if (ImGui::IsItemActive()) {
-    const ImVec2 m = ImGui::GetIO().MousePos;
-    const glm::vec2 disc((m.x - c.x) / R, -(m.y - c.y) / R);
-    const glm::vec3 sunView = arcballPoint(disc, 1.0f);
-    glm::vec3 dir;
-    if (normalizedDirection(-(glm::transpose(viewRotation) * sunView), dir)) {
-      if (ImGui::GetIO().KeyShift) dir = snapDirection(dir, 15.0f);
-      if (dir != direction) {
-        direction = dir;
-        changed = true;
-      }
-    }
-  }
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  // The far half: a ring around the disc.
-  dl->AddCircleFilled(c, 2.0f * R, IM_COL32(40, 42, 48, 255), 64);
-  dl->AddCircle(c, 2.0f * R, IM_COL32(90, 90, 100, 255), 64);
-  dl->AddText(ImVec2(c.x - 2.0f * R + 4.0f, c.y - 2.0f * R + 2.0f), IM_COL32(140, 140, 150, 255), "behind");
-  // The near half, lit by the current light as the seed's equation would light a white sphere.
-  const DirectionalLight& L = settings.light;
-  glm::vec3 toLight;
-  if (!normalizedDirection(-direction, toLight)) toLight = {0.0f, 0.0f, 1.0f};
-  const glm::mat3 viewToWorld = glm::transpose(viewRotation);
-  // A polar mesh with a colour per vertex: smooth shading and a round outline at any size.
+// The near half of the light sphere, lit by the current light as the seed's equation would light a
+// white sphere: a polar mesh with a colour per vertex, for smooth shading and a round outline at any size.
+void drawLitHemisphere(ImDrawList* dl, ImVec2 c, float R, const glm::mat3& viewToWorld,
+                       const DirectionalLight& L, const glm::vec3& toLight) {
   constexpr int kRings = 12, kSegments = 48;
   auto shade = [&](float x, float y) {
     const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
@@ -130,6 +102,38 @@ bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& set
       dl->PrimWriteIdx(vtx(i, j + 1));
     }
   }
+}
+
+bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& settings,
+                       const glm::mat3& viewRotation, float radius) {
+  const float R = radius;
+  const ImVec2 size(4.0f * R + 8.0f, 4.0f * R + 8.0f);
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  const ImVec2 c(p0.x + 0.5f * size.x, p0.y + 0.5f * size.y);
+  ImGui::InvisibleButton(id, size);
+  bool changed = false;
+  if (ImGui::IsItemActive()) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    const glm::vec2 disc((m.x - c.x) / R, -(m.y - c.y) / R);
+    const glm::vec3 sunView = arcballPoint(disc, 1.0f);
+    glm::vec3 dir;
+    if (normalizedDirection(-(glm::transpose(viewRotation) * sunView), dir)) {
+      if (ImGui::GetIO().KeyShift) dir = snapDirection(dir, 15.0f);
+      if (dir != direction) {
+        direction = dir;
+        changed = true;
+      }
+    }
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  // The far half: a ring around the disc.
+  dl->AddCircleFilled(c, 2.0f * R, IM_COL32(40, 42, 48, 255), 64);
+  dl->AddCircle(c, 2.0f * R, IM_COL32(90, 90, 100, 255), 64);
+  dl->AddText(ImVec2(c.x - 2.0f * R + 4.0f, c.y - 2.0f * R + 2.0f), IM_COL32(140, 140, 150, 255), "behind");
+  // The near half, lit by the current light.
+  glm::vec3 toLight;
+  if (!normalizedDirection(-direction, toLight)) toLight = {0.0f, 0.0f, 1.0f};
+  drawLitHemisphere(dl, c, R, glm::transpose(viewRotation), settings.light, toLight);
   dl->AddCircle(c, R, IM_COL32(150, 150, 160, 255), 48, 1.5f);
   // The sun where it is: on the disc when in front, in the ring when behind.
   const glm::vec3 sun = viewRotation * toLight;
@@ -150,38 +154,10 @@ bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& set
   return changed;
 }
 
-bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRotation) {
+// The raw X, Y, Z of the travel direction, typed freely and applied (normalized) when the fields are left;
+// a zero vector is refused and says so until the light moves.
+bool directionFields(DirectionalLight& light, LightPanelState& st) {
   bool changed = false;
-  DirectionalLight& light = settings.light;
-
-  ImGui::BeginGroup();
-  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation, 40.0f);
-  ImGui::EndGroup();
-
-  // Angles: re-derived only when the direction changed elsewhere, so azimuth survives the poles.
-  if (light.direction != st.anglesOf) {
-    const AzimuthElevation a = toAzimuthElevation(light.direction, st.azimuthDeg);
-    st.azimuthDeg = a.azimuthDeg;
-    st.elevationDeg = a.elevationDeg;
-    st.anglesOf = light.direction;
-  }
-  ImGui::PushItemWidth(-90.0f);
-  bool anglesChanged = ImGui::DragFloat("Azimuth", &st.azimuthDeg, 0.5f, -180.0f, 180.0f, "%.1f deg",
-                                        ImGuiSliderFlags_AlwaysClamp);
-  helpMarker("Where the light comes from, around the vertical axis: 0 = from +Z (the front), 90 = from +X.");
-  anglesChanged |= ImGui::DragFloat("Elevation", &st.elevationDeg, 0.5f, -90.0f, 90.0f, "%.1f deg",
-                                    ImGuiSliderFlags_AlwaysClamp);
-  helpMarker("Height of the light above the horizon: 90 = straight down, -90 = from below.");
-  if (anglesChanged) {
-    glm::vec3 dir = fromAzimuthElevation({st.azimuthDeg, st.elevationDeg});
-    if (ImGui::GetIO().KeyShift) dir = snapDirection(dir, 15.0f);
-    light.direction = dir;
-    st.anglesOf = dir;
-    changed = true;
-  }
-  ImGui::PopItemWidth();
-
-  // Raw X, Y, Z of the travel direction, typed freely and applied (normalized) when left.
   if (!st.xyzWasActive && (!st.xyzRefused || light.direction != st.xyzOf)) {
     for (int i = 0; i < 3; ++i) st.xyz[i] = light.direction[i];
     st.xyzOf = light.direction;
@@ -222,6 +198,41 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
   st.xyzWasActive = anyActive;
   UiMap::value("lightMessage", st.message);
   if (!st.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", st.message.c_str());
+  return changed;
+}
+
+bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRotation) {
+  bool changed = false;
+  DirectionalLight& light = settings.light;
+
+  ImGui::BeginGroup();
+  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation, 40.0f);
+  ImGui::EndGroup();
+
+  // Angles: re-derived only when the direction changed elsewhere, so azimuth survives the poles.
+  if (light.direction != st.anglesOf) {
+    const AzimuthElevation a = toAzimuthElevation(light.direction, st.azimuthDeg);
+    st.azimuthDeg = a.azimuthDeg;
+    st.elevationDeg = a.elevationDeg;
+    st.anglesOf = light.direction;
+  }
+  ImGui::PushItemWidth(-90.0f);
+  bool anglesChanged = ImGui::DragFloat("Azimuth", &st.azimuthDeg, 0.5f, -180.0f, 180.0f, "%.1f deg",
+                                        ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("Where the light comes from, around the vertical axis: 0 = from +Z (the front), 90 = from +X.");
+  anglesChanged |= ImGui::DragFloat("Elevation", &st.elevationDeg, 0.5f, -90.0f, 90.0f, "%.1f deg",
+                                    ImGuiSliderFlags_AlwaysClamp);
+  helpMarker("Height of the light above the horizon: 90 = straight down, -90 = from below.");
+  if (anglesChanged) {
+    glm::vec3 dir = fromAzimuthElevation({st.azimuthDeg, st.elevationDeg});
+    if (ImGui::GetIO().KeyShift) dir = snapDirection(dir, 15.0f);
+    light.direction = dir;
+    st.anglesOf = dir;
+    changed = true;
+  }
+  ImGui::PopItemWidth();
+
+  changed |= directionFields(light, st);
 
   ImGui::Checkbox("Light follows camera", &st.followCamera);
   helpMarker(
