@@ -55,6 +55,11 @@ add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_
 file(GLOB hostile_families CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/families/*.py)
 foreach(family_file IN LISTS hostile_families)
   get_filename_component(family ${family_file} NAME_WE)
+  # Under the sanitizers only the families that parse hostile bytes: the others measure time, memory and
+  # scale, which AddressSanitizer's own overhead distorts, and run in the plain build.
+  if(LIGHTLAB_SANITIZE AND family MATCHES "budget|scale|usage|writes")
+    continue()
+  endif()
   set(editor_args)
   if(LIGHTLAB_BUILD_EDITOR)
     set(editor_args --editor $<TARGET_FILE:lightlab>)
