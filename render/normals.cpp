@@ -141,20 +141,25 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
   if (threads > 1 && !pool) localSpills.resize(threads);
   std::vector<std::vector<Spill>>& spills = pool ? pooledSpills(threads) : localSpills;
   SpinBarrier barrier(threads);
-  SmoothPass pass{positions.data(),
-                  indices,
-                  remap,
-                  triangles,
-                  vertexCount,
-                  threads,
-                  acc,
-                  std::move(bounds),
-                  accumulate,
-                  spills,
-                  barrier,
-                  out,
-                  std::vector<std::vector<std::uint32_t>>(threads),
-                  std::vector<unsigned char>(threads, 0)};
+  // One pass over some positions (the mesh's, or the same mesh in a local frame): everything else is shared.
+  auto makePass = [&](const glm::vec3* pos, std::vector<std::uint32_t> passBounds,
+                      std::vector<std::vector<Spill>>& passSpills) {
+    return SmoothPass{pos,
+                      indices,
+                      remap,
+                      triangles,
+                      vertexCount,
+                      threads,
+                      acc,
+                      std::move(passBounds),
+                      accumulate,
+                      passSpills,
+                      barrier,
+                      out,
+                      std::vector<std::vector<std::uint32_t>>(threads),
+                      std::vector<unsigned char>(threads, 0)};
+  };
+  SmoothPass pass = makePass(positions.data(), std::move(bounds), spills);
   runPass(pass, pool);
   // Area and Max weights scale with the mesh: beyond about 1e19 or below 1e-19 some no longer fit a
   // float. The same mesh in a local frame about unit size gives the normals it has at unit scale.
@@ -167,20 +172,7 @@ void smoothNormals(const std::vector<glm::vec3>& positions, const std::vector<st
     else
       pool = nullptr;
     if (threads > 1 && !pool) localSpills.resize(threads);
-    SmoothPass again{local.data(),
-                     indices,
-                     remap,
-                     triangles,
-                     vertexCount,
-                     threads,
-                     acc,
-                     pass.bounds,
-                     accumulate,
-                     pool ? pooledSpills(threads) : localSpills,
-                     barrier,
-                     out,
-                     std::vector<std::vector<std::uint32_t>>(threads),
-                     std::vector<unsigned char>(threads, 0)};
+    SmoothPass again = makePass(local.data(), pass.bounds, pool ? pooledSpills(threads) : localSpills);
     runPass(again, pool);
     pass.fellBack = std::move(again.fellBack);
   }
