@@ -151,6 +151,10 @@ def main():
 
     display = free_display()
     env = dict(os.environ, DISPLAY=":%d" % display, XDG_CONFIG_HOME=os.path.join(out_dir, "config"))
+    # Under AddressSanitizer, leak checking is off for the GL editor process only, as in gui_harness.py:
+    # Mesa's driver leaks at exit cannot be told from LightLab's. The unit tests keep it.
+    if os.environ.get("LIGHTLAB_GUI_LSAN") != "1":
+        env["ASAN_OPTIONS"] = (os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
     procs = []
     try:
         xvfb = subprocess.Popen(["Xvfb", ":%d" % display, "-screen", "0", "1400x900x24", "-nolisten", "tcp"],

@@ -160,6 +160,9 @@ def run_case(render, case, work):
 def run_editor_case(editor, case, work, display):
     """The editor opens the model, reports the failure (or shows it), and stays alive and responsive."""
     env = dict(os.environ, DISPLAY=display, XDG_CONFIG_HOME=str(Path(work) / "editor_config"))
+    # Under AddressSanitizer, no leak check for the GL editor process (as in tests/gui): Mesa's driver
+    # leaks at exit would turn a clean exit into status 1.
+    env["ASAN_OPTIONS"] = (os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
     log = Path(work) / ("editor_%s.log" % case.name)
     cmd = limited([editor, "--size", "800x600"] + case.editor_args, case)
     with open(log, "wb") as f:
