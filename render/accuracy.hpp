@@ -1,7 +1,10 @@
 #pragma once
 // What accuracy costs: for a scene and its settings, each accuracy option's error against a stated
 // reference and its cost in milliseconds, measured on demand (never per frame).
+#include <atomic>
+#include <functional>
 #include <glm/glm.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,7 @@ struct ErrorStat {
   double mean = 0.0;
   double max = 0.0;
   std::size_t samples = 0;  ///< vertices or pixels compared
+  double p99 = 0.0;         ///< 99th percentile
 };
 
 /// One choice of an option, with its error and its cost.
@@ -30,6 +34,11 @@ struct AccuracyChoice {
   ErrorStat error;
   double costMs = 0.0;  ///< median; what it covers is AccuracyOptionReport::cost
   std::string note;     ///< e.g. "runs as 4x" when the driver rounds a sample count
+  /// Per-pixel difference of this choice's picture from the exact reference picture, in 1/255 steps
+  /// (edge pixels only for MSAA); not measured when the scene has no exact reference.
+  ErrorStat pixelError;
+  double costMinMs = 0.0, costMaxMs = 0.0;  ///< the spread of the timed rounds
+  Settings settings;  ///< the settings this choice stands for (what clicking it applies)
 };
 
 /// Every choice of one option, with what its error is measured against and what its cost times.
@@ -40,6 +49,9 @@ struct AccuracyOptionReport {
   std::string cost;       ///< what the cost times, in words
   bool inUse = true;      ///< false when the current settings make the option irrelevant
   std::vector<AccuracyChoice> choices;
+  /// What `error` is: an error against an exact reference, a difference from the file's own normals
+  /// (which are not exact), or the methods' disagreement when nothing can serve as a reference.
+  enum class Measure { Error, DifferenceFromFile, Disagreement } measure = Measure::Error;
 };
 
 /// Everything one measurement found.
@@ -60,6 +72,15 @@ struct AccuracyOptions {
   int frames = 5;  ///< timed frames per choice, after one warm-up frame
   int runs = 5;    ///< timed buildShadedMesh runs per choice (fewer on meshes that take long)
   std::vector<int> msaaChoices{0, 2, 4, 8};
+  /// Called as the measurement advances (fraction 0..1), from the thread that measures.
+  std::function<void(float fraction)> onProgress;
+  /// Polled between measurements; once it reads true measureAccuracy throws MeasureCancelled.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// What measureAccuracy throws when AccuracyOptions::cancel was set.
+struct MeasureCancelled : std::runtime_error {
+  MeasureCancelled() : std::runtime_error("measurement cancelled") {}
 };
 
 /// `width` x `height` scaled down (aspect kept) to fit within 1280x720: the size the editor measures at.

@@ -150,9 +150,9 @@ void measureShading(Renderer& renderer, const Settings& base, const AccuracyOpti
   s.shading = Shading::Vertex;
   const Timed vertex = timeFrames(renderer, s, target, options.frames, false);
 
-  AccuracyChoice f{"fragment", base.shading == Shading::Fragment, true, {}, fragment.ms, ""};
+  AccuracyChoice f{"fragment", base.shading == Shading::Fragment, true, {}, fragment.ms, "", {}, 0.0, 0.0, {}};
   f.error = pixelDifference(fragment.pixels, fragment.pixels, mask);
-  AccuracyChoice v{"vertex", base.shading == Shading::Vertex, false, {}, vertex.ms, ""};
+  AccuracyChoice v{"vertex", base.shading == Shading::Vertex, false, {}, vertex.ms, "", {}, 0.0, 0.0, {}};
   v.error = pixelDifference(vertex.pixels, fragment.pixels, mask);
   r.choices = {f, v};
   report.options.push_back(r);

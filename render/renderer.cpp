@@ -456,4 +456,8 @@ void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
   glBindVertexArray(0);
 }
 
+SurfaceSample Renderer::sampleSurface(int, int) const {
+  return {};  // no per-pixel targets are kept yet
+}
+
 }  // namespace lightlab

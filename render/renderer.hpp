@@ -1,6 +1,7 @@
 #pragma once
 // The renderer: draws a Scene under Settings with the seed's ambient + diffuse lighting into the
 // currently bound framebuffer. It uploads only what changed and picks the shader variant the scene needs.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,24 @@
 
 namespace lightlab {
 
+/// What the renderer has done since it was made (cumulative), to show that a frame did only the work
+/// its change called for: a light change relights, it does not rasterise, recompute or upload.
+struct RenderCounters {
+  std::uint64_t rasterizations = 0;    ///< passes over the scene's geometry
+  std::uint64_t relightPasses = 0;     ///< full-screen shading passes from the cached per-pixel targets
+  std::uint64_t normalRecomputes = 0;  ///< meshes whose shading normals were rebuilt on the CPU
+  std::uint64_t uploads = 0;           ///< vertex/index buffer and texture uploads
+  std::uint64_t shaderCompiles = 0;    ///< programs compiled and linked
+  std::uint64_t frames = 0;            ///< draw() calls
+};
+
+/// What the last draw's pixel shows, read back from the cached targets (one pixel).
+struct SurfaceSample {
+  bool hit = false;  ///< false on the background, or when the last draw kept no per-pixel targets
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  ///< the world-space shading normal, unit length
+};
+
 /// What the last frame cost, for --stats and the editor's stats line.
 struct RenderStats {
   double normalsMs = 0.0;  ///< time spent recomputing normals in this frame (0 if none)
@@ -24,7 +43,8 @@ struct RenderStats {
   /// degenerate triangles around them, as geometry far from the origin in float gets.
   std::size_t fallbackNormals = 0;
   bool normalsRecomputed = false;
-  int programsBuilt = 0;  ///< lighting shader variants compiled and linked this frame
+  int programsBuilt = 0;    ///< lighting shader variants compiled and linked this frame
+  RenderCounters counters;  ///< cumulative, not per frame
 };
 
 struct RendererOptions {
@@ -65,6 +85,8 @@ class Renderer {
   void draw(const Settings& settings, int width, int height, const FrameWindow* window = nullptr);
 
   const RenderStats& stats() const { return m_stats; }
+  /// Pixel (x, y) of the last draw, in its framebuffer's pixels with rows bottom-up as GL counts them.
+  SurfaceSample sampleSurface(int x, int y) const;
   /// The camera of the last draw (for picking and gizmos).
   const CameraMatrices& camera() const { return m_camera; }
   /// The shaded mesh currently used for scene mesh `mesh` (built on demand).

@@ -1,10 +1,12 @@
 #pragma once
 // Scene sources as both programs name them: a .gltf/.glb path or builtin:NAME[:TRIANGLES]. Loading one,
 // the short name it gives files, and the "WxH" size the programs take beside it.
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "error.hpp"
 #include "load_budget.hpp"
 #include "scene.hpp"
 
@@ -20,6 +22,16 @@ struct LoadOptions {
   /// A prediction: the file may still fail validation. Lets a caller build shaders meanwhile on another
   /// thread. Not called for built-ins or for files that fail to parse.
   std::function<void(const std::vector<ShadingNeeds>&)> onParsed;
+  /// Called from the loading thread as the load advances: the fraction done (0..1, never decreasing)
+  /// and the stage in words ("parsing", "validating", "converting", "normals").
+  std::function<void(float fraction, const char* stage)> onProgress;
+  /// Polled during the load; once it reads true the load throws LoadCancelled.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// What loadScene throws when LoadOptions::cancel was set: not a failure of the file.
+struct LoadCancelled : Error {
+  using Error::Error;
 };
 
 /// Loads `source`: a .gltf/.glb path or builtin:NAME. Throws Error("SOURCE: reason") on any invalid
