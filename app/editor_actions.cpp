@@ -1,5 +1,7 @@
 // The editor's file actions: open, load and save setups, export, screenshot, dropped files, and the
 // crash recovery's autosave and restore.
+#include <imgui.h>
+
 #include <algorithm>
 #include <cmath>
 #include <ctime>
@@ -14,6 +16,7 @@
 #include "gltf_export.hpp"
 #include "gltf_loader.hpp"
 #include "png_io.hpp"
+#include "ui_map.hpp"
 
 namespace lightlab {
 
@@ -76,30 +79,123 @@ void Editor::addRecent(const std::string& path) {
 }
 
 bool Editor::loadModel(const std::string& source) {
+  cancelLoad();  // opening another model while one loads replaces it
+  LoadOptions options;
+  options.budget = m_settings.load;
+  m_loadStart = std::chrono::steady_clock::now();
+  try {
+    m_load = std::make_unique<BackgroundLoad>(source, options, [this] { m_window.wake(); });
+  } catch (const std::exception& e) {  // no thread to be had
+    m_load.reset();
+    setMessage(e.what(), true);
+    return false;
+  }
+  m_window.requestFrames(1);
+  return true;
+}
+
+bool Editor::loadModelNow(const std::string& source) {
   try {
     LoadOptions options;
     options.budget = m_settings.load;
-    auto scene = std::make_unique<Scene>(loadScene(source, options));
-    m_renderer->setScene(scene.get());
-    m_scene = std::move(scene);
-    m_hit = {};
-    m_probe = {};
-    m_probeScene = nullptr;
-    frameScene();
-    addRecent(source);
-    m_window.setTitle("LightLab - " + source);
-    std::string note = "Opened " + source + " (" + std::to_string(m_scene->triangleCount()) + " triangles)";
-    for (const std::string& w : m_scene->warnings) {
-      std::cerr << "lightlab: warning: " << w << "\n";
-      note += "\nwarning: " + w;
-    }
-    setMessage(note, false);
+    m_loadStart = std::chrono::steady_clock::now();
+    adoptScene(std::make_unique<Scene>(loadScene(source, options)), source);
     return true;
   } catch (const std::exception& e) {
-    m_recent.remove(source);
-    setMessage(std::string(e.what()) + (m_scene ? " (the current scene is kept)" : ""), true);
+    setMessage(e.what(), true);
     return false;
   }
+}
+
+void Editor::pollLoad() {
+  m_reaper.reap();
+  if (!m_load) return;
+  switch (m_load->state()) {
+    case BackgroundLoad::State::Running:
+      return;
+    case BackgroundLoad::State::Done: {
+      std::unique_ptr<BackgroundLoad> load = std::move(m_load);
+      m_loadSeconds = load->seconds();
+      try {
+        adoptScene(load->takeScene(), load->source());
+      } catch (const std::exception& e) {
+        setMessage(e.what(), true);
+      }
+      return;
+    }
+    case BackgroundLoad::State::Failed: {
+      std::unique_ptr<BackgroundLoad> load = std::move(m_load);
+      m_recent.remove(load->source());
+      if (m_scene) {
+        setMessage(load->error() + " (the current scene is kept)", true);
+      } else {
+        // At start-up, with nothing to show yet: the built-in pyramid, and why.
+        loadModelNow("builtin:pyramid");
+        setMessage(load->error() + " (showing the built-in pyramid)", true);
+      }
+      return;
+    }
+    case BackgroundLoad::State::Cancelled:
+      m_reaper.add(std::move(m_load));
+      return;
+  }
+}
+
+void Editor::cancelLoad() {
+  if (!m_load) return;
+  const std::string source = m_load->source();
+  m_load->cancel();
+  m_reaper.add(std::move(m_load));
+  setMessage("Cancelled loading " + source + (m_scene ? " (the current scene is kept)" : ""), false);
+  if (!m_scene) loadModelNow("builtin:pyramid");
+}
+
+void Editor::adoptScene(std::unique_ptr<Scene> scene, const std::string& source) {
+  if (!scene) return;
+  m_renderer->setScene(scene.get());  // uploaded by the next draw, on this (the GL) thread
+  m_scene = std::move(scene);
+  m_view.invalidate();
+  m_hit = {};
+  m_probe = {};
+  m_probeScene = nullptr;
+  if (m_keepCameraOnLoad) {
+    m_keepCameraOnLoad = false;  // the start-up setup's own camera
+  } else {
+    frameScene();
+  }
+  m_timeFirstPicture = true;
+  addRecent(source);
+  m_window.setTitle("LightLab - " + source);
+  std::string note = "Opened " + source + " (" + std::to_string(m_scene->triangleCount()) + " triangles)";
+  for (const std::string& w : m_scene->warnings) {
+    std::cerr << "lightlab: warning: " << w << "\n";
+    note += "\nwarning: " + w;
+  }
+  setMessage(note, false);
+}
+
+// While a load runs: its stage and progress over the viewport, and Cancel. The scene stays editable.
+void Editor::loadProgressWindow() {
+  if (!m_load) return;
+  const float width = std::min(420.0f, std::max(200.0f, m_viewportW - 40.0f));
+  ImGui::SetNextWindowPos(ImVec2(m_viewportW * 0.5f, m_menuHeight + 16.0f), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(width, 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.9f);
+  ImGui::Begin("##loading", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+  const std::string stage = m_load->stage();
+  ImGui::TextUnformatted(("Loading " + m_load->source()).c_str());
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "%s  %.0f%%", stage.c_str(), m_load->fraction() * 100.0f);
+  ImGui::ProgressBar(m_load->fraction(), ImVec2(width - 90.0f, 0.0f), overlay);
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel##load");
+  UiMap::item("loadCancel");
+  UiMap::value("loading", m_load->source() + " | " + stage + " | " + std::to_string(m_load->fraction()));
+  ImGui::End();
+  if (cancel) cancelLoad();
 }
 
 bool Editor::loadSettings(const std::string& path) {
@@ -173,6 +269,7 @@ void Editor::takeScreenshot() {
     } else {
       path = m_shot.path;
     }
+    m_view.invalidate();  // the draw below replaces the renderer's cached targets
     OffscreenTarget target(s.output.width, s.output.height, s.output.msaa);
     target.bind();
     m_renderer->draw(s, target.width(), target.height());

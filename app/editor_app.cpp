@@ -32,14 +32,14 @@ Editor::Editor(const EditorOptions& options, EditorWindow& window) : m_options(o
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   m_shot.folder = m_options.screenshotDir;
 
-  if (!loadModel(m_options.model) && !m_scene) {
-    const std::string failed = m_message;
-    loadModel("builtin:pyramid");
-    m_message = failed + " (showing the built-in pyramid)";  // already on stderr
-    m_messageError = true;
-  }
+  // The model loads on a worker while the window shows its progress; a failure falls back to the
+  // built-in pyramid (pollLoad).
+  loadModel(m_options.model);
   if (!m_options.settingsFile.empty()) {
-    if (loadSettings(m_options.settingsFile)) m_settingsPath = m_options.settingsFile;
+    if (loadSettings(m_options.settingsFile)) {
+      m_settingsPath = m_options.settingsFile;
+      m_keepCameraOnLoad = !m_settings.camera.automatic;
+    }
   }
   m_edits.reset(m_settings, m_lightUi.followCamera);
   offerRestore();
@@ -53,6 +53,7 @@ Editor::~Editor() {
 
 void Editor::frame() {
   m_frameStart = std::chrono::steady_clock::now();
+  pollLoad();
   handleDrops();
   const Settings before = m_settings;
   processInput();
@@ -69,6 +70,19 @@ void Editor::frame() {
 }
 
 void Editor::afterPresent() {
+  ++m_counters.frames;
+  if (!m_sceneDrawn) ++m_counters.uiOnlyFrames;
+  if (m_sceneDrawn && m_timeFirstPicture) {
+    m_timeFirstPicture = false;
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_loadStart).count();
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "lightlab: first picture %.1f ms after the load started (loader %.1f ms)", ms,
+                  m_loadSeconds * 1000.0);
+    std::cerr << text << "\n";
+    UiMap::value("firstPictureMs", std::to_string(ms));
+  }
   if (m_accuracy.measuring) {
     // Synchronous (about half a second on llvmpipe), once "measuring..." has been presented.
     if (m_accuracyWaitFrames > 0) {
@@ -104,7 +118,13 @@ void Editor::processInput() {
                           viewportRect(), io.WantCaptureMouse,        nullptr};
   if (m_scene) {
     viewport.pick = [this](const Ray& ray, glm::vec3& point) {
-      const SurfaceHit hit = pickSurface(ray, *m_scene, shadedSource());
+      // The pivot's pixel is where the ray comes from: one pixel of the last image, not a cast.
+      const CameraMatrices cam = camera();
+      glm::vec2 pixel;
+      const bool onScreen =
+          projectToPixel(cam.view, cam.proj, ray.origin + ray.direction, viewportRect().size, pixel);
+      const SurfaceHit hit = onScreen ? pickAt(pixel + viewportRect().origin, false)
+                                      : pickSurface(ray, *m_scene, shadedSource());
       point = hit.position;
       return hit.hit;
     };
@@ -135,10 +155,7 @@ void Editor::updateProbe() {
   // Cast only when what decides the hit changed; the light alone only re-evaluates the shading.
   if (mouse != m_probeMouse || !(m_settings.camera == m_probeCamera) ||
       m_settings.normals != m_probeNormals || m_probeScene != m_scene.get()) {
-    const CameraMatrices cam = camera();
-    const Ray ray =
-        pixelRay(cam.view, cam.proj, mouse - viewportRect().origin + glm::vec2(0.5f), viewportRect().size);
-    m_hit = pickSurface(ray, *m_scene, shadedSource());
+    m_hit = pickAt(mouse, true);
     m_probeMouse = mouse;
     m_probeCamera = m_settings.camera;
     m_probeNormals = m_settings.normals;
@@ -158,41 +175,56 @@ glm::ivec2 Editor::viewportPixels() const {
           std::max(1, int(std::lround(m_viewportH * scale.y)))};
 }
 
+// The scene is drawn only when what the picture depends on changed (ViewportView); every frame shows
+// the last image, and ImGui draws over it.
 void Editor::drawViewport() {
-  const glm::ivec2 fb = m_window.framebufferSize();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, fb.x, fb.y);
-  glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  // The viewport is the window's bottom-left part left of the sidebar and under the menu bar,
-  // which is exactly where the renderer's glViewport(0, 0, w, h) puts it.
   const glm::ivec2 size = viewportPixels();
   const int samples = m_settings.output.msaa <= 1 ? 0 : std::min(m_settings.output.msaa, m_maxSamples);
-  if (samples <= 1) {
-    m_msaa.reset();
-  } else if (!m_msaa || m_msaa->width() != size.x || m_msaa->height() != size.y ||
-             m_msaa->samples() != samples) {
-    try {
-      m_msaa.reset();
-      m_msaa = std::make_unique<OffscreenTarget>(size.x, size.y, samples);
-    } catch (const std::exception& e) {
-      setMessage("MSAA " + std::to_string(samples) + "x: " + e.what() + "; drawing without it", true);
-    }
-  }
+  m_sceneDrawn = false;
   try {
     Settings s = m_settings;
     s.output.background.a = 1.0f;
-    if (m_msaa) m_msaa->bind();
-    m_renderer->draw(s, size.x, size.y);
-    if (m_msaa) m_msaa->blitTo(0);
-    if (m_renderer->stats().normalsRecomputed) {
-      m_normalsMs = m_renderer->stats().normalsMs;
-      reportFallbackNormals(m_renderer->stats().fallbackNormals);
+    m_sceneDrawn = m_view.update(*m_renderer, s, size, samples);
+    if (m_sceneDrawn) {
+      ++m_counters.sceneDraws;
+      if (m_renderer->stats().normalsRecomputed) {
+        m_normalsMs = m_renderer->stats().normalsMs;
+        reportFallbackNormals(m_renderer->stats().fallbackNormals);
+      }
     }
   } catch (const std::exception& e) {
     setMessage(e.what(), true);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (m_view.msaaError() != m_msaaReported) {
+    m_msaaReported = m_view.msaaError();
+    if (!m_msaaReported.empty()) setMessage(m_msaaReported, true);
+  }
+  m_view.present(m_window.framebufferSize());
+}
+
+SurfaceHit Editor::pickAt(glm::vec2 mouse, bool needTriangle) {
+  const CameraMatrices cam = camera();
+  const glm::vec2 local = mouse - viewportRect().origin;
+  const Ray ray = pixelRay(cam.view, cam.proj, local + glm::vec2(0.5f), viewportRect().size);
+  // The image answers only for the camera it was drawn with; a drag earlier in this frame moved it.
+  Settings drawn = m_settings;
+  drawn.camera = m_orbit.toSettings();
+  drawn.output.background.a = 1.0f;
+  if (m_view.current(drawn)) {
+    const glm::vec2 scale = m_window.pixelScale();
+    const ViewportSample sample = m_view.sample(*m_renderer, glm::ivec2(glm::floor(local * scale)));
+    if (sample.kind == ViewportSample::Background) return {};
+    if (sample.kind == ViewportSample::Surface && !needTriangle) {
+      SurfaceHit hit;
+      hit.hit = true;
+      hit.position = sample.surface.position;
+      hit.distance = glm::dot(sample.surface.position - ray.origin, ray.direction);
+      return hit;
+    }
+  }
+  // The probe needs the triangle (its texture coordinates, colours and corners), which the cached
+  // targets do not keep; so does a pixel the last draw kept no targets for.
+  return pickSurface(ray, *m_scene, shadedSource());
 }
 
 // ---- UI ---------------------------------------------------------------------------------------
@@ -216,6 +248,7 @@ void Editor::buildUi() {
     ImGui::End();
   }
   messageOverlay();
+  loadProgressWindow();
   restoreDialogFrame();
 }
 
@@ -332,13 +365,18 @@ void Editor::sidebar() {
                                                      : "error and cost of each accuracy option");
   }
   // The stats line sits at the bottom of the panel.
-  const float lineH = ImGui::GetTextLineHeightWithSpacing() * 2.0f + 8.0f;
+  const float lineH = ImGui::GetTextLineHeightWithSpacing() * 4.0f + 8.0f;
   if (ImGui::GetCursorPosY() < ImGui::GetWindowHeight() - lineH)
     ImGui::SetCursorPosY(ImGui::GetWindowHeight() - lineH);
   ImGui::Separator();
-  const std::size_t tris = m_scene ? m_scene->triangleCount() : 0;
-  ImGui::TextDisabled("frame %.1f ms | %zu tris | normals %.2f ms", m_frameMs, tris, m_normalsMs);
-  ImGui::TextDisabled("%s", m_glRenderer.c_str());
+  FrameStatsView stats;
+  stats.frameMs = m_frameMs;
+  stats.normalsMs = m_normalsMs;
+  stats.triangles = m_scene ? m_scene->triangleCount() : 0;
+  stats.editor = m_counters;
+  stats.render = m_renderer->stats().counters;
+  stats.glRenderer = m_glRenderer;
+  statsLine(stats);
   ImGui::End();
 }
 

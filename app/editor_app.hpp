@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "accuracy_panel.hpp"
+#include "background_load.hpp"
 #include "camera.hpp"
 #include "commands.hpp"
 #include "dialogs.hpp"
 #include "edit_state.hpp"
 #include "editor_files.hpp"
+#include "frame_stats.hpp"
 #include "offscreen.hpp"
 #include "orbit_camera.hpp"
 #include "panels.hpp"
@@ -18,6 +20,7 @@
 #include "renderer.hpp"
 #include "session_recovery.hpp"
 #include "viewport_input.hpp"
+#include "viewport_view.hpp"
 
 namespace lightlab {
 
@@ -64,6 +67,9 @@ class Editor : public CommandHost {
   void updateFollowCamera();
   void updateProbe();
   void drawViewport();
+  /// The surface under window point `mouse` from the viewport's last image, ray-cast on the CPU only
+  /// where the image cannot tell (no cached targets, or the camera moved since it was drawn).
+  SurfaceHit pickAt(glm::vec2 mouse, bool needTriangle);
 
   // CommandHost: what the command table asks of the editor.
   void undo() override;
@@ -84,7 +90,17 @@ class Editor : public CommandHost {
   void quit() override { m_quit = true; }
 
   // File actions (editor_actions.cpp); failures become a message and leave the editor as it was.
+  /// Starts loading `source` on a worker thread (cancelling a load in flight); the current scene stays
+  /// until the new one is ready. False if it failed at once.
   bool loadModel(const std::string& source);
+  /// Loads on this thread (the built-in fallback at startup).
+  bool loadModelNow(const std::string& source);
+  /// The worker's news: progress, or the scene to upload and show, or why it failed.
+  void pollLoad();
+  void cancelLoad();
+  void loadProgressWindow();
+  /// Shows a loaded scene: hands it to the renderer (which uploads at the next draw), frames it.
+  void adoptScene(std::unique_ptr<Scene> scene, const std::string& source);
   bool loadSettings(const std::string& path);
   bool saveSettings(const std::string& path);
   void exportModel(const std::string& path);
@@ -146,8 +162,19 @@ class Editor : public CommandHost {
   Settings m_accuracySettings;
   std::string m_accuracySource;
 
-  std::unique_ptr<OffscreenTarget> m_msaa;  ///< only while the settings ask for MSAA
+  ViewportView m_view;
   int m_maxSamples = 0;
+  std::string m_msaaReported;  ///< the MSAA failure last said, so it is said once
+  EditorFrameCounters m_counters;
+  bool m_sceneDrawn = false;  ///< this frame drew the scene (else it was UI-only)
+
+  // The load in flight, and cancelled ones still finishing.
+  std::unique_ptr<BackgroundLoad> m_load;
+  LoadReaper m_reaper;
+  bool m_keepCameraOnLoad = false;  ///< the start-up setup names a camera: do not frame over it
+  std::chrono::steady_clock::time_point m_loadStart;
+  bool m_timeFirstPicture = false;  ///< report the time to the first picture after the next scene draw
+  double m_loadSeconds = 0.0;
 
   std::chrono::steady_clock::time_point m_frameStart;
   double m_frameMs = 0.0, m_normalsMs = 0.0;

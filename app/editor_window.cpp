@@ -129,6 +129,7 @@ bool EditorWindow::waitForFrame() {
     glfwWaitEvents();  // idle: sleep until input
   }
   if (m_queue.pending()) requestFrames(1);  // events still wait for their frame
+  if (m_woken.exchange(false)) requestFrames(1);
   if (m_framesToDraw <= 0) return false;
   --m_framesToDraw;
   return true;
@@ -200,6 +201,11 @@ void EditorWindow::requestFrames(int frames) {
   m_framesToDraw = std::max(m_framesToDraw, frames);
 }
 
+void EditorWindow::wake() {
+  m_woken = true;
+  glfwPostEmptyEvent();
+}
+
 glm::ivec2 EditorWindow::windowSize() const {
   int w = 0, h = 0;
   glfwGetWindowSize(m_window, &w, &h);
@@ -231,7 +237,10 @@ std::vector<InputEvent> EditorWindow::takeEvents() {
 
 void EditorWindow::queue(const InputEvent& event) {
   m_queue.push(event);
-  requestFrames(3);
+  // A move needs one frame (hover follows in it; moves that pile up before it share it). A click, key or
+  // wheel gets a few, for what ImGui settles a frame later (popups, auto-sized windows). None of them
+  // redraws the scene unless it changed what the viewport shows (ViewportView).
+  requestFrames(event.kind == InputEvent::Move ? 1 : 3);
 }
 
 std::vector<std::string> EditorWindow::takeDrops() {

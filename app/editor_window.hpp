@@ -1,6 +1,7 @@
 #pragma once
 // The editor's window: GLFW, its OpenGL context and Dear ImGui's backends, set up and torn down in
 // one place, and the queue that hands input to the editor as plain events.
+#include <atomic>
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -41,6 +42,8 @@ class EditorWindow {
   std::vector<std::string> takeDrops();
   /// Draw at least `frames` more frames before sleeping (something changed or is animating).
   void requestFrames(int frames);
+  /// From any thread: wakes the loop for one frame (a worker has news for the UI).
+  void wake();
 
   glm::ivec2 windowSize() const;  ///< in window (ImGui) units
   glm::ivec2 framebufferSize() const;
@@ -73,6 +76,7 @@ class EditorWindow {
   double m_mouseX = -1.0, m_mouseY = -1.0;  ///< where the events fed so far left the mouse
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
+  std::atomic<bool> m_woken{false};
 };
 
 }  // namespace lightlab

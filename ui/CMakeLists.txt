@@ -8,6 +8,7 @@ add_library(lightlab_ui STATIC
   dialogs.cpp
   edit_state.cpp
   editor_files.cpp
+  frame_stats.cpp
   gizmo.cpp
   input_trickle.cpp
   orbit_camera.cpp

@@ -1,0 +1,92 @@
+#include "viewport_view.hpp"
+
+#include "gl.hpp"
+
+namespace lightlab {
+
+void ViewportView::ensureTargets(glm::ivec2 size, int samples) {
+  if (!m_image || m_image->width() != size.x || m_image->height() != size.y) {
+    m_image.reset();
+    m_image = std::make_unique<OffscreenTarget>(size.x, size.y, 0);
+  }
+  if (samples <= 1) {
+    m_msaa.reset();
+    m_msaaError.clear();
+  } else if (!m_msaa || m_msaa->width() != size.x || m_msaa->height() != size.y ||
+             m_msaa->samples() != samples) {
+    m_msaa.reset();
+    try {
+      m_msaa = std::make_unique<OffscreenTarget>(size.x, size.y, samples);
+      m_msaaError.clear();
+    } catch (const std::exception& e) {
+      m_msaaError = "MSAA " + std::to_string(samples) + "x: " + e.what() + "; drawing without it";
+    }
+  }
+}
+
+bool ViewportView::update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples) {
+  if (m_valid && size == m_size && samples == m_samples && renderer.scene() == m_scene && settings == m_drawn)
+    return false;
+  m_valid = false;
+  ensureTargets(size, samples);
+  if (m_msaa) {
+    m_msaa->bind();
+  } else {
+    m_image->bind();
+  }
+  try {
+    renderer.draw(settings, size.x, size.y);
+  } catch (...) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    throw;
+  }
+  if (m_msaa) {
+    m_image->bind();
+    GLint image = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &image);
+    m_msaa->blitTo(GLuint(image));  // resolved once here, not on every frame that shows it
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  m_drawn = settings;
+  m_size = size;
+  m_samples = samples;
+  m_scene = renderer.scene();
+  m_valid = true;
+  return true;
+}
+
+void ViewportView::present(glm::ivec2 windowSize) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, windowSize.x, windowSize.y);
+  glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (m_image) m_image->blitTo(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+ViewportSample ViewportView::sample(const Renderer& renderer, glm::ivec2 pixel) const {
+  ViewportSample s;
+  if (!m_valid || !m_image || pixel.x < 0 || pixel.y < 0 || pixel.x >= m_size.x || pixel.y >= m_size.y)
+    return s;
+  const int glY = m_size.y - 1 - pixel.y;
+  s.surface = renderer.sampleSurface(pixel.x, glY);
+  if (s.surface.hit) {
+    s.kind = ViewportSample::Surface;
+    return s;
+  }
+  if (m_msaa) {
+    // The multisampled depth is not resolved into the image: coverage is unknown here.
+    s.kind = ViewportSample::Unknown;
+    return s;
+  }
+  // One depth texel of the view's own target tells the background (cleared to 1) from a surface the
+  // renderer kept no targets for.
+  float depth = 1.0f;
+  m_image->bind();
+  glReadPixels(pixel.x, glY, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  s.kind = depth < 1.0f ? ViewportSample::Unknown : ViewportSample::Background;
+  return s;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,58 @@
+#pragma once
+// The editor's viewport image: drawn into an offscreen target of its own only when what the picture
+// depends on changed, and copied to the window every frame, so a frame caused by the UI alone costs a
+// blit under ImGui, not a rasterisation of the scene.
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+
+#include "offscreen.hpp"
+#include "renderer.hpp"
+#include "settings.hpp"
+
+namespace lightlab {
+
+/// What the viewport's last image shows at one pixel.
+struct ViewportSample {
+  enum Kind {
+    Background,  ///< nothing drawn there: no hit, and nothing to cast
+    Surface,     ///< the renderer's cached targets gave the point and its normal
+    Unknown,     ///< covered, but the last draw kept no per-pixel targets: the caller ray-casts
+  };
+  Kind kind = Background;
+  SurfaceSample surface;
+};
+
+/// The viewport's offscreen image and when it is redrawn.
+class ViewportView {
+ public:
+  /// Redraws the scene into the view's target if `settings`, the size, the MSAA samples or the scene
+  /// changed since the last draw, or after invalidate(). Returns true if it drew. Throws what the
+  /// renderer throws (the target stays marked stale, so the next frame tries again).
+  bool update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples);
+  /// The image shows `settings` (the camera included) as it stands.
+  bool current(const Settings& settings) const { return m_valid && settings == m_drawn; }
+  /// The next update redraws (another draw through the renderer replaced its cached targets).
+  void invalidate() { m_valid = false; }
+  /// Clears the window's framebuffer (`windowSize` pixels) and copies the last image to its bottom left.
+  void present(glm::ivec2 windowSize) const;
+  /// Pixel (x, y) of the image, rows top-down, in framebuffer pixels of the viewport.
+  ViewportSample sample(const Renderer& renderer, glm::ivec2 pixel) const;
+  /// The MSAA sample count in use (0 when off or refused), and why it was refused ("" if not).
+  int samples() const { return m_msaa ? m_msaa->samples() : 0; }
+  const std::string& msaaError() const { return m_msaaError; }
+
+ private:
+  void ensureTargets(glm::ivec2 size, int samples);
+
+  std::unique_ptr<OffscreenTarget> m_image;  ///< single-sample colour + depth: what the window shows
+  std::unique_ptr<OffscreenTarget> m_msaa;   ///< only while the settings ask for MSAA
+  std::string m_msaaError;
+  bool m_valid = false;
+  Settings m_drawn;
+  glm::ivec2 m_size{0};
+  int m_samples = -1;
+  const Scene* m_scene = nullptr;
+};
+
+}  // namespace lightlab
