@@ -31,6 +31,11 @@ void BackgroundLoad::run(LoadOptions options) {
       if (m_wake) m_wake();
     }
   };
+  options.onParsed = [this](const std::vector<ShadingNeeds>& needs) {
+    m_needs = needs;
+    m_parsed = true;
+    if (m_wake) m_wake();
+  };
   State result = State::Done;
   try {
     auto scene = std::make_unique<Scene>(loadScene(m_source, options));
@@ -67,6 +72,12 @@ std::unique_ptr<Scene> BackgroundLoad::takeScene() {
   if (m_thread.joinable()) m_thread.join();  // Done is set last: the worker is returning
   std::lock_guard<std::mutex> lock(m_mutex);
   return std::move(m_scene);
+}
+
+bool BackgroundLoad::takeShadingNeeds(std::vector<ShadingNeeds>& needs) {
+  if (!m_parsed.exchange(false)) return false;
+  needs = std::move(m_needs);
+  return true;
 }
 
 std::string BackgroundLoad::error() const {

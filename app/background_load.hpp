@@ -41,6 +41,9 @@ class BackgroundLoad {
   /// The worker has returned (its thread can be joined without waiting).
   bool finished() const { return m_finished.load(); }
   double seconds() const { return m_seconds; }  ///< how long loadScene took, once finished
+  /// What the file's meshes will need from the shader, once it is parsed (LoadOptions::onParsed), so the
+  /// GL thread can build those shaders while the rest loads. True once, with `needs` filled.
+  bool takeShadingNeeds(std::vector<ShadingNeeds>& needs);
 
  private:
   void run(LoadOptions options);
@@ -48,7 +51,8 @@ class BackgroundLoad {
   std::string m_source;
   std::function<void()> m_wake;
   std::atomic<State> m_state{State::Running};
-  std::atomic<bool> m_cancel{false}, m_finished{false};
+  std::atomic<bool> m_cancel{false}, m_finished{false}, m_parsed{false};
+  std::vector<ShadingNeeds> m_needs;  // written before m_parsed is set
   std::atomic<float> m_fraction{0.0f};
   mutable std::mutex m_mutex;  // guards the strings and the scene
   std::string m_stage = "reading", m_error;

@@ -112,6 +112,7 @@ void Editor::pollLoad() {
   if (!m_load) return;
   switch (m_load->state()) {
     case BackgroundLoad::State::Running:
+      prepareNextRenderer();
       return;
     case BackgroundLoad::State::Done: {
       std::unique_ptr<BackgroundLoad> load = std::move(m_load);
@@ -125,6 +126,7 @@ void Editor::pollLoad() {
     }
     case BackgroundLoad::State::Failed: {
       std::unique_ptr<BackgroundLoad> load = std::move(m_load);
+      m_nextRenderer.reset();
       m_recent.remove(load->source());
       if (m_scene) {
         setMessage(load->error() + " (the current scene is kept)", true);
@@ -141,7 +143,30 @@ void Editor::pollLoad() {
   }
 }
 
+// As lightlab-render does: the shaders the file calls for are compiled (and drawn once, where llvmpipe
+// makes machine code) on this thread while the worker still validates and converts, by a renderer of
+// its own, since preparing one drops its scene and the current one stays on screen meanwhile.
+void Editor::prepareNextRenderer() {
+  std::vector<ShadingNeeds> needs;
+  if (!m_load->takeShadingNeeds(needs)) return;
+  try {
+    const glm::ivec2 size = viewportPixels();
+    OffscreenTarget scratch(size.x, size.y, 0);
+    scratch.bind();
+    auto next = std::make_unique<Renderer>();
+    Settings s = m_settings;
+    s.output.background.a = 1.0f;
+    next->prepare(s, needs, size.x, size.y);
+    m_nextRenderer = std::move(next);
+  } catch (const std::exception& e) {
+    m_nextRenderer.reset();  // the first draw builds them instead
+    std::cerr << "lightlab: warning: shaders not prepared: " << e.what() << "\n";
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 void Editor::cancelLoad() {
+  m_nextRenderer.reset();
   if (!m_load) return;
   const std::string source = m_load->source();
   m_load->cancel();
@@ -152,6 +177,10 @@ void Editor::cancelLoad() {
 
 void Editor::adoptScene(std::unique_ptr<Scene> scene, const std::string& source) {
   if (!scene) return;
+  if (m_nextRenderer) {
+    m_retiredCounters = renderCounters();
+    m_renderer = std::move(m_nextRenderer);
+  }
   m_renderer->setScene(scene.get());  // uploaded by the next draw, on this (the GL) thread
   m_scene = std::move(scene);
   m_view.invalidate();
@@ -172,6 +201,18 @@ void Editor::adoptScene(std::unique_ptr<Scene> scene, const std::string& source)
     note += "\nwarning: " + w;
   }
   setMessage(note, false);
+}
+
+RenderCounters Editor::renderCounters() const {
+  const RenderCounters& c = m_renderer->stats().counters;
+  RenderCounters sum = m_retiredCounters;
+  sum.rasterizations += c.rasterizations;
+  sum.relightPasses += c.relightPasses;
+  sum.normalRecomputes += c.normalRecomputes;
+  sum.uploads += c.uploads;
+  sum.shaderCompiles += c.shaderCompiles;
+  sum.frames += c.frames;
+  return sum;
 }
 
 // While a load runs: its stage and progress over the viewport, and Cancel. The scene stays editable.

@@ -81,8 +81,9 @@ void Editor::afterPresent() {
                   "lightlab: first picture %.1f ms after the load started (loader %.1f ms)", ms,
                   m_loadSeconds * 1000.0);
     std::cerr << text << "\n";
-    UiMap::value("firstPictureMs", std::to_string(ms));
+    m_firstPictureMs = ms;
   }
+  if (m_firstPictureMs >= 0.0) UiMap::value("firstPictureMs", std::to_string(m_firstPictureMs));
   if (m_accuracy.measuring) {
     // Synchronous (about half a second on llvmpipe), once "measuring..." has been presented.
     if (m_accuracyWaitFrames > 0) {
@@ -374,7 +375,7 @@ void Editor::sidebar() {
   stats.normalsMs = m_normalsMs;
   stats.triangles = m_scene ? m_scene->triangleCount() : 0;
   stats.editor = m_counters;
-  stats.render = m_renderer->stats().counters;
+  stats.render = renderCounters();
   stats.glRenderer = m_glRenderer;
   statsLine(stats);
   ImGui::End();

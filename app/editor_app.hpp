@@ -98,6 +98,9 @@ class Editor : public CommandHost {
   /// The worker's news: progress, or the scene to upload and show, or why it failed.
   void pollLoad();
   void cancelLoad();
+  void prepareNextRenderer();
+  /// The renderers' counters since the editor started (replaced renderers included).
+  RenderCounters renderCounters() const;
   void loadProgressWindow();
   /// Shows a loaded scene: hands it to the renderer (which uploads at the next draw), frames it.
   void adoptScene(std::unique_ptr<Scene> scene, const std::string& source);
@@ -130,6 +133,9 @@ class Editor : public CommandHost {
 
   std::unique_ptr<Scene> m_scene;
   std::unique_ptr<Renderer> m_renderer;
+  /// The loading scene's renderer, its shaders built while the file loads; replaces m_renderer with it.
+  std::unique_ptr<Renderer> m_nextRenderer;
+  RenderCounters m_retiredCounters;  ///< what replaced renderers counted, so the stats line keeps adding
   Settings m_settings;
   OrbitCamera m_orbit;
   EditSession m_edits;
@@ -175,6 +181,7 @@ class Editor : public CommandHost {
   std::chrono::steady_clock::time_point m_loadStart;
   bool m_timeFirstPicture = false;  ///< report the time to the first picture after the next scene draw
   double m_loadSeconds = 0.0;
+  double m_firstPictureMs = -1.0;  ///< of the last load, for the GUI tests
 
   std::chrono::steady_clock::time_point m_frameStart;
   double m_frameMs = 0.0, m_normalsMs = 0.0;

@@ -54,7 +54,7 @@ class Display:
 class Editor:
     """One lightlab process on `display`, its config in out_dir/config, its UI map in out_dir."""
 
-    def __init__(self, lightlab, display, out_dir, args=(), name="editor"):
+    def __init__(self, lightlab, display, out_dir, args=(), name="editor", wait_loaded=True):
         self.out_dir = out_dir
         self.map_path = os.path.join(out_dir, name + "_ui.json")
         if os.path.exists(self.map_path):
@@ -73,6 +73,9 @@ class Editor:
                                      stdout=self.log, stderr=subprocess.STDOUT)
         self.wait_for(lambda: self.map() is not None, "the editor's first frame",
                       timeout=float(os.environ.get("LIGHTLAB_GUI_START_TIMEOUT", "60")))
+        if wait_loaded:  # the model loads on a worker thread; the map says "loading" meanwhile
+            self.wait_for(lambda: "loading" not in self.map()["values"], "the model to load",
+                          timeout=float(os.environ.get("LIGHTLAB_GUI_START_TIMEOUT", "60")))
         self.xdo("mousemove", 300, 700)  # onto the window, so keys go to it (there is no window manager)
         time.sleep(0.3)
 
