@@ -1,4 +1,6 @@
 // lightlab: the interactive editor (GLFW + Dear ImGui) for the seed's ambient + diffuse light.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -34,6 +36,11 @@ int runEditor(const lightlab::EditorOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // One malloc arena, as lightlab-render has: the load worker's freed file buffers are then reusable by
+  // the GL thread's vertex streams instead of faulting in fresh pages (see render_main.cpp).
+  mallopt(M_ARENA_MAX, 1);
+#endif
   lightlab::EditorOptions options;
   CLI::App app{"LightLab editor: tune the seed's directional light (ambient + diffuse) on a model."};
   app.set_version_flag("--version", std::string("lightlab ") + LIGHTLAB_VERSION);
