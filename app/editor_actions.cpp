@@ -228,14 +228,19 @@ void Editor::loadProgressWindow() {
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
   const std::string stage = m_load->stage();
   ImGui::TextUnformatted(("Loading " + m_load->source()).c_str());
-  char overlay[64];
-  std::snprintf(overlay, sizeof overlay, "%s  %.0f%%", stage.c_str(), m_load->fraction() * 100.0f);
+  // The seconds so far, so a stage that reports no fraction still shows the load is alive.
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - m_loadStart).count();
+  char overlay[96];
+  std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.1f s", stage.c_str(), m_load->fraction() * 100.0f,
+                seconds);
   ImGui::ProgressBar(m_load->fraction(), ImVec2(width - 90.0f, 0.0f), overlay);
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel##load");
   UiMap::item("loadCancel");
   UiMap::value("loading", m_load->source() + " | " + stage + " | " + std::to_string(m_load->fraction()));
   ImGui::End();
+  m_window.frameWithin(0.25);  // the seconds tick on while the loader is quiet
   if (cancel) cancelLoad();
 }
 

@@ -121,6 +121,9 @@ bool EditorWindow::shouldClose() const {
 bool EditorWindow::waitForFrame() {
   if (m_framesToDraw > 0 || m_queue.pending()) {
     glfwPollEvents();
+  } else if (m_frameWithin > 0.0) {
+    glfwWaitEventsTimeout(m_frameWithin);
+    m_framesToDraw = std::max(m_framesToDraw, 1);
   } else if (ImGui::GetIO().WantTextInput) {
     // A text field is being edited: wake twice a second for its cursor blink, nothing more.
     glfwWaitEventsTimeout(0.5);
@@ -130,6 +133,7 @@ bool EditorWindow::waitForFrame() {
   }
   if (m_queue.pending()) requestFrames(1);  // events still wait for their frame
   if (m_woken.exchange(false)) requestFrames(1);
+  m_frameWithin = 0.0;
   if (m_framesToDraw <= 0) return false;
   --m_framesToDraw;
   return true;
@@ -199,6 +203,10 @@ void EditorWindow::abandonFrame() {
 
 void EditorWindow::requestFrames(int frames) {
   m_framesToDraw = std::max(m_framesToDraw, frames);
+}
+
+void EditorWindow::frameWithin(double seconds) {
+  m_frameWithin = m_frameWithin > 0.0 ? std::min(m_frameWithin, seconds) : seconds;
 }
 
 void EditorWindow::wake() {

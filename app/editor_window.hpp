@@ -44,6 +44,8 @@ class EditorWindow {
   void requestFrames(int frames);
   /// From any thread: wakes the loop for one frame (a worker has news for the UI).
   void wake();
+  /// Draw one frame within `seconds` even without input (a clock on screen); asked again each frame.
+  void frameWithin(double seconds);
 
   glm::ivec2 windowSize() const;  ///< in window (ImGui) units
   glm::ivec2 framebufferSize() const;
@@ -77,6 +79,7 @@ class EditorWindow {
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
   std::atomic<bool> m_woken{false};
+  double m_frameWithin = 0.0;  ///< seconds; 0 for none
 };
 
 }  // namespace lightlab

@@ -79,3 +79,7 @@ if(LIGHTLAB_BUILD_EDITOR)
   add_subdirectory(ui)
   add_subdirectory(gui)
 endif()
+
+# The editor's viewport image is plain GL over the renderer: tested headless, without a window.
+target_sources(viewport_view_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/app/viewport_view.cpp)
+target_include_directories(viewport_view_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/app)

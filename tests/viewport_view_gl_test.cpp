@@ -1,0 +1,95 @@
+// The editor's viewport image (app/viewport_view.*): redrawn only when what the picture depends on
+// changed, and read back one pixel at a time for picking, with the rows the right way up.
+#include <gtest/gtest.h>
+
+#include "gl.hpp"
+#include "gl_test_util.hpp"
+#include "viewport_view.hpp"
+
+namespace lightlab {
+namespace {
+
+constexpr int kW = 64, kH = 48;
+
+// A quad at z = 0 spanning x in [-1, 1], y in [0.2, 1]: seen from (0, 0, 3), it covers part of the
+// picture's upper half only, so a flipped row order reads background where the quad is.
+Scene upperQuad() {
+  Scene scene;
+  Mesh mesh;
+  mesh.positions = {{-1.0f, 0.2f, 0.0f}, {1.0f, 0.2f, 0.0f}, {1.0f, 1.0f, 0.0f}, {-1.0f, 1.0f, 0.0f}};
+  mesh.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  mesh.material = 0;
+  scene.materials.push_back(Material{});
+  scene.meshes.push_back(mesh);
+  scene.instances.push_back({0, glm::mat4(1.0f)});
+  scene.bounds = computeWorldBounds(scene);
+  scene.source = "test:upper-quad";
+  return scene;
+}
+
+Settings fixedCamera() {
+  Settings s;
+  s.camera.automatic = false;  // eye (0, 0, 3) looking at the origin
+  s.output.width = kW;
+  s.output.height = kH;
+  s.output.background.a = 1.0f;
+  return s;
+}
+
+TEST(ViewportView, RedrawsOnlyWhenThePictureWouldChange) {
+  test::ensureContext();
+  const Scene scene = upperQuad();
+  Renderer renderer;
+  renderer.setScene(&scene);
+  ViewportView view;
+  Settings s = fixedCamera();
+  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0));   // first picture
+  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0));  // a UI-only frame: nothing changed
+  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0));
+  s.light.ambientIntensity = 0.3f;
+  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0));  // the light
+  s.camera.eye = glm::vec3(0.1f, 0.0f, 3.0f);
+  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0));  // the camera
+  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0));
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // the size
+  EXPECT_TRUE(view.current(s));
+  const Scene other = upperQuad();
+  renderer.setScene(&other);
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // the scene
+  view.invalidate();
+  EXPECT_FALSE(view.current(s));
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // another draw replaced the targets
+  s.arrows.show = true;
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // an overlay
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+TEST(ViewportView, SamplesTellTheBackgroundFromTheSurfaceTopDown) {
+  test::ensureContext();
+  const Scene scene = upperQuad();
+  Renderer renderer;
+  renderer.setScene(&scene);
+  ViewportView view;
+  const Settings s = fixedCamera();
+  ASSERT_TRUE(view.update(renderer, s, {kW, kH}, 0));
+  // y = 0.6 at z = 0 from 3 units away under a 45-degree vertical field: tan(22.5) * 3 = 1.243 per half
+  // height, so the quad's middle row is 0.6 / 1.243 = 48% of the half height above the centre.
+  const int quadRow = int(kH * 0.5f * (1.0f - 0.6f / 1.2426f));
+  const int belowRow = int(kH * 0.75f);
+  const ViewportSample on = view.sample(renderer, {kW / 2, quadRow});
+  const ViewportSample off = view.sample(renderer, {kW / 2, belowRow});
+  EXPECT_NE(on.kind, ViewportSample::Background) << "row " << quadRow;
+  EXPECT_EQ(off.kind, ViewportSample::Background) << "row " << belowRow;
+  if (on.kind == ViewportSample::Surface) {  // where the renderer keeps per-pixel targets
+    EXPECT_NEAR(on.surface.position.z, 0.0f, 1e-3f);
+    EXPECT_NEAR(on.surface.position.y, 0.6f, 0.06f);
+    EXPECT_NEAR(on.surface.normal.z, 1.0f, 1e-3f);
+  }
+  EXPECT_EQ(view.sample(renderer, {-1, quadRow}).kind, ViewportSample::Background);  // outside the image
+  EXPECT_EQ(view.sample(renderer, {kW, quadRow}).kind, ViewportSample::Background);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace
+}  // namespace lightlab
