@@ -215,7 +215,8 @@ SurfaceHit Editor::pickAt(glm::vec2 mouse, bool needTriangle) {
     const glm::vec2 scale = m_window.pixelScale();
     const ViewportSample sample = m_view.sample(*m_renderer, glm::ivec2(glm::floor(local * scale)));
     if (sample.kind == ViewportSample::Background) return {};
-    if (sample.kind == ViewportSample::Surface && !needTriangle) {
+    const bool located = sample.kind == ViewportSample::Surface || sample.kind == ViewportSample::Depth;
+    if (located && !needTriangle) {
       SurfaceHit hit;
       hit.hit = true;
       hit.position = sample.surface.position;
@@ -223,8 +224,8 @@ SurfaceHit Editor::pickAt(glm::vec2 mouse, bool needTriangle) {
       return hit;
     }
   }
-  // The probe needs the triangle (its texture coordinates, colours and corners), which the cached
-  // targets do not keep; so does a pixel the last draw kept no targets for.
+  // The probe needs the triangle (its texture coordinates, colours and corners), which neither the
+  // cached targets nor the depth keep; a multisampled image without targets cannot say either.
   return pickSurface(ray, *m_scene, shadedSource());
 }
 

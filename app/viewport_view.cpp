@@ -1,5 +1,7 @@
 #include "viewport_view.hpp"
 
+#include <cmath>
+
 #include "gl.hpp"
 
 namespace lightlab {
@@ -85,7 +87,15 @@ ViewportSample ViewportView::sample(const Renderer& renderer, glm::ivec2 pixel) 
   m_image->bind();
   glReadPixels(pixel.x, glY, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  s.kind = depth < 1.0f ? ViewportSample::Unknown : ViewportSample::Background;
+  if (depth >= 1.0f) return s;
+  // Unprojected through the last draw's clip matrix, in double as the renderer composed it.
+  const CameraMatrices& cam = renderer.camera();
+  const glm::dvec4 ndc(2.0 * (pixel.x + 0.5) / m_size.x - 1.0, 2.0 * (glY + 0.5) / m_size.y - 1.0,
+                       2.0 * double(depth) - 1.0, 1.0);
+  const glm::dvec4 world = glm::inverse(cam.viewProj) * ndc;
+  if (!(std::abs(world.w) > 0.0)) return s;
+  s.kind = ViewportSample::Depth;
+  s.surface.position = glm::vec3(glm::dvec3(world) / world.w);
   return s;
 }
 

@@ -17,10 +17,11 @@ struct ViewportSample {
   enum Kind {
     Background,  ///< nothing drawn there: no hit, and nothing to cast
     Surface,     ///< the renderer's cached targets gave the point and its normal
-    Unknown,     ///< covered, but the last draw kept no per-pixel targets: the caller ray-casts
+    Depth,       ///< no cached targets: the point from the image's depth buffer, no normal
+    Unknown,     ///< multisampled, no targets: the image cannot tell; the caller ray-casts
   };
   Kind kind = Background;
-  SurfaceSample surface;
+  SurfaceSample surface;  ///< position set for Surface and Depth, normal for Surface only
 };
 
 /// The viewport's offscreen image and when it is redrawn.

@@ -81,9 +81,16 @@ TEST(ViewportView, SamplesTellTheBackgroundFromTheSurfaceTopDown) {
   const ViewportSample off = view.sample(renderer, {kW / 2, belowRow});
   EXPECT_NE(on.kind, ViewportSample::Background) << "row " << quadRow;
   EXPECT_EQ(off.kind, ViewportSample::Background) << "row " << belowRow;
-  if (on.kind == ViewportSample::Surface) {  // where the renderer keeps per-pixel targets
-    EXPECT_NEAR(on.surface.position.z, 0.0f, 1e-3f);
-    EXPECT_NEAR(on.surface.position.y, 0.6f, 0.06f);
+  // Either the renderer's targets or the image's own depth locate the point on the quad.
+  ASSERT_TRUE(on.kind == ViewportSample::Surface || on.kind == ViewportSample::Depth);
+  EXPECT_NEAR(on.surface.position.z, 0.0f, 1e-3f);
+  EXPECT_NEAR(on.surface.position.y, 0.6f, 0.06f);
+  // The pixel's centre, 1/4 of the width right of the centre column: x = 0.25 * aspect * 1.2426 * 2.
+  const ViewportSample right = view.sample(renderer, {kW / 2 + kW / 8, quadRow});
+  ASSERT_NE(right.kind, ViewportSample::Background);
+  const float pixelX = (2.0f * (kW / 2 + kW / 8 + 0.5f) / kW - 1.0f) * 1.2426f * float(kW) / kH;
+  EXPECT_NEAR(right.surface.position.x, pixelX, 1e-3f);
+  if (on.kind == ViewportSample::Surface) {
     EXPECT_NEAR(on.surface.normal.z, 1.0f, 1e-3f);
   }
   EXPECT_EQ(view.sample(renderer, {-1, quadRow}).kind, ViewportSample::Background);  // outside the image
