@@ -156,6 +156,7 @@ void Editor::updateProbe() {
   // Cast only when what decides the hit changed; the light alone only re-evaluates the shading.
   if (mouse != m_probeMouse || !(m_settings.camera == m_probeCamera) ||
       m_settings.normals != m_probeNormals || m_probeScene != m_scene.get()) {
+    if (m_settings.normals != m_probeNormals || m_probeScene != m_scene.get()) m_locator.reset();
     m_hit = pickAt(mouse, true);
     m_probeMouse = mouse;
     m_probeCamera = m_settings.camera;
@@ -223,9 +224,15 @@ SurfaceHit Editor::pickAt(glm::vec2 mouse, bool needTriangle) {
       hit.distance = glm::dot(sample.surface.position - ray.origin, ray.direction);
       return hit;
     }
+    // The probe needs the triangle (its texture coordinates, colours and corners): the ray is tested
+    // against the triangles around the image's point only.
+    if (located) {
+      const SurfaceHit hit = m_locator.locate(ray, sample.surface.position, *m_scene, shadedSource());
+      if (hit.hit) return hit;
+    }
   }
-  // The probe needs the triangle (its texture coordinates, colours and corners), which neither the
-  // cached targets nor the depth keep; a multisampled image without targets cannot say either.
+  // A multisampled image without cached targets, a camera that moved since the image, or a point the
+  // grid does not place (an arrow's pixel): the full cast.
   return pickSurface(ray, *m_scene, shadedSource());
 }
 

@@ -17,6 +17,7 @@
 #include "orbit_camera.hpp"
 #include "panels.hpp"
 #include "probe.hpp"
+#include "probe_locator.hpp"
 #include "renderer.hpp"
 #include "session_recovery.hpp"
 #include "viewport_input.hpp"
@@ -161,6 +162,7 @@ class Editor : public CommandHost {
   CameraSettings m_probeCamera;
   NormalSettings m_probeNormals;
   const Scene* m_probeScene = nullptr;
+  ProbeLocator m_locator;  ///< the probed triangle from the image's point, not a cast over every triangle
 
   // Accuracy & cost: measured on request, after the frame that shows "measuring..." is on screen.
   AccuracyPanelState m_accuracy;

@@ -9,6 +9,7 @@ add_library(lightlab_ui STATIC
   edit_state.cpp
   editor_files.cpp
   frame_stats.cpp
+  probe_locator.cpp
   gizmo.cpp
   input_trickle.cpp
   orbit_camera.cpp

@@ -9,6 +9,7 @@ add_executable(ui_logic_test
   input_trickle_test.cpp
   editor_files_test.cpp
   orbit_camera_test.cpp
+  probe_locator_test.cpp
   probe_test.cpp
   session_recovery_test.cpp
   undo_history_test.cpp
