@@ -5,84 +5,154 @@
 
 namespace lightlab {
 
+namespace {
+std::atomic<int> g_detached{0};
+constexpr auto kJoinWait = std::chrono::seconds(1);
+}  // namespace
+
+struct BackgroundLoad::Shared {
+  std::string source;
+  std::atomic<State> state{State::Running};
+  std::atomic<bool> cancel{false}, finished{false}, parsed{false}, detached{false};
+  std::atomic<float> fraction{0.0f};
+  std::mutex mutex;  // guards the strings, the scene, the needs and the time
+  std::string stage = "reading", error;
+  std::unique_ptr<Scene> scene;
+  std::vector<ShadingNeeds> needs;
+  double seconds = 0.0;
+  std::mutex wakeMutex;  // guards wake, which the owner clears when it lets the worker go
+  std::function<void()> wake;
+
+  void notify() {
+    std::lock_guard<std::mutex> lock(wakeMutex);
+    if (wake) wake();
+  }
+};
+
 BackgroundLoad::BackgroundLoad(std::string source, LoadOptions options, std::function<void()> wake)
-    : m_source(std::move(source)), m_wake(std::move(wake)) {
-  m_thread = std::thread([this, options = std::move(options)]() mutable { run(std::move(options)); });
+    : m_source(source), m_shared(std::make_shared<Shared>()) {
+  m_shared->source = std::move(source);
+  m_shared->wake = std::move(wake);
+  m_thread = std::thread(
+      [shared = m_shared, options = std::move(options)]() mutable { run(shared, std::move(options)); });
 }
 
 BackgroundLoad::~BackgroundLoad() {
-  m_cancel = true;
-  if (m_thread.joinable()) m_thread.join();
+  cancel();
+  const auto deadline = std::chrono::steady_clock::now() + kJoinWait;
+  while (!m_shared->finished && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  if (!m_thread.joinable()) return;
+  if (m_shared->finished) {
+    m_thread.join();
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(m_shared->wakeMutex);
+    m_shared->wake = nullptr;  // the window it woke is going away
+  }
+  ++g_detached;
+  m_shared->detached = true;
+  m_thread.detach();
 }
 
-void BackgroundLoad::run(LoadOptions options) {
+int BackgroundLoad::detachedWorkers() {
+  return g_detached.load();
+}
+
+void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions options) {
+  Shared& s = *shared;
   const auto start = std::chrono::steady_clock::now();
-  options.cancel = &m_cancel;
+  options.cancel = &s.cancel;
   // Progress wakes the UI only when the bar would move a visible step, not on every report.
   float lastWoken = -1.0f;
-  options.onProgress = [this, &lastWoken](float fraction, const char* stage) {
+  options.onProgress = [&s, &lastWoken](float fraction, const char* stage) {
     {
-      std::lock_guard<std::mutex> lock(m_mutex);
-      m_stage = stage ? stage : "";
+      std::lock_guard<std::mutex> lock(s.mutex);
+      s.stage = stage ? stage : "";
     }
-    m_fraction = std::clamp(fraction, 0.0f, 1.0f);
+    s.fraction = std::clamp(fraction, 0.0f, 1.0f);
     if (fraction - lastWoken >= 0.01f) {
       lastWoken = fraction;
-      if (m_wake) m_wake();
+      s.notify();
     }
   };
-  options.onParsed = [this](const std::vector<ShadingNeeds>& needs) {
-    m_needs = needs;
-    m_parsed = true;
-    if (m_wake) m_wake();
+  options.onParsed = [&s](const std::vector<ShadingNeeds>& needs) {
+    {
+      std::lock_guard<std::mutex> lock(s.mutex);
+      s.needs = needs;
+    }
+    s.parsed = true;
+    s.notify();
   };
   State result = State::Done;
   try {
-    auto scene = std::make_unique<Scene>(loadScene(m_source, options));
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_scene = std::move(scene);
+    auto scene = std::make_unique<Scene>(loadScene(s.source, options));
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.scene = std::move(scene);
   } catch (const LoadCancelled&) {
     result = State::Cancelled;
   } catch (const std::exception& e) {
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_error = e.what();
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.error = e.what();
     result = State::Failed;
   }
-  m_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   // A cancel that came too late for the loader to notice still wins.
   State running = State::Running;
-  m_state.compare_exchange_strong(running, result);
-  m_finished = true;
-  if (m_wake) m_wake();
+  s.state.compare_exchange_strong(running, result);
+  s.notify();
+  if (s.detached) --g_detached;
+  s.finished = true;  // last: the owner may join or drop its share from here on
+}
+
+BackgroundLoad::State BackgroundLoad::state() const {
+  return m_shared->state.load();
+}
+
+float BackgroundLoad::fraction() const {
+  return m_shared->fraction.load();
+}
+
+bool BackgroundLoad::finished() const {
+  return m_shared->finished.load();
 }
 
 std::string BackgroundLoad::stage() const {
-  std::lock_guard<std::mutex> lock(m_mutex);
-  return m_stage;
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return m_shared->stage;
 }
 
 void BackgroundLoad::cancel() {
-  m_cancel = true;
+  m_shared->cancel = true;
   State running = State::Running;
-  m_state.compare_exchange_strong(running, State::Cancelled);
+  m_shared->state.compare_exchange_strong(running, State::Cancelled);
 }
 
 std::unique_ptr<Scene> BackgroundLoad::takeScene() {
-  if (m_state.load() != State::Done) return nullptr;
-  if (m_thread.joinable()) m_thread.join();  // Done is set last: the worker is returning
-  std::lock_guard<std::mutex> lock(m_mutex);
-  return std::move(m_scene);
-}
-
-bool BackgroundLoad::takeShadingNeeds(std::vector<ShadingNeeds>& needs) {
-  if (!m_parsed.exchange(false)) return false;
-  needs = std::move(m_needs);
-  return true;
+  if (m_shared->state.load() != State::Done) return nullptr;
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return std::move(m_shared->scene);
 }
 
 std::string BackgroundLoad::error() const {
-  std::lock_guard<std::mutex> lock(m_mutex);
-  return m_error;
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return m_shared->error;
+}
+
+double BackgroundLoad::seconds() const {
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return m_shared->seconds;
+}
+
+bool BackgroundLoad::takeShadingNeeds(std::vector<ShadingNeeds>& needs) {
+  if (!m_shared->parsed.exchange(false)) return false;
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  needs = std::move(m_shared->needs);
+  return true;
 }
 
 void LoadReaper::add(std::unique_ptr<BackgroundLoad> load) {

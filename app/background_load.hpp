@@ -23,15 +23,16 @@ class BackgroundLoad {
   /// Starts loading `source` on a new thread. `wake` is called from that thread when there is news
   /// (progress, the end), so a sleeping frame loop can look; it must be thread-safe.
   BackgroundLoad(std::string source, LoadOptions options, std::function<void()> wake);
-  /// Cancels and waits for the worker (only at exit: the editor keeps cancelled loads in the reaper).
+  /// Cancels; joins the worker if it ends within a second, else lets it go (it then wakes no one, and
+  /// detachedWorkers() counts it until it returns), so quitting never waits on a long parse.
   ~BackgroundLoad();
   BackgroundLoad(const BackgroundLoad&) = delete;
   BackgroundLoad& operator=(const BackgroundLoad&) = delete;
 
   const std::string& source() const { return m_source; }
-  State state() const { return m_state.load(); }
+  State state() const;
   /// The loader's fraction (0..1) and stage, as last reported.
-  float fraction() const { return m_fraction.load(); }
+  float fraction() const;
   std::string stage() const;
   /// Asks the worker to stop; the state reads Cancelled from now on.
   void cancel();
@@ -39,26 +40,22 @@ class BackgroundLoad {
   std::unique_ptr<Scene> takeScene();
   std::string error() const;
   /// The worker has returned (its thread can be joined without waiting).
-  bool finished() const { return m_finished.load(); }
-  double seconds() const { return m_seconds; }  ///< how long loadScene took, once finished
+  bool finished() const;
+  double seconds() const;  ///< how long loadScene took, once finished
   /// What the file's meshes will need from the shader, once it is parsed (LoadOptions::onParsed), so the
   /// GL thread can build those shaders while the rest loads. True once, with `needs` filled.
   bool takeShadingNeeds(std::vector<ShadingNeeds>& needs);
+  /// Workers let go by a destructor that are still running: the process must then end with _Exit,
+  /// not by running static destructors under them.
+  static int detachedWorkers();
 
  private:
-  void run(LoadOptions options);
+  struct Shared;  // what the worker and the owner share; the worker keeps it alive
+  static void run(const std::shared_ptr<Shared>& shared, LoadOptions options);
 
   std::string m_source;
-  std::function<void()> m_wake;
-  std::atomic<State> m_state{State::Running};
-  std::atomic<bool> m_cancel{false}, m_finished{false}, m_parsed{false};
-  std::vector<ShadingNeeds> m_needs;  // written before m_parsed is set
-  std::atomic<float> m_fraction{0.0f};
-  mutable std::mutex m_mutex;  // guards the strings and the scene
-  std::string m_stage = "reading", m_error;
-  std::unique_ptr<Scene> m_scene;
-  double m_seconds = 0.0;
-  std::thread m_thread;  // last: started once everything it uses exists
+  std::shared_ptr<Shared> m_shared;
+  std::thread m_thread;
 };
 
 /// Cancelled loads whose workers are still running, joined as they finish (and at exit).

@@ -2,9 +2,12 @@
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 
+#include "background_load.hpp"
 #include "editor_app.hpp"
 #include "editor_files.hpp"
 #include "editor_window.hpp"
@@ -59,5 +62,12 @@ int main(int argc, char** argv) {
     std::cerr << "lightlab: error: --size: expected WxH, e.g. 1280x800 (got '" << size << "')\n";
     return 2;
   }
-  return runEditor(options);
+  const int rc = runEditor(options);
+  if (lightlab::BackgroundLoad::detachedWorkers() > 0) {
+    // A load that could not be cancelled is still running: end without static destructors under it
+    // (the settings, layout and recent files are written by now).
+    std::fflush(nullptr);
+    std::_Exit(rc);
+  }
+  return rc;
 }
