@@ -192,11 +192,15 @@ std::string usageProblem(const std::string& model, const std::string& output, bo
 }
 
 std::string statsJson(const std::map<std::string, double>& ms, std::size_t triangles,
-                      std::size_t fallbackNormals, const std::string& renderer) {
+                      std::size_t fallbackNormals, const RenderCounters& c, const std::string& renderer) {
   std::ostringstream out;
   out << "{";
   for (const auto& [name, value] : ms) out << "\"" << name << "_ms\": " << value << ", ";
   out << "\"triangles\": " << triangles << ", \"fallback_normals\": " << fallbackNormals
+      << ", \"counters\": {\"rasterizations\": " << c.rasterizations
+      << ", \"relight_passes\": " << c.relightPasses << ", \"normal_recomputes\": " << c.normalRecomputes
+      << ", \"uploads\": " << c.uploads << ", \"shader_compiles\": " << c.shaderCompiles
+      << ", \"frames\": " << c.frames << "}"
       << ", \"renderer\": \"" << renderer << "\"}\n";
   return out.str();
 }
@@ -258,7 +262,8 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
     }
     ms["total"] = msSince(processStart);
     if (job.stats)
-      std::cout << statsJson(ms, ts.triangles, ts.fallbackNormals, Renderer::glRendererName());
+      std::cout << statsJson(ms, ts.triangles, ts.fallbackNormals, renderer.stats().counters,
+                             Renderer::glRendererName());
     else
       // With --accuracy, stdout holds only JSON so a script can parse it.
       (job.accuracy ? std::cerr : std::cout)

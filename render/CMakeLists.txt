@@ -30,7 +30,9 @@ add_library(lightlab_render STATIC
   normals/weld.cpp
   offscreen.cpp
   png_io.cpp
+  relight.cpp
   renderer.cpp
+  renderer_gpu.cpp
   scene.cpp
   quote.cpp
   scene_source.cpp

@@ -150,7 +150,8 @@ void measureShading(Renderer& renderer, const Settings& base, const AccuracyOpti
   s.shading = Shading::Vertex;
   const Timed vertex = timeFrames(renderer, s, target, options.frames, false);
 
-  AccuracyChoice f{"fragment", base.shading == Shading::Fragment, true, {}, fragment.ms, "", {}, 0.0, 0.0, {}};
+  AccuracyChoice f{"fragment", base.shading == Shading::Fragment, true, {}, fragment.ms, "", {}, 0.0, 0.0,
+                   {}};
   f.error = pixelDifference(fragment.pixels, fragment.pixels, mask);
   AccuracyChoice v{"vertex", base.shading == Shading::Vertex, false, {}, vertex.ms, "", {}, 0.0, 0.0, {}};
   v.error = pixelDifference(vertex.pixels, fragment.pixels, mask);
@@ -255,8 +256,9 @@ void measureMsaa(Renderer& renderer, const Settings& base, const AccuracyOptions
 void measureRenders(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
                     AccuracyReport& report) {
   const GlStateGuard guard;
-  // A renderer of its own: the caller's caches and uploads stay as they were.
-  Renderer renderer(RendererOptions{false});
+  // A renderer of its own: the caller's caches and uploads stay as they were. Every frame drawn in
+  // full (no relight): the cost measured is a frame's rasterisation.
+  Renderer renderer(RendererOptions{false, false});
   renderer.setScene(&scene);
   Settings s = settings;
   s.arrows.show = false;  // the arrows are lines over the surface, not part of its shading

@@ -1,122 +1,34 @@
 #include "renderer.hpp"
 
-#include <stb/stb_image_resize.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "lightlab/lightlab_shaders.hpp"
+#include "relight.hpp"
+#include "renderer_gpu.hpp"
 #include "shader_program.hpp"
 #include "unit_vector.hpp"
 
 namespace lightlab {
 namespace {
 
+using namespace detail;
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Vertex attribute locations, as in the seed's shaders (colour added after them).
-enum Attribute : GLuint { kPosition = 0, kTexCoord = 1, kNormal = 2, kColor = 3 };
-
-// The normal settings that actually decide a mesh's streams: File mode ignores weighting, weld and
-// crease (so changing them there recomputes nothing), and a mesh without normals smooths instead.
-NormalSettings effectiveNormalSettings(const Mesh& mesh, NormalSettings s) {
-  if (s.mode == NormalMode::File && mesh.normals.empty()) s.mode = NormalMode::Vertex;
-  if (s.mode == NormalMode::File || s.mode == NormalMode::Face) {
-    s.weighting = Weighting::Uniform;
-    s.weld = false;
-    s.creaseDeg = 180.0f;
-  }
-  return s;
-}
-
-// One bit per shader feature; a scene only pays for the features it uses.
-struct Variant {
-  bool vertexShading = false;
-  bool texture = false;
-  bool color = false;
-  bool doubleSided = false;
-  bool srgb = false;
-  ViewMode view = ViewMode::Combined;
-  static Variant of(const ShadingNeeds& needs, const Settings& settings) {
-    Variant v;
-    v.vertexShading = settings.shading == Shading::Vertex;
-    // Only the views that show the surface colour sample the texture.
-    v.texture = needs.texture && (settings.view == ViewMode::Combined || settings.view == ViewMode::Ambient ||
-                                  settings.view == ViewMode::Diffuse);
-    v.color = needs.color;
-    v.doubleSided = needs.doubleSided;
-    v.srgb = settings.output.srgb;
-    v.view = settings.view;
-    return v;
-  }
-  unsigned key() const {
-    return unsigned(vertexShading) | unsigned(texture) << 1 | unsigned(color) << 2 |
-           unsigned(doubleSided) << 3 | unsigned(srgb) << 4 | unsigned(view) << 5;
-  }
-  std::string defines() const {
-    // The VIEW_* values VIEW_MODE is compared with are ViewMode's, defined in lighting_common.glsl.
-    std::string d = "#define VIEW_MODE " + std::to_string(int(view)) + "\n";
-    if (vertexShading) d += "#define SHADING_VERTEX 1\n";
-    if (texture) d += "#define HAS_TEXTURE 1\n";
-    if (color) d += "#define HAS_COLOR 1\n";
-    if (doubleSided) d += "#define DOUBLE_SIDED 1\n";
-    if (srgb) d += "#define SRGB_OUTPUT 1\n";
-    return d;
-  }
-};
-
-const Material& materialOf(const Scene& scene, const Mesh& mesh) {
-  static const Material kDefaultMaterial;
-  return mesh.material >= 0 && std::size_t(mesh.material) < scene.materials.size()
-             ? scene.materials[std::size_t(mesh.material)]
-             : kDefaultMaterial;
-}
-
-ShadingNeeds shadingNeeds(const Scene& scene, const Mesh& mesh) {
-  const Material& material = materialOf(scene, mesh);
-  ShadingNeeds needs;
-  needs.texture = material.baseColorTexture >= 0 &&
-                  std::size_t(material.baseColorTexture) < scene.images.size() && !mesh.texcoords.empty();
-  needs.color = !mesh.colors.empty();
-  needs.doubleSided = material.doubleSided;
-  return needs;
-}
-
-struct GpuMesh {
-  bool built = false;
-  NormalSettings key;
-  ShadedMesh shaded;  ///< the CPU copy; emptied after upload unless RendererOptions::keepCpuStreams
-  GLsizei indexCount = 0;
-  std::size_t fallbackNormals = 0;  ///< the shaded mesh's, kept when its CPU copy is released
-  ShadingNeeds needs;
-  gl::VertexArray vao;
-  gl::Buffer vertices, colors, indices;
-};
-
-struct GpuTexture {
-  bool uploaded = false;
-  bool srgb = false;
-  gl::Texture texture;
-};
-
-// A lighting variant with its uniform locations, looked up once when it is built (not per draw).
-struct LightingProgram {
-  std::unique_ptr<ShaderProgram> program;
-  GLint wvp = -1, normalMatrix = -1, baseColor = -1, lightColor = -1, ambient = -1, diffuse = -1,
-        direction = -1;
-};
+constexpr glm::vec3 kWireframeColor{0.1f, 0.8f, 1.0f};
 
 struct ArrowKey {
   bool valid = false;
   float length = 0.0f;
   NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
+  NormalSettings normals;
   bool operator==(const ArrowKey& o) const {
-    return valid == o.valid && length == o.length && normalMatrix == o.normalMatrix;
+    return valid == o.valid && length == o.length && normalMatrix == o.normalMatrix && normals == o.normals;
   }
 };
 
@@ -149,6 +61,23 @@ glm::mat4 windowToClip(const FrameWindow* window, int width, int height) {
   return m;
 }
 
+// Everything a rasterisation's per-pixel targets depend on; a light-only change alters none of it.
+struct TargetsKey {
+  glm::mat4 view{1.0f}, proj{1.0f}, toWindow{1.0f};
+  glm::dmat4 viewProj{1.0};
+  glm::ivec4 viewport{0};
+  int width = 0, height = 0;
+  NormalSettings normals;
+  NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
+  bool srgb = false;
+  glm::vec4 background{0.0f};
+  bool operator==(const TargetsKey& o) const {
+    return view == o.view && proj == o.proj && toWindow == o.toWindow && viewProj == o.viewProj &&
+           viewport == o.viewport && width == o.width && height == o.height && normals == o.normals &&
+           normalMatrix == o.normalMatrix && srgb == o.srgb && background == o.background;
+  }
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -160,101 +89,33 @@ struct Renderer::Impl {
   gl::Buffer arrowBuffer;
   GLsizei arrowVertices = 0;
   ArrowKey arrowKey;
+  RenderCounters counters;
+  RelightTargets targets;
+  std::unique_ptr<RelightPass> relight;
+  bool targetsValid = false;
+  bool targetsHaveNormals = false;
+  TargetsKey targetsKey;
+  // The scene pass's viewport and clip map of the last draw, for the overlays and sampleSurface.
+  glm::ivec4 viewport{0};
+  glm::mat4 toWindow{1.0f};
 
   LightingProgram& program(const Variant& v, RenderStats& stats) {
     LightingProgram& slot = programs[v.key()];
     if (!slot.program) {
       ++stats.programsBuilt;
-      slot.program = std::make_unique<ShaderProgram>(
-          std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_vert},
-          std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_lighting_frag},
-          v.defines());
-      ShaderProgram& p = *slot.program;
-      p.use();
-      glUniform1i(p.uniform("gSampler"), 0);
-      slot.wvp = p.uniform("gWVP");
-      slot.normalMatrix = p.uniform("gNormalMatrix");
-      slot.baseColor = p.uniform("gBaseColorFactor");
-      slot.lightColor = p.uniform("gDirectionalLight.Color");
-      slot.ambient = p.uniform("gDirectionalLight.AmbientIntensity");
-      slot.diffuse = p.uniform("gDirectionalLight.DiffuseIntensity");
-      slot.direction = p.uniform("gDirectionalLight.Direction");
+      ++counters.shaderCompiles;
+      buildLightingProgram(slot, v);
     }
     return slot;
   }
 
   ShaderProgram& linesProgram() {
-    if (!lines)
+    if (!lines) {
+      ++counters.shaderCompiles;
       lines = std::make_unique<ShaderProgram>(std::vector<std::string_view>{embedded::k_lines_vert},
                                               std::vector<std::string_view>{embedded::k_lines_frag}, "");
+    }
     return *lines;
-  }
-
-  void upload(GpuMesh& g) {
-    const ShadedMesh& s = g.shaded;
-    glBindVertexArray(g.vao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, g.vertices.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.vertices.size() * sizeof(Vertex)), s.vertices.data(),
-                 GL_STATIC_DRAW);
-    glEnableVertexAttribArray(kPosition);
-    glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
-    // Texture coordinates are fetched only for meshes whose material samples a texture (llvmpipe
-    // fetches every enabled array, used or not).
-    if (g.needs.texture) {
-      glEnableVertexAttribArray(kTexCoord);
-      glVertexAttribPointer(kTexCoord, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                            reinterpret_cast<const void*>(offsetof(Vertex, m_tex)));
-    } else {
-      glDisableVertexAttribArray(kTexCoord);
-    }
-    glEnableVertexAttribArray(kNormal);
-    glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
-    if (g.needs.color) {
-      glBindBuffer(GL_ARRAY_BUFFER, g.colors.id());
-      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(s.colors.size() * sizeof(glm::vec4)), s.colors.data(),
-                   GL_STATIC_DRAW);
-      glEnableVertexAttribArray(kColor);
-      glVertexAttribPointer(kColor, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
-    } else {
-      glDisableVertexAttribArray(kColor);
-    }
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(s.indices.size() * sizeof(std::uint32_t)),
-                 s.indices.data(), GL_STATIC_DRAW);
-    glBindVertexArray(0);
-  }
-
-  // Mipmaps are made on the CPU with stb_image_resize: llvmpipe's glGenerateMipmap compiles a blit
-  // shader first, which costs a one-shot render about 100 ms; a 1024x1024 pyramid of levels costs ~5 ms.
-  void uploadTexture(GpuTexture& t, const Image& image, bool srgb) {
-    glBindTexture(GL_TEXTURE_2D, t.texture.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    const GLenum format = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
-    glTexImage2D(GL_TEXTURE_2D, 0, format, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 image.rgba.data());
-    std::vector<std::uint8_t> level = image.rgba, next;
-    int w = image.width, h = image.height, mip = 0;
-    while (w > 1 || h > 1) {
-      const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
-      next.resize(std::size_t(nw) * nh * 4);
-      if (srgb)
-        stbir_resize_uint8_srgb(level.data(), w, h, 0, next.data(), nw, nh, 0, 4, 3, 0);
-      else
-        stbir_resize_uint8(level.data(), w, h, 0, next.data(), nw, nh, 0, 4);
-      glTexImage2D(GL_TEXTURE_2D, ++mip, format, nw, nh, 0, GL_RGBA, GL_UNSIGNED_BYTE, next.data());
-      level.swap(next);
-      w = nw;
-      h = nh;
-    }
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mip);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    t.uploaded = true;
-    t.srgb = srgb;
   }
 };
 
@@ -266,6 +127,7 @@ void Renderer::setScene(const Scene* scene) {
   m_impl->meshes.clear();
   m_impl->textures.clear();
   m_impl->arrowKey = {};
+  m_impl->targetsValid = false;
   if (scene == nullptr) return;
   m_impl->meshes.resize(scene->meshes.size());
   m_impl->textures.resize(scene->images.size());
@@ -277,30 +139,60 @@ std::string Renderer::glRendererName() {
 }
 
 void Renderer::ensureUploaded(int mesh, const NormalSettings& settings) {
+  ensureStreams(mesh, settings, true);
+}
+
+void Renderer::ensureStreams(int mesh, const NormalSettings& settings, bool withNormals) {
   GpuMesh& g = m_impl->meshes.at(std::size_t(mesh));
-  const NormalSettings key = effectiveNormalSettings(m_scene->meshes[std::size_t(mesh)], settings);
-  if (g.built && g.key == key) return;
+  const Mesh& source = m_scene->meshes[std::size_t(mesh)];
+  const NormalSettings key = effectiveNormalSettings(source, settings);
+  // A variant that reads no normal draws from whatever streams are there: their positions are the mesh's.
+  if (g.built && (!withNormals || (g.withNormals && g.key == key))) return;
+  g.needs = shadingNeeds(*m_scene, source);
+  if (!withNormals) {
+    const auto start = Clock::now();
+    m_impl->counters.uploads += std::uint64_t(uploadPositions(g, source));
+    m_stats.uploadMs += msSince(start);
+    g.built = true;
+    g.withNormals = false;
+    g.fallbackNormals = 0;
+    return;
+  }
   auto start = Clock::now();
-  g.shaded = buildShadedMesh(m_scene->meshes[std::size_t(mesh)], key);
+  g.shaded = buildShadedMesh(source, key);
+  ++m_impl->counters.normalRecomputes;
   m_stats.normalsMs += msSince(start);
   m_stats.normalsRecomputed = true;
   start = Clock::now();
-  g.needs = shadingNeeds(*m_scene, m_scene->meshes[std::size_t(mesh)]);
-  m_impl->upload(g);
+  m_impl->counters.uploads += std::uint64_t(uploadShaded(g));
   m_stats.uploadMs += msSince(start);
   g.built = true;
+  g.withNormals = true;
   g.key = key;
-  g.indexCount = GLsizei(g.shaded.indices.size());
   g.fallbackNormals = g.shaded.fallbackNormals;
   if (!m_options.keepCpuStreams) g.shaded = ShadedMesh{};
   m_impl->arrowKey.valid = false;
 }
 
 const ShadedMesh& Renderer::shadedMesh(int mesh, const NormalSettings& settings) {
+  GpuMesh& g = m_impl->meshes.at(std::size_t(mesh));
+  const Mesh& source = m_scene->meshes[std::size_t(mesh)];
+  const NormalSettings key = effectiveNormalSettings(source, settings);
+  // Derivative flat shading needs no face streams on the GPU: build them on the CPU, only when asked.
+  if (key.mode == NormalMode::Face && !(g.withNormals && g.key == key)) {
+    if (g.cpuFaces.indices.empty() && !source.indices.empty()) {
+      const auto start = Clock::now();
+      g.cpuFaces = buildShadedMesh(source, key);
+      ++m_impl->counters.normalRecomputes;
+      m_stats.normalsMs += msSince(start);
+    }
+    return g.cpuFaces;
+  }
   ensureUploaded(mesh, settings);
-  GpuMesh& g = m_impl->meshes[std::size_t(mesh)];
-  if (g.shaded.indices.empty() && g.indexCount > 0)  // released after upload: rebuild the CPU copy only
-    g.shaded = buildShadedMesh(m_scene->meshes[std::size_t(mesh)], g.key);
+  if (g.shaded.indices.empty() && g.indexCount > 0) {  // released after upload: rebuild the CPU copy only
+    g.shaded = buildShadedMesh(source, g.key);
+    ++m_impl->counters.normalRecomputes;
+  }
   return g.shaded;
 }
 
@@ -332,8 +224,12 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
   standIn.bounds = computeWorldBounds(standIn);
   Settings s = settings;
   s.camera.automatic = true;
-  s.normals.mode = NormalMode::File;
+  // The stand-in has normals, so File stands for every smoothing mode; Face keeps its own variant.
+  if (s.normals.mode != NormalMode::Face) s.normals.mode = NormalMode::File;
   s.arrows.show = false;
+  s.wireframe = false;
+  // The warm-up's draw is no frame of the picture: only its compiles stay counted.
+  RenderCounters before = m_impl->counters;
   setScene(&standIn);
   try {
     draw(s, width, height);
@@ -342,51 +238,132 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
     throw;
   }
   setScene(nullptr);
+  before.shaderCompiles = m_impl->counters.shaderCompiles;
+  m_impl->counters = before;
   m_stats = {};
+  m_stats.counters = before;
 }
 
 void Renderer::draw(const Settings& settings, int width, int height, const FrameWindow* window) {
   m_stats = {};
   const auto drawStart = Clock::now();
+  Impl& impl = *m_impl;
+  ++impl.counters.frames;
 
   const glm::vec4 bg = settings.output.background;
   glViewport(0, 0, width, height);
   // Premultiplied, so a transparent background leaves anti-aliased edges correct after un-premultiplying.
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (m_scene == nullptr) return;
+  if (m_scene == nullptr) {
+    m_stats.counters = impl.counters;
+    return;
+  }
 
   const Bounds& bounds = m_scene->bounds;
   const int fullWidth = window ? window->fullWidth : width, fullHeight = window ? window->fullHeight : height;
   m_camera = cameraMatrices(settings.camera, bounds, float(fullWidth) / float(std::max(fullHeight, 1)));
   // The tile's window of the picture, applied after the camera (a linear map in clip space).
-  const glm::mat4 toWindow = windowToClip(window, width, height);
+  impl.toWindow = windowToClip(window, width, height);
+  impl.viewport = glm::ivec4(0, 0, width, height);
   if (window && viewportReaches(*window, height))
-    glViewport(-window->x, -(fullHeight - window->y - height), fullWidth, fullHeight);
+    impl.viewport = glm::ivec4(-window->x, -(fullHeight - window->y - height), fullWidth, fullHeight);
 
+  // validateSettings refuses a zero direction; the fallback only keeps a stray one from the shader.
+  glm::vec3 direction(1.0f, 0.0f, 0.0f);
+  if (!scaleSafeNormalize(settings.light.direction, direction)) direction = glm::vec3(1.0f, 0.0f, 0.0f);
+
+  // Per-vertex lighting interpolates max(0, N.L) from the corners, which no per-pixel normal can
+  // reproduce; multisampled targets would need a per-sample pass: both draw in full (see README).
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  const bool relit = m_options.relight && settings.shading == Shading::Fragment && samples <= 1;
+  if (!relit) {
+    impl.targetsValid = false;
+    rasterize(settings, direction, false);
+  } else {
+    relight(settings, width, height, direction);
+  }
+  for (const MeshInstance& instance : m_scene->instances) {
+    const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
+    if (!mesh.indices.empty()) m_stats.triangles += mesh.triangleCount();
+  }
+  for (const GpuMesh& g : impl.meshes)
+    if (g.built) m_stats.fallbackNormals += g.fallbackNormals;
+
+  const glm::ivec4 vp = impl.viewport;
+  glViewport(vp.x, vp.y, vp.z, vp.w);
+  if (settings.arrows.show) drawArrows(settings, impl.toWindow * clipMatrix(m_camera, glm::mat4(1.0f)));
+  if (settings.wireframe) drawWireframe(settings);
+  m_stats.drawMs = msSince(drawStart) - m_stats.uploadMs - m_stats.normalsMs;
+  m_stats.counters = impl.counters;
+}
+
+// The relit frame: rasterise into the targets only if what they depend on changed, then shade from them.
+void Renderer::relight(const Settings& settings, int width, int height, const glm::vec3& direction) {
+  Impl& impl = *m_impl;
+  TargetsKey key{m_camera.view,
+                 m_camera.proj,
+                 impl.toWindow,
+                 m_camera.viewProj,
+                 impl.viewport,
+                 width,
+                 height,
+                 settings.normals,
+                 settings.normalMatrix,
+                 settings.output.srgb,
+                 settings.output.background};
+  const bool noNormals = readsNoNormals(settings);
+  if (!impl.targetsValid || !(impl.targetsKey == key) || (!noNormals && !impl.targetsHaveNormals)) {
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    impl.targets.ensure(width, height, settings.output.srgb);
+    impl.targets.bind();
+    glViewport(0, 0, width, height);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    rasterize(settings, direction, true);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    impl.targetsKey = key;
+    impl.targetsValid = true;
+    impl.targetsHaveNormals = !noNormals;
+  }
+  glViewport(0, 0, width, height);
+  if (!impl.relight) impl.relight = std::make_unique<RelightPass>();
+  if (impl.relight->draw(impl.targets, settings, direction, noNormals)) {
+    ++impl.counters.shaderCompiles;
+    ++m_stats.programsBuilt;
+  }
+  ++impl.counters.relightPasses;
+}
+
+// Over 80 lines with its comments: one pass over every instance, each step of a draw in order.
+void Renderer::rasterize(const Settings& settings, const glm::vec3& direction, bool targets) {
+  Impl& impl = *m_impl;
+  ++impl.counters.rasterizations;
+  const glm::ivec4 vp = impl.viewport;
+  glViewport(vp.x, vp.y, vp.z, vp.w);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   const DirectionalLight& light = settings.light;
-  // validateSettings refuses a zero direction; the fallback only keeps a stray one from the shader.
-  glm::vec3 direction(1.0f, 0.0f, 0.0f);
-  if (!scaleSafeNormalize(light.direction, direction)) direction = glm::vec3(1.0f, 0.0f, 0.0f);
-
+  // Normals are read only by variants that need them; flat faces come from the position's derivatives.
+  const bool withNormals = !readsNoNormals(settings) && !derivativeFaces(settings);
   for (const MeshInstance& instance : m_scene->instances) {
     const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
     if (mesh.indices.empty()) continue;
-    ensureUploaded(instance.mesh, settings.normals);
-    const GpuMesh& g = m_impl->meshes[std::size_t(instance.mesh)];
+    ensureStreams(instance.mesh, settings.normals, withNormals);
+    const GpuMesh& g = impl.meshes[std::size_t(instance.mesh)];
     const Material& material = materialOf(*m_scene, mesh);
-    const Variant v = Variant::of(g.needs, settings);
-    const LightingProgram& p = m_impl->program(v, m_stats);
+    const Variant v = Variant::of(g.needs, settings, targets);
+    const LightingProgram& p = impl.program(v, m_stats);
     p.program->use();
 
     if (v.texture) {
-      GpuTexture& t = m_impl->textures[std::size_t(material.baseColorTexture)];
+      GpuTexture& t = impl.textures[std::size_t(material.baseColorTexture)];
       if (!t.uploaded || t.srgb != settings.output.srgb) {
         const auto start = Clock::now();
-        m_impl->uploadTexture(t, m_scene->images[std::size_t(material.baseColorTexture)],
-                              settings.output.srgb);
+        uploadTexture(t, m_scene->images[std::size_t(material.baseColorTexture)], settings.output.srgb);
+        ++impl.counters.uploads;
         m_stats.uploadMs += msSince(start);
       }
       glActiveTexture(GL_TEXTURE0);
@@ -394,7 +371,7 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
     }
 
     // Composed in double and scaled for float (see clipMatrix): any finite float scene draws.
-    const glm::mat4 wvp = toWindow * clipMatrix(m_camera, instance.world);
+    const glm::mat4 wvp = impl.toWindow * clipMatrix(m_camera, instance.world);
     const glm::mat3 nm = normalMatrix(instance.world, settings.normalMatrix);
     glUniformMatrix4fv(p.wvp, 1, GL_FALSE, glm::value_ptr(wvp));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(nm));
@@ -406,7 +383,9 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
 
     // A mirroring transform reverses the screen-space winding of every triangle.
     // In double: a node scale of 1e-20 makes a float determinant underflow to zero.
-    glFrontFace(glm::determinant(glm::dmat3(glm::mat3(instance.world))) < 0.0 ? GL_CW : GL_CCW);
+    const bool mirrored = glm::determinant(glm::dmat3(glm::mat3(instance.world))) < 0.0;
+    glFrontFace(mirrored ? GL_CW : GL_CCW);
+    glUniform1f(p.mirror, mirrored ? -1.0f : 1.0f);
     if (material.doubleSided)
       glDisable(GL_CULL_FACE);
     else
@@ -414,20 +393,15 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
 
     glBindVertexArray(g.vao.id());
     glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
-    m_stats.triangles += std::size_t(g.indexCount) / 3;
   }
   glBindVertexArray(0);
   glFrontFace(GL_CCW);
-  for (const GpuMesh& g : m_impl->meshes)
-    if (g.built) m_stats.fallbackNormals += g.fallbackNormals;
-
-  if (settings.arrows.show) drawArrows(settings, toWindow * clipMatrix(m_camera, glm::mat4(1.0f)));
-  m_stats.drawMs = msSince(drawStart) - m_stats.uploadMs - m_stats.normalsMs;
 }
 
 void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
   Impl& impl = *m_impl;
-  const ArrowKey key{true, settings.arrows.length * m_scene->bounds.radius(), settings.normalMatrix};
+  const ArrowKey key{true, settings.arrows.length * m_scene->bounds.radius(), settings.normalMatrix,
+                     settings.normals};
   if (!(impl.arrowKey == key)) {
     const auto start = Clock::now();
     std::vector<glm::vec3> lines;
@@ -440,6 +414,7 @@ void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
     glBindVertexArray(impl.arrowVao.id());
     glBindBuffer(GL_ARRAY_BUFFER, impl.arrowBuffer.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(glm::vec3)), lines.data(), GL_STATIC_DRAW);
+    ++impl.counters.uploads;
     glEnableVertexAttribArray(kPosition);
     glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     impl.arrowVertices = GLsizei(lines.size());
@@ -448,6 +423,8 @@ void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
   }
   ShaderProgram& p = impl.linesProgram();
   p.use();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
   glUniform4f(p.uniform("gColor"), settings.arrows.color.r, settings.arrows.color.g, settings.arrows.color.b,
               1.0f);
@@ -456,8 +433,55 @@ void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
   glBindVertexArray(0);
 }
 
-SurfaceSample Renderer::sampleSurface(int, int) const {
-  return {};  // no per-pixel targets are kept yet
+void Renderer::drawWireframe(const Settings& settings) {
+  (void)settings;
+  Impl& impl = *m_impl;
+  ++impl.counters.rasterizations;  // a pass over the geometry, if only its edges
+  ShaderProgram& p = impl.linesProgram();
+  p.use();
+  glUniform4f(p.uniform("gColor"), kWireframeColor.r, kWireframeColor.g, kWireframeColor.b, 1.0f);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  // Pulled towards the eye a little, so edges are not lost in the depth of their own faces.
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPolygonOffset(-1.0f, -1.0f);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  for (const MeshInstance& instance : m_scene->instances) {
+    const GpuMesh& g = impl.meshes[std::size_t(instance.mesh)];
+    if (!g.built || g.indexCount == 0) continue;
+    const glm::mat4 wvp = impl.toWindow * clipMatrix(m_camera, instance.world);
+    glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(wvp));
+    glFrontFace(glm::determinant(glm::dmat3(glm::mat3(instance.world))) < 0.0 ? GL_CW : GL_CCW);
+    if (materialOf(*m_scene, m_scene->meshes[std::size_t(instance.mesh)]).doubleSided)
+      glDisable(GL_CULL_FACE);
+    else
+      glEnable(GL_CULL_FACE);
+    glBindVertexArray(g.vao.id());
+    glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_POLYGON_OFFSET_LINE);
+  glFrontFace(GL_CCW);
+  glDepthFunc(GL_LESS);
+}
+
+SurfaceSample Renderer::sampleSurface(int x, int y) const {
+  const Impl& impl = *m_impl;
+  SurfaceSample sample;
+  if (!impl.targetsValid) return sample;  // the last draw drew in full and kept no targets
+  const RelightTargets::Texel t = impl.targets.read(x, y);
+  if (!t.covered) return sample;
+  // The pixel's centre and depth through the inverse of the scene pass's viewport and clip map.
+  const glm::ivec4 vp = impl.viewport;
+  const glm::dvec4 ndc((x + 0.5 - vp.x) / vp.z * 2.0 - 1.0, (y + 0.5 - vp.y) / vp.w * 2.0 - 1.0,
+                       double(t.depth) * 2.0 - 1.0, 1.0);
+  const glm::dvec4 p = glm::inverse(glm::dmat4(impl.toWindow) * m_camera.viewProj) * ndc;
+  sample.hit = true;
+  sample.position = glm::vec3(glm::dvec3(p) / p.w);
+  const float len = glm::length(t.normal);
+  sample.normal = len > 0.0f ? t.normal / len : glm::vec3(0.0f);
+  return sample;
 }
 
 }  // namespace lightlab

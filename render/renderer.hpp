@@ -1,6 +1,8 @@
 #pragma once
 // The renderer: draws a Scene under Settings with the seed's ambient + diffuse lighting into the
-// currently bound framebuffer. It uploads only what changed and picks the shader variant the scene needs.
+// currently bound framebuffer. It uploads only what changed and picks the shader variant the scene needs;
+// with per-fragment shading it keeps the last rasterisation's per-pixel targets and relights from them
+// while only the light or the view changes.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -30,7 +32,9 @@ struct RenderCounters {
 struct SurfaceSample {
   bool hit = false;  ///< false on the background, or when the last draw kept no per-pixel targets
   glm::vec3 position{0.0f};
-  glm::vec3 normal{0.0f, 0.0f, 1.0f};  ///< the world-space shading normal, unit length
+  /// The world-space shading normal, unit length; zero when the last draw read no normals (the
+  /// ambient view, diffuse 0, a black light).
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};
 };
 
 /// What the last frame cost, for --stats and the editor's stats line.
@@ -51,6 +55,9 @@ struct RendererOptions {
   /// Keep each mesh's vertex streams on the CPU after upload (for arrows, probes, re-reads). A one-shot
   /// render turns this off: at 1M triangles the copy is 28 MB of a ~200 MB peak.
   bool keepCpuStreams = true;
+  /// Keep the per-pixel targets and relight from them; off, every draw rasterises the finished
+  /// picture (what a relit frame must equal, and the benchmarks' full redraw).
+  bool relight = true;
 };
 
 /// A window of a larger picture, for rendering it in tiles: pixels [x, x + width) x [y, y + height)
@@ -81,11 +88,16 @@ class Renderer {
 
   /// Draws into the bound framebuffer at viewport (0, 0, width, height), clearing it first. With a
   /// window, the width x height viewport shows that window of the larger picture (an off-axis
-  /// sub-frustum of its camera), so tiles put side by side make the picture drawn whole.
+  /// sub-frustum of its camera), so tiles put side by side make the picture drawn whole. With
+  /// per-fragment shading into a single-sample framebuffer it rasterises into its own targets only when
+  /// the camera, geometry, normal settings, normal matrix, size, sRGB or background changed, and
+  /// otherwise draws one full-screen relight pass; per-vertex shading and MSAA draw in full.
   void draw(const Settings& settings, int width, int height, const FrameWindow* window = nullptr);
 
   const RenderStats& stats() const { return m_stats; }
-  /// Pixel (x, y) of the last draw, in its framebuffer's pixels with rows bottom-up as GL counts them.
+  /// Pixel (x, y) of the last draw, in its framebuffer's pixels with rows bottom-up as GL counts them:
+  /// one pixel of the cached depth and normal, unprojected with the last camera. No hit on the
+  /// background, or after a draw that kept no targets (per-vertex shading, MSAA).
   SurfaceSample sampleSurface(int x, int y) const;
   /// The camera of the last draw (for picking and gizmos).
   const CameraMatrices& camera() const { return m_camera; }
@@ -99,6 +111,13 @@ class Renderer {
 
  private:
   void drawArrows(const Settings& settings, const glm::mat4& viewProj);
+  void drawWireframe(const Settings& settings);
+  /// One pass over the scene's geometry, into the relight targets or as the finished picture.
+  void rasterize(const Settings& settings, const glm::vec3& direction, bool targets);
+  /// Rasterises into the targets if their inputs changed, then draws the relight pass.
+  void relight(const Settings& settings, int width, int height, const glm::vec3& direction);
+  /// ensureUploaded, or with !withNormals any streams at all (the mesh's own, without normals).
+  void ensureStreams(int mesh, const NormalSettings& settings, bool withNormals);
 
   struct Impl;
   std::unique_ptr<Impl> m_impl;

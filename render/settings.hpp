@@ -4,8 +4,6 @@
 #include <glm/glm.hpp>
 #include <string>
 
-#include <glm/glm.hpp>
-
 #include "load_budget.hpp"
 #include "normal_settings.hpp"
 
@@ -25,8 +23,9 @@ struct DirectionalLight {
 
 enum class Shading { Fragment, Vertex };
 enum class NormalMatrixMode { InverseTranspose, World };
-/// What the fragment colour shows: the seed's sum, one of its terms, the cosine, or the normal.
-enum class ViewMode { Combined, Ambient, Diffuse, Cosine, Normals };
+/// What the fragment colour shows: the seed's sum, one of its terms, the cosine, the normal, or the
+/// cosine in bands of 0.1 with the terminator drawn (band_colors.hpp).
+enum class ViewMode { Combined, Ambient, Diffuse, Cosine, Normals, Bands };
 
 struct ArrowSettings {
   bool show = false;
@@ -70,13 +69,14 @@ struct Settings {
   NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
   ViewMode view = ViewMode::Combined;
   ArrowSettings arrows;
+  bool wireframe = false;  ///< the triangles' edges drawn over the picture
   CameraSettings camera;
   OutputSettings output;
   LoadBudget load;  ///< not part of the picture: written to JSON only where it differs from the default
   bool operator==(const Settings& o) const {
     return light == o.light && normals == o.normals && shading == o.shading &&
-           normalMatrix == o.normalMatrix && view == o.view && arrows == o.arrows && camera == o.camera &&
-           output == o.output && load == o.load;
+           normalMatrix == o.normalMatrix && view == o.view && arrows == o.arrows &&
+           wireframe == o.wireframe && camera == o.camera && output == o.output && load == o.load;
   }
   bool operator!=(const Settings& o) const { return !(*this == o); }
 };

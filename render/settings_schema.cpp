@@ -20,11 +20,9 @@ constexpr std::pair<Shading, const char*> kShadings[] = {{Shading::Fragment, "fr
                                                          {Shading::Vertex, "vertex"}};
 constexpr std::pair<NormalMatrixMode, const char*> kNormalMatrixModes[] = {
     {NormalMatrixMode::InverseTranspose, "inverse-transpose"}, {NormalMatrixMode::World, "world"}};
-constexpr std::pair<ViewMode, const char*> kViewModes[] = {{ViewMode::Combined, "combined"},
-                                                           {ViewMode::Ambient, "ambient"},
-                                                           {ViewMode::Diffuse, "diffuse"},
-                                                           {ViewMode::Cosine, "cosine"},
-                                                           {ViewMode::Normals, "normals"}};
+constexpr std::pair<ViewMode, const char*> kViewModes[] = {
+    {ViewMode::Combined, "combined"}, {ViewMode::Ambient, "ambient"}, {ViewMode::Diffuse, "diffuse"},
+    {ViewMode::Cosine, "cosine"},     {ViewMode::Normals, "normals"}, {ViewMode::Bands, "bands"}};
 
 template <typename E, std::size_t N>
 const char* nameOf(const std::pair<E, const char*> (&table)[N], E v) {
@@ -106,7 +104,10 @@ std::vector<SettingField> makeSchema() {
       F("normalMatrix", named(at(&S::normalMatrix), kNormalMatrixModes))
           .cli("--normal-matrix", "inverse-transpose (right under any scale) | world (the seed's shortcut)"),
       F("view", named(at(&S::view), kViewModes))
-          .cli("--view", "combined | ambient | diffuse | cosine | normals"),
+          .cli("--view", "combined | ambient | diffuse | cosine | normals | bands (N.L in steps of 0.1)"),
+      F("wireframe", at(&S::wireframe))
+          .omittedWhenDefault()  // older files and shots keep their text byte for byte
+          .cli("--wireframe", "draw the triangles' edges over the picture"),
       // No option: --show-normals turns the arrows on.
       F("arrows.show", at(&S::arrows, &ArrowSettings::show)),
       F("arrows.length", at(&S::arrows, &ArrowSettings::length))

@@ -1,1 +1,1 @@
-lightlab_embed(lightlab_shaders lighting_common.glsl lighting.vert lighting.frag lines.vert lines.frag)
+lightlab_embed(lightlab_shaders lighting_common.glsl lighting.vert lighting.frag lines.vert lines.frag relight.vert relight.frag)

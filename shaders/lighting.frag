@@ -5,7 +5,12 @@ uniform sampler2D gSampler;
 #ifdef HAS_COLOR
 in vec4 Color0;
 #endif
-#ifdef SHADING_VERTEX
+#ifdef FACE_DERIVATIVE
+in vec3 ObjectPos0;
+uniform mat3 gNormalMatrix;
+uniform float gMirror;  // the sign of the world matrix's determinant
+#elif defined(NO_NORMALS)
+#elif defined(SHADING_VERTEX)
 in vec3 Light0;
 #ifdef DOUBLE_SIDED
 in vec3 BackLight0;
@@ -16,15 +21,18 @@ in vec3 Normal0;
 
 uniform vec4 gBaseColorFactor;
 
-out vec4 FragColor;
-
-vec3 EncodeOutput(vec3 c)
-{
-#ifdef SRGB_OUTPUT
-    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+#ifdef OUTPUT_TARGETS
+// The relight pass's inputs: the world normal and the surface colour, alpha the coverage.
+layout (location = 0) out vec4 NormalOut;
+layout (location = 1) out vec4 SurfaceOut;
 #else
-    return c;
+out vec4 FragColor;
 #endif
+
+// The largest component is 1: derivatives of a tiny or huge object stay in float range when crossed.
+vec3 ScaledByLargest(vec3 v)
+{
+    return v * (1.0 / max(max(abs(v.x), abs(v.y)), max(abs(v.z), 1e-37)));
 }
 
 void main()
@@ -37,7 +45,17 @@ void main()
     surface *= Color0;
 #endif
 
-#ifdef SHADING_VERTEX
+#ifdef FACE_DERIVATIVE
+    // The plane of the triangle, facing the viewer: dFdx x dFdy points at the viewer in screen space,
+    // so the back face of a double-sided triangle gets what the CPU face normal gets after its
+    // back-face flip. In object space that cross product is the world one through the cofactor
+    // matrix, which a mirroring instance negates: gMirror turns it back.
+    vec3 c = gMirror * ScaledByLargest(cross(ScaledByLargest(dFdx(ObjectPos0)), ScaledByLargest(dFdy(ObjectPos0))));
+    vec3 m = gNormalMatrix * c;
+    vec3 n = m * inversesqrt(max(dot(m, m), 1e-30));
+#elif defined(NO_NORMALS)
+    vec3 n = vec3(0.0);
+#elif defined(SHADING_VERTEX)
     vec3 light = Light0;
 #ifdef DOUBLE_SIDED
     if (!gl_FrontFacing) light = BackLight0;
@@ -50,17 +68,30 @@ void main()
 #ifdef DOUBLE_SIDED
     if (!gl_FrontFacing) n = -n;
 #endif
+#endif
+
+#ifdef OUTPUT_TARGETS
+    NormalOut = vec4(n, 1.0);
+    SurfaceOut = vec4(surface.rgb, 1.0);
+#else
+#if defined(NO_NORMALS)
+    vec3 light = LightFactorWithoutNormal();
+#elif !defined(SHADING_VERTEX) || defined(FACE_DERIVATIVE)
 #if VIEW_MODE == VIEW_NORMALS
     vec3 light = n * 0.5 + 0.5;
 #else
     vec3 light = LightFactor(n);
 #endif
 #endif
+#if VIEW_MODE == VIEW_BANDS
+    light = BandShade(light.x, fwidth(light.x));
+#endif
 
-#if VIEW_MODE == VIEW_NORMALS || VIEW_MODE == VIEW_COSINE
+#if VIEW_MODE == VIEW_NORMALS || VIEW_MODE == VIEW_COSINE || VIEW_MODE == VIEW_BANDS
     vec3 color = light;  // the raw quantity, not modulated by the surface
 #else
     vec3 color = surface.rgb * light;
 #endif
     FragColor = vec4(EncodeOutput(clamp(color, 0.0, 1.0)), 1.0);
+#endif
 }

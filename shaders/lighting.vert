@@ -1,6 +1,8 @@
 layout (location = 0) in vec3 Position;
 layout (location = 1) in vec2 TexCoord;
+#if !defined(NO_NORMALS) && !defined(FACE_DERIVATIVE)
 layout (location = 2) in vec3 Normal;
+#endif
 #ifdef HAS_COLOR
 layout (location = 3) in vec4 Color;
 out vec4 Color0;
@@ -12,7 +14,10 @@ uniform mat3 gNormalMatrix;  // inverse transpose of the world matrix (or the wo
 #ifdef HAS_TEXTURE
 out vec2 TexCoord0;
 #endif
-#ifdef SHADING_VERTEX
+#ifdef FACE_DERIVATIVE
+out vec3 ObjectPos0;  // flat shading: the face's normal from this position's screen-space derivatives
+#elif defined(NO_NORMALS)
+#elif defined(SHADING_VERTEX)
 out vec3 Light0;  // Gouraud: the light factor computed here and interpolated
 #ifdef DOUBLE_SIDED
 out vec3 BackLight0;
@@ -30,8 +35,11 @@ void main()
 #ifdef HAS_COLOR
     Color0 = Color;
 #endif
+#ifdef FACE_DERIVATIVE
+    ObjectPos0 = Position;
+#elif defined(NO_NORMALS)
+#elif defined(SHADING_VERTEX)
     vec3 worldNormal = gNormalMatrix * Normal;
-#ifdef SHADING_VERTEX
     // A zero normal (possible only through a singular world matrix) must not become NaN.
     vec3 n = worldNormal * inversesqrt(max(dot(worldNormal, worldNormal), 1e-30));
 #if VIEW_MODE == VIEW_NORMALS
@@ -43,6 +51,6 @@ void main()
     BackLight0 = LightFactor(-n);
 #endif
 #else
-    Normal0 = worldNormal;
+    Normal0 = gNormalMatrix * Normal;
 #endif
 }

@@ -35,6 +35,7 @@ Settings nonDefault() {
   s.light.ambientIntensity = 0.23f;
   s.light.direction = {0.1f, -0.7f, -0.3f};
   s.light.diffuseIntensity = 1.7f;
+  s.wireframe = true;
   s.normals.mode = NormalMode::Vertex;
   s.normals.weighting = Weighting::Max;
   s.normals.weld = true;
@@ -297,13 +298,13 @@ TEST(Settings, ValidationMessagesAreUnchanged) {
             "m: output.pngCompression must be 0-9 (got 10)");
   EXPECT_EQ(message(R"({"lights": {}})"),
             "m: lights: unknown key (expected one of version, light, normals, shading, normalMatrix, view, "
-            "arrows, camera, output, load)");
+            "wireframe, arrows, camera, output, load)");
   EXPECT_EQ(message(R"({"light": {"colour": [1, 1, 1]}})"),
             "m: light.colour: unknown key (expected one of color, ambientIntensity, direction, "
             "diffuseIntensity)");
   EXPECT_EQ(message(R"({"shading": 1})"), "m: shading: expected a string (one of fragment, vertex)");
   EXPECT_EQ(message(R"({"view": "depth"})"),
-            "m: view: unknown value \"depth\" (expected one of combined, ambient, diffuse, cosine, normals)");
+            "m: view: unknown value \"depth\" (expected one of combined, ambient, diffuse, cosine, normals, bands)");
 }
 
 TEST(Settings, EveryTruncationIsAnError) {

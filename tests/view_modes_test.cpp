@@ -57,14 +57,14 @@ std::map<std::string, std::string> cppViewModes() {
 
 TEST(ViewModes, GlslDefinesMatchTheEnum) {
   const std::map<std::string, std::string> cpp = cppViewModes();
-  ASSERT_EQ(cpp.size(), 5u);  // combined, ambient, diffuse, cosine, normals
+  ASSERT_EQ(cpp.size(), 6u);  // combined, ambient, diffuse, cosine, normals, bands
   EXPECT_EQ(glslViewModes(readShader("lighting_common.glsl")), cpp);
 }
 
 TEST(ViewModes, ShadersUseOnlyTheDefinedModesAndLeaveTheChoiceToTheRenderer) {
   const std::map<std::string, std::string> defined = glslViewModes(readShader("lighting_common.glsl"));
   static const std::regex kUse(R"(\bVIEW_(\w+))");
-  for (const char* file : {"lighting_common.glsl", "lighting.vert", "lighting.frag"}) {
+  for (const char* file : {"lighting_common.glsl", "lighting.vert", "lighting.frag", "relight.frag"}) {
     const std::string source = readShader(file);
     if (std::string(file) != "lighting_common.glsl") {
       EXPECT_TRUE(glslViewModes(source).empty()) << file << " defines view modes of its own";

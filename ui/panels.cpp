@@ -311,14 +311,15 @@ bool shadingPanel(Settings& settings) {
   helpMarker(
       "How normals reach world space. The seed uses the world matrix itself, which is wrong under "
       "non-uniform scale; the inverse transpose is right.");
-  static const ViewMode views[] = {ViewMode::Combined, ViewMode::Ambient, ViewMode::Diffuse, ViewMode::Cosine,
-                                   ViewMode::Normals};
-  static const char* const viewNames[] = {"1 combined", "2 ambient term", "3 diffuse term", "4 max(0, N.L)",
-                                          "5 normals as colours"};
+  static const ViewMode views[] = {ViewMode::Combined, ViewMode::Ambient, ViewMode::Diffuse,
+                                   ViewMode::Cosine,   ViewMode::Normals, ViewMode::Bands};
+  static const char* const viewNames[] = {"1 combined",    "2 ambient term",       "3 diffuse term",
+                                          "4 max(0, N.L)", "5 normals as colours", "N.L in bands of 0.1"};
   changed |= enumCombo("View", settings.view, views, viewNames);
   helpMarker(
       "What the pixels show: the seed's sum, one of its two terms, the raw cosine as grey, or the "
-      "normal as a colour. Keys 1-5, V cycles.");
+      "normal as a colour, or the cosine in bands of 0.1 with the terminator (N.L = 0) as a red line. "
+      "Keys 1-5, V cycles.");
   // 16 is only reachable from a settings file; it is listed when in use so the combo shows it.
   static const int samples[] = {0, 2, 4, 8, 16};
   const int msaa = settings.output.msaa <= 1 ? 0 : settings.output.msaa;

@@ -2,10 +2,16 @@
 // - BM_RendererDraw against BM_RawDraw (the same shader and streams, one hand-made glDrawElements): the
 //   renderer's own per-frame overhead;
 // - BM_RawDraw against BM_MinimalShaderDraw (a bare lit shader): what the seed's shader itself costs;
-// - what each accuracy option adds per frame: MSAA, per-vertex against per-pixel shading, arrows.
+// - what each accuracy option adds per frame: MSAA, per-vertex against per-pixel shading, arrows;
+// - BM_RelightVsFullRedraw: a light-only frame (the relight pass) against a full redraw, alternated;
+// - BM_VariantVsBranchingShader: the renderer's #define variants against one shader that branches on
+//   uniforms (written here only), alternated, per view.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
@@ -128,12 +134,13 @@ void BM_RawDraw(benchmark::State& state) {
   timeRawDraws(state, GLsizei(shaded.indices.size()));
 }
 
-// The renderer's steady-state frame: settings unchanged, so only uniforms and the draw.
+// The renderer's steady-state full frame: settings unchanged, relighting off, so every frame
+// rasterises (uniforms and the draw).
 void rendererFrame(benchmark::State& state, const Settings& settings) {
   ensureContext();
   const Scene& scene = sphere(state.range(0));
   OffscreenTarget target(kWidth, kHeight, settings.output.msaa);
-  Renderer renderer;
+  Renderer renderer(RendererOptions{true, false});
   renderer.setScene(&scene);
   renderer.draw(settings, kWidth, kHeight);  // first frame builds normals, uploads, compiles
   glFinish();
@@ -176,6 +183,151 @@ BENCHMARK(BM_RendererDraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisec
 BENCHMARK(BM_RendererDrawVertexShading)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_RendererDrawMsaa4)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_RendererDrawArrows)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double timedMs(const std::function<void()>& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  glFinish();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The light moves every frame: one renderer relights, the other (relighting off) redraws in full;
+// timed back to back each iteration, so the machine's drift hits both.
+void BM_RelightVsFullRedraw(benchmark::State& state) {
+  ensureContext();
+  const Scene& scene = sphere(state.range(0));
+  OffscreenTarget target(kWidth, kHeight, 0);
+  Renderer relit, full(RendererOptions{true, false});
+  relit.setScene(&scene);
+  full.setScene(&scene);
+  Settings s = frameSettings();
+  relit.draw(s, kWidth, kHeight);
+  full.draw(s, kWidth, kHeight);
+  glFinish();
+  std::vector<double> relightMs, fullMs, ratios;
+  int frame = 0;
+  for (auto _ : state) {
+    const float a = 0.05f * float(++frame);
+    s.light.direction = {std::cos(a), -0.3f, std::sin(a)};
+    const double r = timedMs([&] { relit.draw(s, kWidth, kHeight); });
+    const double f = timedMs([&] { full.draw(s, kWidth, kHeight); });
+    relightMs.push_back(r);
+    fullMs.push_back(f);
+    ratios.push_back(r / f);
+  }
+  if (relit.stats().counters.rasterizations != 1) state.SkipWithError("the light drag rasterised");
+  state.counters["relight_ms"] = median(relightMs);
+  state.counters["full_ms"] = median(fullMs);
+  state.counters["relight_over_full"] = median(ratios);
+}
+
+// One program for every view, choosing by uniforms at run time: what the #define variants replace.
+constexpr const char* kBranchingVert = R"(
+layout (location = 0) in vec3 Position;
+layout (location = 2) in vec3 Normal;
+uniform mat4 gWVP;
+uniform mat3 gNormalMatrix;
+out vec3 Normal0;
+void main() { gl_Position = gWVP * vec4(Position, 1.0); Normal0 = gNormalMatrix * Normal; })";
+constexpr const char* kBranchingFrag = R"(
+in vec3 Normal0;
+uniform vec4 gBaseColorFactor;
+uniform int gView;
+uniform bool gDoubleSided;
+out vec4 FragColor;
+void main() {
+    vec3 n = Normal0 * inversesqrt(max(dot(Normal0, Normal0), 1e-30));
+    if (gDoubleSided && !gl_FrontFacing) n = -n;
+    float cosTheta = max(0.0, dot(n, -gDirectionalLight.Direction));
+    vec3 ambient = gDirectionalLight.Color * gDirectionalLight.AmbientIntensity;
+    vec3 diffuse = gDirectionalLight.Color * gDirectionalLight.DiffuseIntensity * cosTheta;
+    vec3 light = gView == VIEW_AMBIENT ? ambient : gView == VIEW_DIFFUSE ? diffuse
+               : gView == VIEW_COSINE ? vec3(cosTheta) : gView == VIEW_NORMALS ? n * 0.5 + 0.5
+               : ambient + diffuse;
+    vec3 color = (gView == VIEW_COSINE || gView == VIEW_NORMALS) ? light : gBaseColorFactor.rgb * light;
+    FragColor = vec4(clamp(color, 0.0, 1.0), 1.0); })";
+
+// Long function: the hand-made branching draw's set-up reads best next to its timed loop.
+// The view's variant as the renderer builds it (the ambient one reads no normal and is drawn from a
+// position-only stream) against the branching shader on the full vertex streams, full redraws each.
+void BM_VariantVsBranchingShader(benchmark::State& state) {
+  ensureContext();
+  const Scene& scene = sphere(state.range(0));
+  const ViewMode view = ViewMode(state.range(1));
+  OffscreenTarget target(kWidth, kHeight, 0);
+  Renderer renderer(RendererOptions{true, false});
+  renderer.setScene(&scene);
+  Settings s = frameSettings();
+  s.view = view;
+  renderer.draw(s, kWidth, kHeight);
+
+  const Mesh& mesh = scene.meshes[0];
+  const ShadedMesh shaded = buildShadedMesh(mesh, NormalSettings{});
+  ShaderProgram program(
+      {embedded::k_lighting_common_glsl, kBranchingVert},
+      {"#define VIEW_MODE VIEW_COMBINED\n", embedded::k_lighting_common_glsl, kBranchingFrag}, "");
+  gl::VertexArray vao;
+  gl::Buffer vertices, indices;
+  glBindVertexArray(vao.id());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices.id());
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shaded.vertices.size() * sizeof(Vertex)), shaded.vertices.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
+  glEnableVertexAttribArray(2);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(shaded.indices.size() * 4), shaded.indices.data(),
+               GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  const glm::mat4 wvp = clipMatrix(renderer.camera(), glm::mat4(1.0f));
+  const glm::mat3 nm(1.0f);
+  program.use();
+  glUniformMatrix4fv(program.uniform("gWVP"), 1, GL_FALSE, glm::value_ptr(wvp));
+  glUniformMatrix3fv(program.uniform("gNormalMatrix"), 1, GL_FALSE, glm::value_ptr(nm));
+  glUniform4f(program.uniform("gBaseColorFactor"), 1, 1, 1, 1);
+  glUniform3fv(program.uniform("gDirectionalLight.Color"), 1, glm::value_ptr(s.light.color));
+  glUniform1f(program.uniform("gDirectionalLight.AmbientIntensity"), s.light.ambientIntensity);
+  glUniform1f(program.uniform("gDirectionalLight.DiffuseIntensity"), s.light.diffuseIntensity);
+  glUniform3fv(program.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(s.light.direction));
+  glUniform1i(program.uniform("gView"), int(view));
+  glUniform1i(program.uniform("gDoubleSided"), 0);
+  std::vector<double> variantMs, branchingMs, ratios;
+  for (auto _ : state) {
+    const double v = timedMs([&] { renderer.draw(s, kWidth, kHeight); });
+    const double b = timedMs([&] {
+      glViewport(0, 0, kWidth, kHeight);
+      glEnable(GL_DEPTH_TEST);
+      glEnable(GL_CULL_FACE);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      program.use();
+      glBindVertexArray(vao.id());
+      glDrawElements(GL_TRIANGLES, GLsizei(shaded.indices.size()), GL_UNSIGNED_INT, nullptr);
+      glBindVertexArray(0);
+    });
+    variantMs.push_back(v);
+    branchingMs.push_back(b);
+    ratios.push_back(v / b);
+  }
+  state.counters["variant_ms"] = median(variantMs);
+  state.counters["branching_ms"] = median(branchingMs);
+  state.counters["variant_over_branching"] = median(ratios);
+}
+
+BENCHMARK(BM_RelightVsFullRedraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_VariantVsBranchingShader)
+    ->Args({1000000, int(ViewMode::Combined)})
+    ->Args({1000000, int(ViewMode::Ambient)})
+    ->Args({1000000, int(ViewMode::Cosine)})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace lightlab

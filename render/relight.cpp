@@ -1,0 +1,122 @@
+#include "relight.hpp"
+
+#include <string>
+#include <vector>
+
+#include "lightlab/lightlab_shaders.hpp"
+#include "shader_program.hpp"
+
+namespace lightlab {
+namespace {
+
+void allocateTexture(gl::Texture& texture, GLenum internalFormat, GLenum format, GLenum type, int w, int h) {
+  texture = gl::Texture();
+  glBindTexture(GL_TEXTURE_2D, texture.id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internalFormat), w, h, 0, format, type, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+}
+
+}  // namespace
+
+bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
+  if (m_fbo.id() != 0 && width == m_width && height == m_height && preciseSurface == m_preciseSurface)
+    return false;
+  m_width = width;
+  m_height = height;
+  m_preciseSurface = preciseSurface;
+  allocateTexture(m_normals, GL_RGBA16F, GL_RGBA, GL_FLOAT, width, height);
+  // Under sRGB output 8 bits of linear surface colour would show as steps in the dark (the encode's
+  // slope there is 12.92): half floats keep the relit picture within 1/255 of the full draw.
+  allocateTexture(m_surface, preciseSurface ? GL_RGBA16F : GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width,
+                  height);
+  allocateTexture(m_depth, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, width, height);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  m_fbo = gl::Framebuffer();
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_fbo.id());
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_normals.id(), 0);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, m_surface.id(), 0);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_depth.id(), 0);
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, buffers);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous));
+  return true;
+}
+
+void RelightTargets::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, m_fbo.id());
+}
+
+RelightTargets::Texel RelightTargets::read(int x, int y) const {
+  Texel t;
+  if (m_fbo.id() == 0 || x < 0 || y < 0 || x >= m_width || y >= m_height) return t;
+  GLint previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  float surface[4] = {0, 0, 0, 0}, normal[4] = {0, 0, 0, 0};
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, surface);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, normal);
+  glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &t.depth);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+  t.covered = surface[3] > 0.5f;
+  t.normal = glm::vec3(normal[0], normal[1], normal[2]);
+  return t;
+}
+
+RelightPass::RelightPass() = default;
+RelightPass::~RelightPass() = default;
+
+bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
+                       bool noNormals) {
+  const bool srgb = settings.output.srgb;
+  const unsigned key = unsigned(settings.view) | unsigned(srgb) << 4 | unsigned(noNormals) << 5;
+  std::unique_ptr<ShaderProgram>& slot = m_programs[key];
+  const bool compiled = !slot;
+  if (!slot) {
+    std::string defines = "#define VIEW_MODE " + std::to_string(int(settings.view)) + "\n";
+    if (srgb) defines += "#define SRGB_OUTPUT 1\n";
+    if (noNormals) defines += "#define NO_NORMALS 1\n";
+    slot = std::make_unique<ShaderProgram>(
+        std::vector<std::string_view>{embedded::k_relight_vert},
+        std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_relight_frag}, defines);
+    slot->use();
+    glUniform1i(slot->uniform("gNormals"), 0);
+    glUniform1i(slot->uniform("gSurface"), 1);
+    glUniform1i(slot->uniform("gDepth"), 2);
+  }
+  ShaderProgram& p = *slot;
+  p.use();
+  const DirectionalLight& light = settings.light;
+  glUniform3fv(p.uniform("gDirectionalLight.Color"), 1, &light.color[0]);
+  glUniform1f(p.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
+  glUniform1f(p.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
+  glUniform3fv(p.uniform("gDirectionalLight.Direction"), 1, &direction[0]);
+  const GLuint textures[3] = {targets.normals(), targets.surface(), targets.depth()};
+  for (int i = 0; i < 3; ++i) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + i));
+    glBindTexture(GL_TEXTURE_2D, textures[i]);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  // Depth written as stored, whatever was in the target: the cached depth is the one the arrows and
+  // the wireframe are tested against.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(m_emptyVao.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDepthFunc(GL_LESS);
+  for (int i = 2; i >= 0; --i) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + i));
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  return compiled;
+}
+
+}  // namespace lightlab

@@ -1,0 +1,93 @@
+#pragma once
+// The renderer's GPU-side pieces (private to renderer*.cpp): per-mesh buffers, textures, the lighting
+// shader variants and their uploads.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "gl_objects.hpp"
+#include "normals.hpp"
+#include "scene.hpp"
+#include "settings.hpp"
+
+namespace lightlab {
+
+class ShaderProgram;
+
+namespace detail {
+
+// Vertex attribute locations, as in the seed's shaders (colour added after them).
+enum Attribute : GLuint { kPosition = 0, kTexCoord = 1, kNormal = 2, kColor = 3 };
+
+/// The normal settings that actually decide a mesh's streams: File mode ignores weighting, weld and
+/// crease (so changing them there recomputes nothing), and a mesh without normals smooths instead.
+NormalSettings effectiveNormalSettings(const Mesh& mesh, NormalSettings s);
+
+/// Views that read no normal: the ambient view, and combined or diffuse with no diffuse light.
+bool readsNoNormals(const Settings& settings);
+
+/// Flat shading from the screen-space derivatives of the position (no face streams needed).
+inline bool derivativeFaces(const Settings& settings) {
+  return settings.normals.mode == NormalMode::Face && settings.shading == Shading::Fragment;
+}
+
+/// One bit per shader feature; a scene only pays for the features it uses.
+struct Variant {
+  bool vertexShading = false;
+  bool texture = false;
+  bool color = false;
+  bool doubleSided = false;
+  bool srgb = false;
+  bool faceDerivative = false;  ///< flat normals from dFdx/dFdy of the position
+  bool noNormals = false;       ///< reads no normal stream
+  bool targets = false;         ///< writes the relight targets instead of a colour
+  ViewMode view = ViewMode::Combined;
+  static Variant of(const ShadingNeeds& needs, const Settings& settings, bool targets);
+  unsigned key() const;
+  std::string defines() const;
+};
+
+const Material& materialOf(const Scene& scene, const Mesh& mesh);
+ShadingNeeds shadingNeeds(const Scene& scene, const Mesh& mesh);
+
+/// One scene mesh on the GPU: either the shaded streams for `key` (withNormals) or the mesh's own
+/// positions, texture coordinates and colours, for variants that read no normal.
+struct GpuMesh {
+  bool built = false;
+  bool withNormals = false;
+  NormalSettings key;
+  ShadedMesh shaded;  ///< the CPU copy; emptied after upload unless RendererOptions::keepCpuStreams
+  /// Face streams built on the CPU only for arrows and probes while the GPU draws derivative faces.
+  ShadedMesh cpuFaces;
+  GLsizei indexCount = 0;
+  std::size_t fallbackNormals = 0;  ///< the shaded mesh's, kept when its CPU copy is released
+  ShadingNeeds needs;
+  gl::VertexArray vao;
+  gl::Buffer vertices, texcoords, colors, indices;
+};
+
+struct GpuTexture {
+  bool uploaded = false;
+  bool srgb = false;
+  gl::Texture texture;
+};
+
+/// A lighting variant with its uniform locations, looked up once when it is built (not per draw).
+struct LightingProgram {
+  std::unique_ptr<ShaderProgram> program;
+  GLint wvp = -1, normalMatrix = -1, baseColor = -1, lightColor = -1, ambient = -1, diffuse = -1,
+        direction = -1, mirror = -1;
+};
+
+/// Builds the variant `v` into `slot`.
+void buildLightingProgram(LightingProgram& slot, const Variant& v);
+
+/// Uploads g.shaded; returns the number of buffers uploaded.
+int uploadShaded(GpuMesh& g);
+/// Uploads the mesh's own streams without normals; returns the number of buffers uploaded.
+int uploadPositions(GpuMesh& g, const Mesh& mesh);
+/// Uploads an image with its mip chain (made on the CPU).
+void uploadTexture(GpuTexture& t, const Image& image, bool srgb);
+
+}  // namespace detail
+}  // namespace lightlab
