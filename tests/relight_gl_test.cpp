@@ -235,6 +235,40 @@ TEST(RelightPictures, RelitEqualsFullRedrawOnEveryGoldenScene) {
   }
 }
 
+// sRGB output (textures decoded, output encoded: the dark end magnifies any rounding of the cached
+// surface colour) and tiles (each a window of the picture, its own targets) relight as they redraw.
+TEST(RelightPictures, SrgbAndTiledWindowsRelightAsTheyRedraw) {
+  const Scene scene = makeBuiltin("pyramid");
+  Settings s = small();
+  s.output.srgb = true;
+  s.light.ambientIntensity = 0.02f;  // dark, where sRGB's slope is steepest
+  Viewport v(scene);
+  v.draw(s);
+  s.light.direction = {0.3f, -0.2f, -1.0f};
+  const RenderCounters before = v.counters();
+  EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1);
+  EXPECT_EQ((v.counters() - before).rasterizations, 0u);
+
+  Settings t = small();
+  Viewport relit(scene, {}, 80, 120), full(scene, RendererOptions{true, false}, 80, 120);
+  for (int x : {0, 80}) {
+    const FrameWindow window{160, 120, x, 0, x == 80};  // the right half through the off-axis frustum
+    for (Viewport* vp : {&relit, &full}) {
+      vp->target.bind();
+      vp->renderer.draw(t, 80, 120, &window);
+    }
+    t.light.direction = {1.0f, -1.0f, -0.5f};
+    relit.target.bind();
+    relit.renderer.draw(t, 80, 120, &window);  // relit to the new light
+    full.target.bind();
+    full.renderer.draw(t, 80, 120, &window);
+    EXPECT_LE(maxDifference(relit.target.readRgba(), full.target.readRgba()), 1) << x;
+    t.light.direction = {1.0f, 0.0f, 0.0f};
+  }
+  EXPECT_EQ(relit.counters().rasterizations, 2u);  // once per window
+  EXPECT_EQ(relit.counters().relightPasses, 4u);
+}
+
 // The CPU's face normals, flat per triangle, are what per-vertex shading of face streams draws: the
 // derivative normals must give the same picture under mirroring, double-sided back faces and the
 // seed's world normal matrix under non-uniform scale.
