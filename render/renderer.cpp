@@ -255,14 +255,20 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   // Premultiplied, so a transparent background leaves anti-aliased edges correct after un-premultiplying.
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (m_scene == nullptr) {
+  // Nothing to draw: the clear is the picture (no pass, and no relight program to build).
+  const bool drawable =
+      m_scene != nullptr &&
+      std::any_of(m_scene->instances.begin(), m_scene->instances.end(), [&](const MeshInstance& instance) {
+        return !m_scene->meshes[std::size_t(instance.mesh)].indices.empty();
+      });
+  const int fullWidth = window ? window->fullWidth : width, fullHeight = window ? window->fullHeight : height;
+  if (m_scene != nullptr)
+    m_camera =
+        cameraMatrices(settings.camera, m_scene->bounds, float(fullWidth) / float(std::max(fullHeight, 1)));
+  if (!drawable) {
     m_stats.counters = impl.counters;
     return;
   }
-
-  const Bounds& bounds = m_scene->bounds;
-  const int fullWidth = window ? window->fullWidth : width, fullHeight = window ? window->fullHeight : height;
-  m_camera = cameraMatrices(settings.camera, bounds, float(fullWidth) / float(std::max(fullHeight, 1)));
   // The tile's window of the picture, applied after the camera (a linear map in clip space).
   impl.toWindow = windowToClip(window, width, height);
   impl.viewport = glm::ivec4(0, 0, width, height);
