@@ -226,6 +226,40 @@ void BM_RelightVsFullRedraw(benchmark::State& state) {
   state.counters["relight_over_full"] = median(ratios);
 }
 
+// Face <-> vertex every iteration, against a steady full redraw, alternated: the switch is one
+// rasterisation (derivative flat shading), no recompute and no upload.
+void BM_FaceVertexSwitch(benchmark::State& state) {
+  ensureContext();
+  const Scene& scene = sphere(state.range(0));
+  OffscreenTarget target(kWidth, kHeight, 0);
+  Renderer switching, steady(RendererOptions{true, false});
+  switching.setScene(&scene);
+  steady.setScene(&scene);
+  Settings s = frameSettings();
+  s.normals.mode = NormalMode::Vertex;
+  switching.draw(s, kWidth, kHeight);
+  steady.draw(s, kWidth, kHeight);
+  s.normals.mode = NormalMode::Face;
+  switching.draw(s, kWidth, kHeight);  // compiles the face variant
+  glFinish();
+  const std::uint64_t recomputes = switching.stats().counters.normalRecomputes;
+  std::vector<double> switchMs, fullMs, ratios;
+  Settings v = frameSettings();
+  v.normals.mode = NormalMode::Vertex;
+  for (auto _ : state) {
+    s.normals.mode = s.normals.mode == NormalMode::Face ? NormalMode::Vertex : NormalMode::Face;
+    const double sw = timedMs([&] { switching.draw(s, kWidth, kHeight); });
+    const double f = timedMs([&] { steady.draw(v, kWidth, kHeight); });
+    switchMs.push_back(sw);
+    fullMs.push_back(f);
+    ratios.push_back(sw / f);
+  }
+  if (switching.stats().counters.normalRecomputes != recomputes) state.SkipWithError("a switch recomputed");
+  state.counters["switch_ms"] = median(switchMs);
+  state.counters["full_ms"] = median(fullMs);
+  state.counters["switch_over_full"] = median(ratios);
+}
+
 // One program for every view, choosing by uniforms at run time: what the #define variants replace.
 constexpr const char* kBranchingVert = R"(
 layout (location = 0) in vec3 Position;
@@ -322,6 +356,7 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
 }
 
 BENCHMARK(BM_RelightVsFullRedraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FaceVertexSwitch)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_VariantVsBranchingShader)
     ->Args({1000000, int(ViewMode::Combined)})
     ->Args({1000000, int(ViewMode::Ambient)})
