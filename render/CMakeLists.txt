@@ -20,6 +20,9 @@ add_library(lightlab_render STATIC
   gltf/raw_json.cpp
   gltf/validation.cpp
   gltf/validation_data.cpp
+  gltf/validation_values.cpp
+  gltf/load_context.cpp
+  gltf/two_threads.cpp
   gltf/validation_structure.cpp
   normals.cpp
   normals/accumulate.cpp

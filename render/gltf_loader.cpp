@@ -20,6 +20,7 @@
 #include "gltf/conversion.hpp"
 #include "gltf/file_access.hpp"
 #include "gltf/image_decoding.hpp"
+#include "gltf/load_context.hpp"
 #include "gltf/validation.hpp"
 
 namespace lightlab {
@@ -82,9 +83,12 @@ void parseModel(const std::string& path, const std::vector<unsigned char>& bytes
 
 // `needBytes` is the estimate of what the load takes, raised as each step learns more.
 Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std::uint64_t& needBytes) {
+  gltf::LoadContext context(path, options);
+  context.report(gltf::LoadStage::Parsing, 0.0);
   std::vector<unsigned char> bytes;
   std::string why;
   if (!gltf::readFileBytes(path, &bytes, &why)) throw Error(path, why);
+  context.report(gltf::LoadStage::Parsing, 0.1);
   if (bytes.empty()) throw Error(path, "file is empty");
   // The bytes, their JSON text and its parsed trees.
   needBytes = 8 * std::uint64_t(bytes.size());
@@ -95,22 +99,25 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   tinygltf::Model model;
   gltf::ImageDecoding images;
   std::vector<std::string> warnings;
+  context.report(gltf::LoadStage::Parsing, 0.15);
   parseModel(path, bytes, binary, json, options, model, images, warnings);
   needBytes += images.decodedBytes;
+  context.report(gltf::LoadStage::Parsing, 0.5);
   if (options.onParsed) options.onParsed(predictShadingNeeds(model));
-  gltf::decodePendingImages(images);
+  gltf::decodePendingImages(images, context);
   warnings.insert(warnings.end(), images.warnings.begin(), images.warnings.end());
 
   Scene scene;
   scene.source = path;
   scene.warnings = std::move(warnings);
-  gltf::ValidatedModel validated = gltf::validateModel(path, model);
+  gltf::ValidatedModel validated = gltf::validateModel(model, context);
   const gltf::MeshCost cost = gltf::meshCost(validated);
   needBytes += cost.bytes();
   gltf::checkBudget(path, cost, options.budget);
-  gltf::convertModel(path, std::move(validated), std::move(images.images), scene);
+  gltf::convertModel(context, std::move(validated), std::move(images.images), scene);
   scene.bounds = computeWorldBounds(scene);
   if (scene.triangleCount() == 0) scene.warnings.push_back("the scene has no triangles to draw");
+  context.report(gltf::LoadStage::Converting, 1.0);
   return scene;
 }
 

@@ -15,12 +15,26 @@ namespace {
 
 const std::string kBuiltin = "builtin:";
 
+// A built-in is made in one step (a 1M-triangle sphere in about 40 ms), so it reports its start and end
+// and is cancelled before or after it.
+Scene loadBuiltin(const std::string& source, const LoadOptions& options) {
+  const auto poll = [&] {
+    if (options.cancel != nullptr && options.cancel->load()) throw LoadCancelled(source, "load cancelled");
+  };
+  if (options.onProgress) options.onProgress(0.0f, "converting");
+  poll();
+  Scene scene = makeBuiltin(source.substr(kBuiltin.size()));
+  if (options.onProgress) options.onProgress(1.0f, "converting");
+  poll();
+  return scene;
+}
+
 }  // namespace
 
 Scene loadScene(const std::string& source, const LoadOptions& options) {
   if (source.compare(0, kBuiltin.size(), kBuiltin) == 0) {
     try {
-      return makeBuiltin(source.substr(kBuiltin.size()));
+      return loadBuiltin(source, options);
     } catch (const Error&) {
       throw;
     } catch (const std::exception& e) {

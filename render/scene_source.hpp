@@ -27,6 +27,9 @@ struct LoadOptions {
   std::function<void(float fraction, const char* stage)> onProgress;
   /// Polled during the load; once it reads true the load throws LoadCancelled.
   const std::atomic<bool>* cancel = nullptr;
+  /// Threads for the validation and conversion of a file: 0 = choose (two for large models), 1 = the
+  /// loading thread alone, 2 = two always. The Scene and any error are the same for every choice.
+  unsigned threads = 0;
 };
 
 /// What loadScene throws when LoadOptions::cancel was set: not a failure of the file.

@@ -22,9 +22,9 @@ constexpr std::size_t kMaxMorphedCopies = 4096;
 /// then the default scene's instances with the morphed copies their nodes' weights call for.
 class SceneBuilder {
  public:
-  SceneBuilder(const std::string& path, ValidatedModel validated, std::vector<DecodedImage> images,
-               Scene& scene)
-      : m_path(path),
+  SceneBuilder(LoadContext& context, ValidatedModel validated, std::vector<DecodedImage> images, Scene& scene)
+      : m_context(context),
+        m_path(context.path()),
         m_validated(std::move(validated)),
         m_images(std::move(images)),
         m_model(*m_validated.model),
@@ -96,9 +96,20 @@ class SceneBuilder {
   }
 
   void convertMeshes() {
+    m_context.report(LoadStage::Converting, 0.0);
+    for (const auto& mesh : m_model.meshes) {
+      for (const auto& prim : mesh.primitives) m_totalVertices += primitiveVertices(prim);
+    }
     m_firstMesh.assign(m_model.meshes.size(), {});
     for (std::size_t m = 0; m < m_model.meshes.size(); ++m)
       m_firstMesh[m] = convertMesh(m, m_model.meshes[m].weights, true);
+  }
+
+  // What a primitive weighs in the conversion's progress: its vertex count, if it is drawn.
+  std::size_t primitiveVertices(const tinygltf::Primitive& prim) const {
+    const auto pos = prim.attributes.find("POSITION");
+    if (!isTriangleMode(prim.mode) || pos == prim.attributes.end()) return 0;
+    return m_validated.accessors[std::size_t(pos->second)].count;
   }
 
   // Converts glTF mesh `m` with its morph targets at `weights` (missing ones count as 0) and returns the
@@ -117,11 +128,17 @@ class SceneBuilder {
         if (warnSkipped) warn(where + " has no POSITION; skipped");
         continue;
       }
-      Mesh out = convertPrimitive(m_validated, prim, weights, where, {m_path, m_scene.warnings});
+      m_context.poll();
+      const std::size_t n = primitiveVertices(prim);
+      Mesh out = convertPrimitive(m_validated, prim, weights, where, {m_path, m_scene.warnings}, m_context);
       out.name =
           mesh.name.empty() ? where : mesh.name + (mesh.primitives.size() > 1 ? "#" + std::to_string(p) : "");
       made.push_back(int(m_scene.meshes.size()));
       m_scene.meshes.push_back(std::move(out));
+      if (warnSkipped) {  // the mesh's own conversion, not a morphed copy
+        m_doneVertices += n;
+        m_context.report(LoadStage::Converting, 0.95 * double(m_doneVertices) / double(m_totalVertices));
+      }
     }
     return made;
   }
@@ -220,13 +237,16 @@ class SceneBuilder {
     for (MeshInstance& inst : m_scene.instances) inst.mesh = remap[std::size_t(inst.mesh)];
   }
 
+  LoadContext& m_context;
   const std::string& m_path;
   ValidatedModel m_validated;          // owned: conversion moves its checked index lists out
   std::vector<DecodedImage> m_images;  // owned: their pixels move into the scene
   const tinygltf::Model& m_model;
   Scene& m_scene;
-  std::size_t m_morphedVertices = 0;          // vertices in the copies made for node weights
-  std::size_t m_morphedCopies = 0;            // and how many copies
+  std::size_t m_morphedVertices = 0;  // vertices in the copies made for node weights
+  std::size_t m_morphedCopies = 0;    // and how many copies
+  std::size_t m_totalVertices = 0;    // of the drawn primitives, for progress
+  std::size_t m_doneVertices = 0;
   std::vector<std::vector<int>> m_firstMesh;  // glTF mesh -> its lightlab meshes at the mesh's weights
   // glTF mesh -> (node weights, its lightlab meshes at those weights), for nodes that set their own.
   std::map<std::size_t, std::map<std::vector<double>, std::vector<int>>> m_weightedMeshes;
@@ -234,9 +254,9 @@ class SceneBuilder {
 
 }  // namespace
 
-void convertModel(const std::string& path, ValidatedModel validated, std::vector<DecodedImage> images,
+void convertModel(LoadContext& context, ValidatedModel validated, std::vector<DecodedImage> images,
                   Scene& scene) {
-  SceneBuilder(path, std::move(validated), std::move(images), scene).run();
+  SceneBuilder(context, std::move(validated), std::move(images), scene).run();
 }
 
 }  // namespace lightlab::gltf

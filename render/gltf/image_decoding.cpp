@@ -111,8 +111,10 @@ std::string checkTextureBudget(const ImageDecoding& state, std::uint64_t budgetB
          " MB (raise it with --max-texture-mb or the setting load.textureMB)";
 }
 
-void decodePendingImages(ImageDecoding& state) {
-  for (PendingImage& p : state.pending) {
+void decodePendingImages(ImageDecoding& state, LoadContext& context) {
+  for (std::size_t k = 0; k < state.pending.size(); ++k) {
+    context.report(LoadStage::Parsing, 0.5 + 0.5 * double(k) / double(state.pending.size()));
+    PendingImage& p = state.pending[k];
     DecodedImage decoded;
     std::string why;
     const bool ok = decodeImage(p.encoded.data(), p.encoded.size(), p.header, p.reduction, &decoded, &why);

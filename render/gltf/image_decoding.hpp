@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gltf/image_codecs.hpp"
+#include "gltf/load_context.hpp"
 #include "internal.hpp"
 
 namespace lightlab::gltf {
@@ -41,7 +42,7 @@ void setImageDecoder(tinygltf::TinyGLTF& loader, ImageDecoding& state);
 std::string checkTextureBudget(const ImageDecoding& state, std::uint64_t budgetBytes);
 
 /// Decodes the pending images into state.images; a failure is a warning and a white image. Throws
-/// std::bad_alloc when memory runs out.
-void decodePendingImages(ImageDecoding& state);
+/// std::bad_alloc when memory runs out, LoadCancelled (between images) once the context's flag is set.
+void decodePendingImages(ImageDecoding& state, LoadContext& context);
 
 }  // namespace lightlab::gltf

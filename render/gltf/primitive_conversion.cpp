@@ -1,10 +1,12 @@
 #include "gltf/primitive_conversion.hpp"
 
 #include <cmath>
+#include <exception>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "error.hpp"
 #include "gltf/common.hpp"
+#include "gltf/two_threads.hpp"
 
 namespace lightlab::gltf {
 namespace {
@@ -36,23 +38,31 @@ bool applyMorphTargets(const ValidatedModel& validated, const tinygltf::Primitiv
   return applied;
 }
 
-void checkNormals(const std::vector<glm::vec3>& normals, const std::string& where,
-                  const ConversionOutput& out) {
+struct NormalCounts {
   std::size_t broken = 0, nonUnit = 0;
+};
+
+NormalCounts countBadNormals(const std::vector<glm::vec3>& normals) {
+  NormalCounts counts;
   for (const glm::vec3& nv : normals) {
     const float len = glm::length(nv);
     if (!std::isfinite(len) || len == 0.0f) {
-      ++broken;
+      ++counts.broken;
     } else if (std::abs(len - 1.0f) > kUnitTolerance) {
-      ++nonUnit;
+      ++counts.nonUnit;
     }
   }
-  if (broken > 0) {
-    out.warnings.push_back(where + ": " + std::to_string(broken) + " of " + std::to_string(normals.size()) +
+  return counts;
+}
+
+void warnAboutNormals(const NormalCounts& counts, std::size_t total, const std::string& where,
+                      const ConversionOutput& out) {
+  if (counts.broken > 0) {
+    out.warnings.push_back(where + ": " + std::to_string(counts.broken) + " of " + std::to_string(total) +
                            " NORMALs have zero or non-finite length");
   }
-  if (nonUnit > 0) {
-    out.warnings.push_back(where + ": " + std::to_string(nonUnit) + " of " + std::to_string(normals.size()) +
+  if (counts.nonUnit > 0) {
+    out.warnings.push_back(where + ": " + std::to_string(counts.nonUnit) + " of " + std::to_string(total) +
                            " NORMALs are not unit length");
   }
 }
@@ -102,9 +112,12 @@ std::vector<std::uint32_t> vertexOrder(ValidatedModel& validated, const tinygltf
 
 }  // namespace
 
+// The three plain attribute copies are independent of each other, so a large primitive makes them on
+// both threads; they are numbered in the order a serial run reads them, and morphing (which can fail)
+// comes between the normals and the texture coordinates.
 Mesh convertPrimitive(ValidatedModel& validated, const tinygltf::Primitive& prim,
                       const std::vector<double>& weights, const std::string& where,
-                      const ConversionOutput& out) {
+                      const ConversionOutput& out, const LoadContext& context) {
   Mesh mesh;
   const auto attr = [&](const std::string& name) -> int {
     const auto it = prim.attributes.find(name);
@@ -117,12 +130,25 @@ Mesh convertPrimitive(ValidatedModel& validated, const tinygltf::Primitive& prim
     readFloatsInto(validated.accessors[i], dst, {out.path, validated.accessorLabel(i)});
   };
   const std::size_t n = validated.accessors[std::size_t(attr("POSITION"))].count;
-  mesh.positions.resize(n);
-  read(attr("POSITION"), glm::value_ptr(mesh.positions[0]));
-  if (attr("NORMAL") >= 0) {
-    mesh.normals.resize(n);
-    read(attr("NORMAL"), glm::value_ptr(mesh.normals[0]));
-  }
+  NormalCounts normalCounts;
+  const TaskFailure copies = runTasks(
+      3,
+      [&](std::size_t task) {
+        context.poll();
+        if (task == 0) {
+          mesh.positions.resize(n);
+          read(attr("POSITION"), glm::value_ptr(mesh.positions[0]));
+        } else if (task == 1 && attr("NORMAL") >= 0) {
+          mesh.normals.resize(n);
+          read(attr("NORMAL"), glm::value_ptr(mesh.normals[0]));
+          normalCounts = countBadNormals(mesh.normals);
+        } else if (task == 2 && attr("TEXCOORD_0") >= 0) {
+          mesh.texcoords.resize(n);
+          read(attr("TEXCOORD_0"), glm::value_ptr(mesh.texcoords[0]));
+        }
+      },
+      context.twoThreads(2 * n));
+  if (copies && copies.task < 2) std::rethrow_exception(copies.error);
   // POSITION itself was checked finite; only morphing can make it otherwise.
   if (applyMorphTargets(validated, prim, weights, mesh, where, out)) {
     for (std::size_t v = 0; v < n; ++v) {
@@ -131,12 +157,10 @@ Mesh convertPrimitive(ValidatedModel& validated, const tinygltf::Primitive& prim
         throw Error(out.path,
                     where + " POSITION " + std::to_string(v) + " is not finite after applying morph targets");
     }
+    normalCounts = countBadNormals(mesh.normals);
   }
-  checkNormals(mesh.normals, where, out);
-  if (attr("TEXCOORD_0") >= 0) {
-    mesh.texcoords.resize(n);
-    read(attr("TEXCOORD_0"), glm::value_ptr(mesh.texcoords[0]));
-  }
+  warnAboutNormals(normalCounts, mesh.normals.size(), where, out);
+  if (copies) std::rethrow_exception(copies.error);
   if (attr("COLOR_0") >= 0) {
     const auto acc = std::size_t(attr("COLOR_0"));
     const AccessorView& view = validated.accessors[acc];

@@ -1,5 +1,7 @@
 #include "gltf/validation.hpp"
 
+#include <exception>
+
 #include "gltf/validation_steps.hpp"
 
 namespace lightlab::gltf {
@@ -56,18 +58,31 @@ void Validation::checkIndex(int index, std::size_t count, const std::string& wha
   }
 }
 
-ValidatedModel validateModel(const std::string& path, const tinygltf::Model& model) {
+ValidatedModel validateModel(const tinygltf::Model& model, LoadContext& context) {
   ValidatedModel out;
   out.model = &model;
-  const Validation v{path, model, out};
+  std::vector<IndexCheck> indexChecks;
+  const Validation v{context.path(), model, out, &indexChecks};
+  context.report(LoadStage::Validating, 0.0);
   const AccessorUses uses = collectAccessorUses(model, out);
   checkBufferViews(v);
   checkAccessors(v);
-  checkMeshes(v);
-  checkNodes(v);
-  checkScenes(v);
-  checkOtherReferences(v);
-  checkAccessorFloats(v, uses.asNormal, uses.otherwise);
+  // The structure first, queueing the index lists it meets; their values after, on both threads. A
+  // serial run checks each list where it meets it, so a structure error counts only once the lists
+  // queued before it have passed, and the floats (checked last) only without one.
+  std::exception_ptr structureError;
+  try {
+    checkMeshes(v);
+    checkNodes(v);
+    checkScenes(v);
+    checkOtherReferences(v);
+  } catch (const Error&) {
+    structureError = std::current_exception();
+  }
+  const FloatChecks floats{uses.asNormal, uses.otherwise};
+  checkValues(v, structureError ? nullptr : &floats, context);
+  if (structureError) std::rethrow_exception(structureError);
+  context.report(LoadStage::Validating, 1.0);
   return out;
 }
 

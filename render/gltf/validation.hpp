@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gltf/accessors.hpp"
+#include "gltf/load_context.hpp"
 #include "internal.hpp"
 
 namespace lightlab::gltf {
@@ -30,7 +31,8 @@ struct ValidatedModel {
   std::string accessorLabel(std::size_t i) const;
 };
 
-/// Validates `model`, parsed from `path`; throws Error(path, reason) at the first problem.
-ValidatedModel validateModel(const std::string& path, const tinygltf::Model& model);
+/// Validates `model`, parsed from context.path(); throws Error(path, reason) at the first problem (the
+/// same one whether it runs on one thread or two), LoadCancelled once the context's flag is set.
+ValidatedModel validateModel(const tinygltf::Model& model, LoadContext& context);
 
 }  // namespace lightlab::gltf

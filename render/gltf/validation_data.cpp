@@ -220,54 +220,7 @@ void checkTangentSigns(const Validation& v, std::size_t accIndex, const std::str
 
 void checkIndexValues(const Validation& v, std::size_t accIndex, std::size_t vertexCount,
                       const std::string& where) {
-  const auto& acc = v.model.accessors[accIndex];
-  const std::uint32_t restart = acc.componentType == kUnsignedByte    ? 0xFFu
-                                : acc.componentType == kUnsignedShort ? 0xFFFFu
-                                                                      : 0xFFFFFFFFu;
-  std::vector<std::uint32_t> indices =
-      readIndexValues(v.out.accessors[accIndex], v.context(v.out.accessorLabel(accIndex)));
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    if (indices[k] == restart) {
-      v.fail("indices " + where + " (accessor " + std::to_string(accIndex) + ") element " +
-             std::to_string(k) + " is the primitive restart value " + std::to_string(restart) +
-             ", which glTF does not allow");
-    }
-    if (indices[k] >= vertexCount) {
-      v.fail("indices " + where + " (accessor " + std::to_string(accIndex) + ") element " +
-             std::to_string(k) + " is " + std::to_string(indices[k]) + " but there are only " +
-             std::to_string(vertexCount) + " vertices");
-    }
-  }
-  v.out.checkedIndices[accIndex] = std::move(indices);
-}
-
-// NaN/Inf anywhere poisons bounds, normals or animation; NORMALs alone are kept with a warning
-// because the normals module can recompute them.
-void checkAccessorFloats(const Validation& v, const std::vector<bool>& usedAsNormal,
-                         const std::vector<bool>& usedOtherwise) {
-  for (std::size_t i = 0; i < v.model.accessors.size(); ++i) {
-    const AccessorView& view = v.out.accessors[i];
-    if (view.componentType != kFloat || (!view.data && view.sparseCount == 0)) continue;
-    if (usedAsNormal[i] && !usedOtherwise[i]) continue;
-    const std::size_t nc = std::size_t(view.components);
-    const auto reject = [&](std::size_t element, float value) {
-      v.fail(v.out.accessorLabel(i) + " element " + std::to_string(element) + " contains " +
-             formatNumber(value) + " (glTF floats must be finite)");
-    };
-    if (view.sparseCount == 0) {  // scanned in place: no copy of what may be most of the file
-      const std::size_t bytes = nc * sizeof(float);
-      for (std::size_t e = 0; e < view.count; ++e) {
-        float f[16];  // up to MAT4
-        std::memcpy(f, view.data + e * view.stride, bytes);
-        for (std::size_t c = 0; c < nc; ++c)
-          if (!std::isfinite(f[c])) reject(e, f[c]);
-      }
-      continue;
-    }
-    const std::vector<float> values = readFloats(view, v.context(v.out.accessorLabel(i)));
-    for (std::size_t k = 0; k < values.size(); ++k)
-      if (!std::isfinite(values[k])) reject(k / nc, values[k]);
-  }
+  v.indexChecks->push_back({accIndex, vertexCount, where});
 }
 
 }  // namespace lightlab::gltf
