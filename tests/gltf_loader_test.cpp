@@ -74,14 +74,21 @@ std::string testName(const testing::TestParamInfo<std::string>& info) {
   return s;
 }
 
-/// Loads and returns the error message, or "" if the load succeeded.
-std::string loadError(const std::string& path, const LoadOptions& options = {}) {
+std::string loadErrorWith(const std::string& path, LoadOptions options, unsigned threads) {
+  options.threads = threads;
   try {
     loadScene(path, options);
   } catch (const Error& e) {
     return e.what();
   }
   return std::string();
+}
+
+/// Loads and returns the error message, or "" if the load succeeded; the same on one thread and two.
+std::string loadError(const std::string& path, const LoadOptions& options = {}) {
+  const std::string serial = loadErrorWith(path, options, 1);
+  EXPECT_EQ(loadErrorWith(path, options, 2), serial) << path;
+  return serial;
 }
 
 bool hasWarning(const Scene& scene, const std::string& part) {

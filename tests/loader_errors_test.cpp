@@ -85,13 +85,22 @@ std::string write(const std::string& name, const std::string& bytes) {
   return path;
 }
 
-std::string loadError(const std::string& path) {
+std::string loadErrorWith(const std::string& path, unsigned threads) {
+  LoadOptions options;
+  options.threads = threads;
   try {
-    loadScene(path);
+    loadScene(path, options);
   } catch (const Error& e) {
     return e.what();
   }
   return std::string();
+}
+
+// The loader's two-thread split must not change which error is reported.
+std::string loadError(const std::string& path) {
+  const std::string serial = loadErrorWith(path, 1);
+  EXPECT_EQ(loadErrorWith(path, 2), serial) << path;
+  return serial;
 }
 
 void expectOneLineError(const std::string& path, const std::string& reason) {

@@ -81,13 +81,21 @@ std::string save(const fs::path& dir, const std::string& name, const json& model
   return save(dir, name, model.dump());
 }
 
-std::string loadError(const std::string& path, const LoadOptions& options = {}) {
+std::string loadErrorWith(const std::string& path, LoadOptions options, unsigned threads) {
+  options.threads = threads;
   try {
     loadGltf(path, options);
   } catch (const Error& e) {
     return e.what();
   }
   return "";
+}
+
+// The loader's two-thread split must not change which error is reported.
+std::string loadError(const std::string& path, const LoadOptions& options = {}) {
+  const std::string serial = loadErrorWith(path, options, 1);
+  EXPECT_EQ(loadErrorWith(path, options, 2), serial) << path;
+  return serial;
 }
 
 bool hasWarning(const Scene& scene, const std::string& part) {
