@@ -1,5 +1,6 @@
 // Whole-process cost of turning a glTF file into a PNG: lightlab-render against the bare floor program
-// (render_floor), run alternately in the same benchmark so machine noise hits both alike.
+// (render_floor), run alternately in the same benchmark so machine noise hits both alike; and the
+// validated load's two-thread split against one thread, in process.
 // Reported as ratios: lightlab / floor for wall time and for peak resident memory.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
@@ -10,10 +11,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "scene_source.hpp"
 
 extern char** environ;
 
@@ -69,14 +73,19 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// With LIGHTLAB_RENDER_BEFORE naming another build of lightlab-render (an earlier commit's), that one
+// runs in the same alternation, so a change is measured against its own baseline in the same run.
 void BM_ProcessVsFloor(benchmark::State& state) {
   const std::string model = sphereModel(state.range(0));
   const std::string png = workDir() + "/out.png";
-  std::vector<double> floorMs, ourMs, floorMb, ourMb;
+  const char* before = std::getenv("LIGHTLAB_RENDER_BEFORE");
+  std::vector<double> floorMs, ourMs, floorMb, ourMb, beforeMs;
   for (auto _ : state) {
     const Run f = runProcess({RENDER_FLOOR, model, png});
     // Same work as the floor: the file's normals, no multisampling, 1280x720, PNG level 1.
     const Run o = runProcess({LIGHTLAB_RENDER, model, "-o", png, "--msaa", "0", "--normals", "file"});
+    if (before != nullptr && *before != '\0')
+      beforeMs.push_back(runProcess({before, model, "-o", png, "--msaa", "0", "--normals", "file"}).ms);
     floorMs.push_back(f.ms);
     ourMs.push_back(o.ms);
     floorMb.push_back(f.peakMb);
@@ -86,6 +95,7 @@ void BM_ProcessVsFloor(benchmark::State& state) {
   state.counters["floor_ms"] = median(floorMs);
   state.counters["lightlab_ms"] = median(ourMs);
   state.counters["time_ratio"] = median(ourMs) / median(floorMs);
+  if (!beforeMs.empty()) state.counters["before_ratio"] = median(beforeMs) / median(floorMs);
   state.counters["floor_MB"] = median(floorMb);
   state.counters["lightlab_MB"] = median(ourMb);
   state.counters["memory_ratio"] = median(ourMb) / median(floorMb);
@@ -94,6 +104,35 @@ BENCHMARK(BM_ProcessVsFloor)
     ->Arg(100000)
     ->Arg(1000000)
     ->Iterations(5)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The validated load in this process, on the loading thread alone and split across two (LoadOptions::
+// threads), back to back each iteration: the split's own speedup, apart from the rest of the process.
+void BM_LoadThreads(benchmark::State& state) {
+  const std::string model = sphereModel(state.range(0));
+  const auto timed = [&](unsigned threads) {
+    lightlab::LoadOptions options;
+    options.threads = threads;
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(lightlab::loadScene(model, options));
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  std::vector<double> one, two, ratio;
+  for (auto _ : state) {
+    one.push_back(timed(1));
+    two.push_back(timed(2));
+    ratio.push_back(two.back() / one.back());
+    state.SetIterationTime((one.back() + two.back()) / 1000.0);
+  }
+  state.counters["one_ms"] = median(one);
+  state.counters["two_ms"] = median(two);
+  state.counters["two_over_one"] = median(ratio);
+}
+BENCHMARK(BM_LoadThreads)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Iterations(9)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
