@@ -93,7 +93,7 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   // The bytes, their JSON text and its parsed trees.
   needBytes = 8 * std::uint64_t(bytes.size());
   const bool binary = gltf::isGlb(path, bytes);
-  const std::string json = binary ? gltf::glbJson(path, bytes) : std::string(bytes.begin(), bytes.end());
+  std::string json = binary ? gltf::glbJson(path, bytes) : std::string(bytes.begin(), bytes.end());
   gltf::checkJson(path, json, binary);
 
   tinygltf::Model model;
@@ -101,6 +101,10 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   std::vector<std::string> warnings;
   context.report(gltf::LoadStage::Parsing, 0.15);
   parseModel(path, bytes, binary, json, options, model, images, warnings);
+  // tinygltf holds its own copy of everything now: the file's bytes go before the meshes are made, so
+  // the load's peak is one copy of the file lower (the editor holds its current scene meanwhile).
+  std::vector<unsigned char>().swap(bytes);
+  std::string().swap(json);
   needBytes += images.decodedBytes;
   context.report(gltf::LoadStage::Parsing, 0.5);
   if (options.onParsed) options.onParsed(predictShadingNeeds(model));
