@@ -4,13 +4,16 @@
 #include <string>
 #include <vector>
 
+#include "file_browser.hpp"
+
 namespace lightlab {
 
-/// A window asking for one file path. open() shows it; draw() returns true the frame the user confirms.
+/// A window asking for one file path through a file browser. open() shows it; draw() returns true the
+/// frame the user confirms.
 class PathDialog {
  public:
-  /// `confirm` labels the button ("Open", "Save").
-  void open(std::string title, std::string confirm, std::string path);
+  /// `confirm` labels the button ("Open", "Save"); `options` say which files are listed.
+  void open(std::string title, std::string confirm, std::string path, BrowseOptions options = {});
   bool isOpen() const { return m_open; }
   void close() { m_open = false; }
   /// Draws the window if open; `recent` (may be null) is listed for picking. On confirm, `path` is set.
@@ -19,8 +22,14 @@ class PathDialog {
  private:
   bool m_open = false;
   bool m_focus = false;
-  std::string m_title, m_confirm, m_path;
+  std::string m_title, m_confirm;
+  FileBrowser m_browser;
 };
+
+/// The filters of the editor's dialogs.
+BrowseOptions modelBrowse();             ///< .gltf / .glb and the built-ins
+BrowseOptions setupBrowse(bool saving);  ///< .json / .png (a LightLab PNG carries its setup); saving: .json
+BrowseOptions exportBrowse();            ///< .gltf / .glb, saving
 
 /// How the next screenshot is taken; F12 repeats the last ones.
 struct ScreenshotOptions {
@@ -32,11 +41,16 @@ struct ScreenshotOptions {
   bool autoName = true;  ///< <model>_NNN.png in `folder`, else `path`
   std::string folder = ".";
   std::string path = "screenshot.png";
+  bool annotated = false;  ///< draw the pinned probes' marks and a legend into the PNG
 };
 
 /// The screenshot options window; returns true when "Take" is pressed.
 bool screenshotDialog(bool* open, ScreenshotOptions& options, int maxSize, int viewportWidth,
                       int viewportHeight);
+
+/// How long the message line shows a message before it dismisses itself, in seconds: a note 4 s plus
+/// time to read a long one (at most 12 s); an error 20 s (or until clicked away).
+double messageLifetime(bool error, std::size_t length);
 
 /// What the user answered the restore offer.
 enum class RestoreChoice { Pending, Restore, Discard };

@@ -98,8 +98,17 @@ TEST(WidgetIds, TheSidebarsWidgetsAllHaveTheirOwnIds) {
 
 TEST(WidgetIds, EachDialogsWidgetsHaveTheirOwnIds) {
   const std::string dialogs = readSource("ui/dialogs.cpp");
-  for (const char* window : {"bool PathDialog::draw(", "bool screenshotDialog("}) {
-    const std::vector<std::string> ids = widgetIds(body(dialogs, window));
+  const std::string browser = readSource("ui/file_browser.cpp");
+  // A path dialog's window holds its file browser's widgets too.
+  std::string pathDialog = body(dialogs, "bool PathDialog::draw(");
+  for (const char* part :
+       {"void FileBrowser::topRow(", "bool FileBrowser::entries(", "bool FileBrowser::draw("}) {
+    ASSERT_FALSE(body(browser, part).empty()) << part;
+    pathDialog += body(browser, part);
+  }
+  for (const std::string& code : {pathDialog, body(dialogs, "bool screenshotDialog(")}) {
+    const char* window = code == pathDialog ? "PathDialog" : "screenshotDialog";
+    const std::vector<std::string> ids = widgetIds(code);
     EXPECT_GE(ids.size(), 2u) << window;
     EXPECT_TRUE(duplicates(ids).empty()) << window << ": " << describe(duplicates(ids));
   }
