@@ -41,12 +41,19 @@ class EditorWindow {
   std::vector<std::string> takeDrops();
   /// Draw at least `frames` more frames before sleeping (something changed or is animating).
   void requestFrames(int frames);
+  /// Wake and draw a frame `seconds` from now even without input (a message that dismisses itself).
+  void requestFrameIn(double seconds);
 
   glm::ivec2 windowSize() const;  ///< in window (ImGui) units
   glm::ivec2 framebufferSize() const;
   /// Framebuffer pixels per window unit (above 1 on a HiDPI screen).
   glm::vec2 pixelScale() const;
   void setTitle(const std::string& title);
+  /// The monitor's content scale (glfwGetWindowContentScale; 1 where the system says nothing).
+  float contentScale() const;
+  /// Rebuilds the font at `fontPixels` and scales the style by `scale` before the next frame (the
+  /// atlas cannot change inside one).
+  void setUiScale(float fontPixels, float scale);
 
  private:
   static EditorWindow* self(GLFWwindow* w);
@@ -62,6 +69,7 @@ class EditorWindow {
   static void onFramebufferSize(GLFWwindow* w, int, int);
 
   void feedImGui();
+  void applyUiScale();
   void saveLayout();  ///< imgui.ini, atomically
   void queue(const InputEvent& event);
 
@@ -73,6 +81,9 @@ class EditorWindow {
   double m_mouseX = -1.0, m_mouseY = -1.0;  ///< where the events fed so far left the mouse
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
+  double m_wakeAt = 0.0;                        ///< glfwGetTime() of a timed frame, 0 for none
+  float m_fontPixels = 0.0f, m_uiScale = 1.0f;  ///< asked for
+  float m_builtFontPixels = 0.0f;               ///< in the atlas
 };
 
 }  // namespace lightlab
