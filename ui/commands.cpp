@@ -8,6 +8,7 @@
 
 #include "arcball.hpp"
 #include "builtin_models.hpp"
+#include "orbit_camera.hpp"
 #include "ui_map.hpp"
 
 namespace lightlab {
@@ -87,6 +88,24 @@ std::vector<Command> makeCommands() {
      ACT(c.host.frameModel()), nullptr, nullptr},
     {"reset-camera",       "Reset camera",           {no, no},             "View", false, false,
      ACT(c.host.resetCamera()), nullptr, nullptr},
+    {"view-front",         "Front view (from +Z)",   {{kKeyKp1, 0}, no},   "View", sep,   false,
+     ACT(c.host.viewFrom(0.0f, 0.0f)), nullptr, nullptr},
+    {"view-back",          "Back view (from -Z)",    {{kKeyKp1, C}, no},   "View", false, false,
+     ACT(c.host.viewFrom(180.0f, 0.0f)), nullptr, nullptr},
+    {"view-right",         "Right view (from +X)",   {{kKeyKp3, 0}, no},   "View", false, false,
+     ACT(c.host.viewFrom(90.0f, 0.0f)), nullptr, nullptr},
+    {"view-left",          "Left view (from -X)",    {{kKeyKp3, C}, no},   "View", false, false,
+     ACT(c.host.viewFrom(-90.0f, 0.0f)), nullptr, nullptr},
+    {"view-top",           "Top view (from +Y)",     {{kKeyKp7, 0}, no},   "View", false, false,
+     ACT(c.host.viewFrom(0.0f, OrbitCamera::kMaxPitchDeg)), nullptr, nullptr},
+    {"view-bottom",        "Bottom view (from -Y)",  {{kKeyKp7, C}, no},   "View", false, false,
+     ACT(c.host.viewFrom(0.0f, -OrbitCamera::kMaxPitchDeg)), nullptr, nullptr},
+    {"ui-larger",          "Larger UI",              {{kKeyEqual, C}, {kKeyKpAdd, C}}, "View", sep, rep,
+     ACT(c.host.stepUiScale(1)), nullptr, nullptr},
+    {"ui-smaller",         "Smaller UI",             {{kKeyMinus, C}, {kKeyKpSubtract, C}}, "View", false, rep,
+     ACT(c.host.stepUiScale(-1)), nullptr, nullptr},
+    {"ui-reset",           "UI at the monitor's scale", {{kKey0, C}, {kKeyKp0, C}}, "View", false, false,
+     ACT(c.host.stepUiScale(0)), nullptr, nullptr},
     {"probe",              "Pixel probe",            {{kKeyP, 0}, no},     "View", false, false,
      ACT(c.windows.probe = !c.windows.probe), [](const Ctx& c) { return c.windows.probe; }, nullptr},
     {"accuracy",           "Accuracy & cost",        {no, no},             "View", false, false,
@@ -139,8 +158,17 @@ std::vector<Command> makeCommands() {
 
 std::string keyName(int key) {
   if (key >= kKeyA && key <= kKeyA + 25) return std::string(1, char('A' + key - kKeyA));
-  if (key >= kKey1 - 1 && key <= kKey1 + 8) return std::string(1, char('1' + key - kKey1));
+  if (key >= kKey0 && key <= kKey0 + 9) return std::string(1, char('0' + key - kKey0));
+  if (key >= kKeyKp0 && key <= kKeyKp0 + 9) return "Numpad " + std::string(1, char('0' + key - kKeyKp0));
   switch (key) {
+    case kKeyEqual:
+      return "=";
+    case kKeyMinus:
+      return "-";
+    case kKeyKpAdd:
+      return "Numpad +";
+    case kKeyKpSubtract:
+      return "Numpad -";
     case kKeyEscape:
       return "Esc";
     case kKeyRight:
@@ -281,20 +309,27 @@ void helpWindow(bool* open) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.35f, vp->Pos.y + vp->Size.y * 0.5f),
                           ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(560.0f, 560.0f), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Help", open)) {
+  // In lines of the current font and within the window, so it reads the same at every UI scale.
+  const float em = ImGui::GetFontSize();
+  ImGui::SetNextWindowSize(ImVec2(std::min(44.0f * em, vp->WorkSize.x - 2.0f * em),
+                                  std::min(44.0f * em, vp->WorkSize.y - 2.0f * em)),
+                           ImGuiCond_Appearing);
+  if (!ImGui::Begin("Help", open, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::End();
     return;
   }
+  const std::vector<HelpRow> rows = helpRows();
+  float keysWidth = 0.0f;  // the key column as wide as its widest entry: no key is ever cut
+  for (const HelpRow& r : rows) keysWidth = std::max(keysWidth, ImGui::CalcTextSize(r.keys.c_str()).x);
   if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-    ImGui::TableSetupColumn("Key", ImGuiTableColumnFlags_WidthFixed, 170.0f);
+    ImGui::TableSetupColumn("Key", ImGuiTableColumnFlags_WidthFixed, keysWidth);
     ImGui::TableSetupColumn("Does");
-    for (const HelpRow& r : helpRows()) {
+    for (const HelpRow& r : rows) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(r.keys.c_str());
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(r.does.c_str());
+      ImGui::TextWrapped("%s", r.does.c_str());  // wrapped, not cut, in a narrow window
     }
     ImGui::EndTable();
   }

@@ -36,6 +36,10 @@ class CommandHost {
   virtual void screenshot() = 0;
   virtual void frameModel() = 0;
   virtual void resetCamera() = 0;
+  /// Looks at the model from yaw / pitch (OrbitCamera's angles), framed: the numpad views.
+  virtual void viewFrom(float yawDeg, float pitchDeg) = 0;
+  /// The UI one step larger (+1), smaller (-1), or back to the monitor's scale (0).
+  virtual void stepUiScale(int step) = 0;
   virtual void closeDialogs() = 0;
   virtual void quit() = 0;
 };

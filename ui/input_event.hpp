@@ -6,11 +6,14 @@ namespace lightlab {
 // Key, modifier, button and action codes. The values are GLFW's (the window static_asserts so), so
 // the queue passes codes through unchanged; ui/ itself never includes GLFW.
 enum Key : int {
+  kKeyMinus = 45,
+  kKey0 = 48,
   kKey1 = 49,
   kKey2 = 50,
   kKey3 = 51,
   kKey4 = 52,
   kKey5 = 53,
+  kKeyEqual = 61,
   kKeyA = 65,
   kKeyE = 69,
   kKeyF = 70,
@@ -34,6 +37,12 @@ enum Key : int {
   kKeyUp = 265,
   kKeyF1 = 290,
   kKeyF12 = 301,
+  kKeyKp0 = 320,
+  kKeyKp1 = 321,
+  kKeyKp3 = 323,
+  kKeyKp7 = 327,
+  kKeyKpSubtract = 333,
+  kKeyKpAdd = 334,
 };
 inline constexpr int kModShift = 0x1;
 inline constexpr int kModCtrl = 0x2;

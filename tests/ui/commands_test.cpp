@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "orbit_camera.hpp"
+
 namespace lightlab {
 namespace {
 
@@ -27,6 +29,13 @@ struct RecordingHost : CommandHost {
   void screenshot() override { calls.push_back("screenshot"); }
   void frameModel() override { calls.push_back("frameModel"); }
   void resetCamera() override { calls.push_back("resetCamera"); }
+  void viewFrom(float yaw, float pitch) override {
+    calls.push_back("viewFrom " + std::to_string(int(std::lround(yaw))) + " " +
+                    std::to_string(int(std::lround(pitch))));
+    eye = OrbitCamera{glm::vec3(0.0f), 1.0f, yaw, pitch}.eye();
+  }
+  void stepUiScale(int step) override { calls.push_back("stepUiScale " + std::to_string(step)); }
+  glm::vec3 eye{0.0f};
   void closeDialogs() override { calls.push_back("closeDialogs"); }
   void quit() override { calls.push_back("quit"); }
 };
@@ -186,6 +195,54 @@ TEST(Commands, ChordText) {
   const Command* help = commandForKey(kKeyF1, 0, false);
   ASSERT_NE(help, nullptr);
   EXPECT_EQ(keysText(*help), "H or F1");
+}
+
+}  // namespace
+}  // namespace lightlab
+
+namespace lightlab {
+namespace {
+
+// Blender's numpad: 1 front, 3 right, 7 top; Ctrl the opposite side. The eye must end up on the
+// named axis (checked on the orbit camera's own eye, not on the table's angles).
+TEST(Commands, NumpadViewsLookFromTheNamedSide) {
+  struct Case {
+    int key, mods;
+    const char* id;
+    glm::vec3 eye;
+  };
+  const Case cases[] = {
+      {kKeyKp1, 0, "view-front", {0, 0, 1}}, {kKeyKp1, kModCtrl, "view-back", {0, 0, -1}},
+      {kKeyKp3, 0, "view-right", {1, 0, 0}}, {kKeyKp3, kModCtrl, "view-left", {-1, 0, 0}},
+      {kKeyKp7, 0, "view-top", {0, 1, 0}},   {kKeyKp7, kModCtrl, "view-bottom", {0, -1, 0}},
+  };
+  for (const Case& c : cases) {
+    Fixture f;
+    const Command* ran = f.press(c.key, c.mods);
+    ASSERT_NE(ran, nullptr) << c.id;
+    EXPECT_STREQ(ran->id, c.id);
+    ASSERT_EQ(f.host.calls.size(), 1u) << c.id;
+    EXPECT_GT(glm::dot(f.host.eye, c.eye), 0.9999f) << c.id << ": " << f.host.calls[0];
+    EXPECT_STREQ(ran->menu, "View");
+  }
+  // The row's 1 and 3 stay the view modes; Numpad 5 does nothing (there is one projection).
+  Fixture f;
+  EXPECT_STREQ(f.press(kKey1)->id, "view-combined");
+  EXPECT_STREQ(f.press(kKey3)->id, "view-diffuse");
+  EXPECT_EQ(f.press(325), nullptr);
+  EXPECT_EQ(chordText({kKeyKp7, kModCtrl}), "Ctrl+Numpad 7");
+}
+
+TEST(Commands, CtrlPlusMinusAndZeroScaleTheUi) {
+  Fixture f;
+  EXPECT_STREQ(f.press(kKeyEqual, kModCtrl)->id, "ui-larger");
+  EXPECT_STREQ(f.press(kKeyKpAdd, kModCtrl)->id, "ui-larger");
+  EXPECT_STREQ(f.press(kKeyMinus, kModCtrl)->id, "ui-smaller");
+  EXPECT_STREQ(f.press(kKey0, kModCtrl)->id, "ui-reset");
+  EXPECT_EQ(f.host.calls,
+            (std::vector<std::string>{"stepUiScale 1", "stepUiScale 1", "stepUiScale -1", "stepUiScale 0"}));
+  EXPECT_EQ(f.press(kKeyEqual), nullptr);  // a plain = is not a zoom
+  EXPECT_EQ(chordText({kKeyEqual, kModCtrl}), "Ctrl+=");
 }
 
 }  // namespace
