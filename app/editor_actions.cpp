@@ -43,18 +43,18 @@ void Editor::handleDrops() {
 // One path dialog at a time: the one asked for takes the keyboard.
 void Editor::openModelDialog() {
   closeDialogs();
-  m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : "");
+  m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : "", modelBrowse());
 }
 
 void Editor::loadSetupDialog() {
   closeDialogs();
-  m_loadDialog.open("Load light setup", "Load", m_settingsPath);
+  m_loadDialog.open("Load light setup", "Load", m_settingsPath, setupBrowse(false));
 }
 
 void Editor::saveSetup() {
   if (m_settingsPath.empty()) {
     closeDialogs();
-    m_saveDialog.open("Save light setup", "Save", "light.json");
+    m_saveDialog.open("Save light setup", "Save", "light.json", setupBrowse(true));
   } else {
     saveSettings(m_settingsPath);
   }
@@ -62,12 +62,14 @@ void Editor::saveSetup() {
 
 void Editor::saveSetupAs() {
   closeDialogs();
-  m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath);
+  m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath,
+                    setupBrowse(true));
 }
 
 void Editor::exportDialog() {
   closeDialogs();
-  m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb");
+  m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb",
+                      exportBrowse());
 }
 
 void Editor::addRecent(const std::string& path) {
@@ -84,6 +86,7 @@ bool Editor::loadModel(const std::string& source) {
     m_scene = std::move(scene);
     m_hit = {};
     m_probe = {};
+    m_pins.clear();  // they were points of the old scene
     m_probeScene = nullptr;
     frameScene();
     addRecent(source);

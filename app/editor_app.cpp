@@ -13,8 +13,10 @@
 #include "editor_window.hpp"
 #include "gizmo.hpp"
 #include "gl.hpp"
+#include "probe_panel.hpp"
 #include "quote.hpp"
 #include "ui_map.hpp"
+#include "ui_scale.hpp"
 
 namespace lightlab {
 
@@ -25,6 +27,9 @@ Editor::Editor(const EditorOptions& options, EditorWindow& window) : m_options(o
   const fs::path config = editorConfigDir();
   m_recentPath = (config / "recent.json").string();
   m_recent.load(fs::exists(m_recentPath) ? fs::path(m_recentPath) : config / "recent.txt");
+  m_uiScalePath = (config / "ui.json").string();
+  m_userUiScale = loadUiScale(m_uiScalePath);
+  updateUiScale();
   m_renderer = std::make_unique<Renderer>();
   m_glRenderer = Renderer::glRendererName();
   m_maxShotSize = OffscreenTarget::maxSize();
@@ -54,6 +59,7 @@ Editor::~Editor() {
 void Editor::frame() {
   m_frameStart = std::chrono::steady_clock::now();
   handleDrops();
+  updateUiScale();
   const Settings before = m_settings;
   processInput();
   buildUi();
@@ -110,6 +116,7 @@ void Editor::processInput() {
     };
   }
   for (const InputEvent& e : events) {
+    if (pinClick(e)) continue;
     if (e.kind != InputEvent::Key) {
       m_input.handle(e, viewport);
     } else if (!io.WantCaptureKeyboard && dispatchKey(commands, e)) {
@@ -144,6 +151,7 @@ void Editor::updateProbe() {
     m_probeNormals = m_settings.normals;
     m_probeScene = m_scene.get();
   }
+  updatePins();
   m_probe =
       m_hit.hit
           ? probeSurface(m_hit, *m_scene,
@@ -208,13 +216,7 @@ void Editor::buildUi() {
   dialogs();
   helpWindow(&m_windows.help);
   accuracyWindow();
-  if (m_windows.probe) {
-    ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(360.0f, 0.0f), ImVec2(360.0f, 1e6f));
-    if (ImGui::Begin("Pixel probe", &m_windows.probe, ImGuiWindowFlags_AlwaysAutoResize))
-      probeContents(m_probe, m_settings);
-    ImGui::End();
-  }
+  probeWindowFrame();
   messageOverlay();
   restoreDialogFrame();
 }
@@ -237,6 +239,7 @@ void Editor::viewportOverlay() {
     std::snprintf(buf, sizeof buf, "az %.0f  el %.0f", a.azimuthDeg, a.elevationDeg);
     dl->AddText(ImVec2(layout.handle.x + 16.0f, layout.handle.y - 20.0f), IM_COL32(255, 240, 200, 255), buf);
   }
+  drawPinMarks(dl, pinMarks(m_pins, cam.view, cam.proj, rect.size), rect.origin);
   if (m_windows.probe && m_probe.valid) {
     const ImVec2 m(m_input.mouse().x, m_input.mouse().y);
     dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 200), 16, 1.5f);
@@ -303,8 +306,12 @@ void Editor::sidebar() {
   const float h = std::max(100.0f, float(winH) - m_menuHeight);
   // Anchored to the right edge; its width is the user's (resizable, kept in imgui.ini).
   ImGui::SetNextWindowPos(ImVec2(float(winW), m_menuHeight), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(360.0f, h), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(280.0f, h), ImVec2(std::max(280.0f, float(winW) * 0.6f), h));
+  // 360 at scale 1, and after a scale change as wide for the new font; never more than 0.6 of the window.
+  const float minW = std::min(280.0f * m_uiScale, float(winW) * 0.45f);
+  ImGui::SetNextWindowSize(ImVec2(std::min(360.0f * m_uiScale, float(winW) * 0.45f), h),
+                           m_sidebarRescaled ? ImGuiCond_Always : ImGuiCond_FirstUseEver);
+  m_sidebarRescaled = false;
+  ImGui::SetNextWindowSizeConstraints(ImVec2(minW, h), ImVec2(std::max(minW, float(winW) * 0.6f), h));
   ImGui::Begin("Light", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                    ImGuiWindowFlags_NoBringToFrontOnFocus);
@@ -345,13 +352,13 @@ void Editor::sidebar() {
 void Editor::dialogs() {
   std::string path;
   if (m_openDialog.draw(&m_recent.items(), path)) loadModel(path);
-  if (m_loadDialog.draw(nullptr, path)) {
+  if (m_loadDialog.draw(&m_recent.items(), path)) {
     if (loadSettings(path)) m_settingsPath = path;
   }
-  if (m_saveDialog.draw(nullptr, path)) {
+  if (m_saveDialog.draw(&m_recent.items(), path)) {
     if (saveSettings(path)) m_settingsPath = path;
   }
-  if (m_exportDialog.draw(nullptr, path)) exportModel(path);
+  if (m_exportDialog.draw(&m_recent.items(), path)) exportModel(path);
   if (screenshotDialog(&m_windows.screenshotOptions, m_shot, m_maxShotSize, int(m_viewportW),
                        int(m_viewportH)))
     m_shotRequested = true;
@@ -359,6 +366,14 @@ void Editor::dialogs() {
 
 void Editor::messageOverlay() {
   if (m_message.empty()) return;
+  const double shown =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - m_messageShown).count();
+  const double lifetime = messageLifetime(m_messageError, m_message.size());
+  if (shown >= lifetime) {
+    m_message.clear();
+    return;
+  }
+  m_window.requestFrameIn(lifetime - shown);
   ImGui::SetNextWindowPos(ImVec2(10.0f, m_menuHeight + m_viewportH - 10.0f), ImGuiCond_Always,
                           ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f),
@@ -395,6 +410,7 @@ void Editor::setMessage(const std::string& text, bool error) {
   // list warnings on lines of their own.
   m_message = error ? oneLine(text) : text;
   m_messageError = error;
+  m_messageShown = std::chrono::steady_clock::now();
   if (error) std::cerr << "lightlab: error: " << m_message << "\n";
   m_window.requestFrames(2);
 }

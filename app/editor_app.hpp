@@ -15,6 +15,7 @@
 #include "orbit_camera.hpp"
 #include "panels.hpp"
 #include "probe.hpp"
+#include "probe_pins.hpp"
 #include "renderer.hpp"
 #include "session_recovery.hpp"
 #include "viewport_input.hpp"
@@ -62,6 +63,13 @@ class Editor : public CommandHost {
   void accuracyWindow();
   void runAccuracy();
   void updateFollowCamera();
+  // The view (editor_view.cpp). Applies the monitor's content scale times the user's factor when
+  // either changed; pins the probe under a Shift+click (true: the click is taken); the probe window.
+  void updateUiScale();
+  bool pinClick(const InputEvent& event);
+  ProbeSample probeAt(const SurfaceHit& hit);
+  void updatePins();
+  void probeWindowFrame();
   void updateProbe();
   void drawViewport();
 
@@ -80,6 +88,8 @@ class Editor : public CommandHost {
   void screenshot() override { m_shotRequested = true; }
   void frameModel() override { frameScene(); }
   void resetCamera() override;
+  void viewFrom(float yawDeg, float pitchDeg) override;
+  void stepUiScale(int step) override;
   void closeDialogs() override;
   void quit() override { m_quit = true; }
 
@@ -123,6 +133,12 @@ class Editor : public CommandHost {
   float m_menuHeight = 19.0f, m_panelWidth = 360.0f;
   float m_viewportW = 1.0f, m_viewportH = 1.0f;  ///< window units
 
+  float m_userUiScale = 1.0f;      ///< Ctrl+= / Ctrl+-, kept in ui.json
+  float m_contentScale = 0.0f;     ///< the monitor's, as last applied (0: not yet)
+  float m_uiScale = 1.0f;          ///< the two together
+  bool m_sidebarRescaled = false;  ///< the sidebar takes its width for the new scale next frame
+  std::string m_uiScalePath;
+
   EditorWindows m_windows;
   bool m_quit = false;
   PathDialog m_openDialog, m_loadDialog, m_saveDialog, m_exportDialog;
@@ -132,9 +148,11 @@ class Editor : public CommandHost {
   std::string m_settingsPath;
   std::string m_message;
   bool m_messageError = false;
+  std::chrono::steady_clock::time_point m_messageShown;  ///< it dismisses itself messageLifetime() later
 
   SurfaceHit m_hit;
   ProbeSample m_probe;
+  ProbePins m_pins;
   glm::vec2 m_probeMouse{-1.0f};
   CameraSettings m_probeCamera;
   NormalSettings m_probeNormals;

@@ -8,13 +8,18 @@ add_library(lightlab_ui STATIC
   dialogs.cpp
   edit_state.cpp
   editor_files.cpp
+  file_browser.cpp
+  file_listing.cpp
   gizmo.cpp
   input_trickle.cpp
   orbit_camera.cpp
   panels.cpp
   probe.cpp
+  probe_panel.cpp
+  probe_pins.cpp
   session_recovery.cpp
   ui_map.cpp
+  ui_scale.cpp
   viewport_input.cpp
 )
 target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

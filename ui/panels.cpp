@@ -56,6 +56,11 @@ bool enumCombo(const char* label, Enum& value, const Enum (&values)[N], const ch
 
 }  // namespace
 
+float panelLabelWidth() {
+  // The widest label with its help marker, in the current font: nothing is cut at any UI scale.
+  return ImGui::CalcTextSize("Normal matrix (?)").x + 2.0f * ImGui::GetStyle().ItemInnerSpacing.x;
+}
+
 float stepIntensity(float value, float delta, float max) {
   const float v = std::clamp(value + delta, 0.0f, max);
   return std::round(v * 1e4f) / 1e4f;
@@ -165,7 +170,8 @@ bool directionFields(DirectionalLight& light, LightPanelState& st) {
     st.xyzRefused = false;
   }
   const float w =
-      (ImGui::GetContentRegionAvail().x - 90.0f - 2.0f * ImGui::GetStyle().ItemInnerSpacing.x) / 3.0f;
+      (ImGui::GetContentRegionAvail().x - panelLabelWidth() - 2.0f * ImGui::GetStyle().ItemInnerSpacing.x) /
+      3.0f;
   bool anyActive = false;
   const char* ids[3] = {"##dx", "##dy", "##dz"};
   for (int i = 0; i < 3; ++i) {
@@ -206,7 +212,8 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
   DirectionalLight& light = settings.light;
 
   ImGui::BeginGroup();
-  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation, 40.0f);
+  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation,
+                               40.0f * ImGui::GetFontSize() / 13.0f);
   ImGui::EndGroup();
 
   // Angles: re-derived only when the direction changed elsewhere, so azimuth survives the poles.
@@ -216,7 +223,7 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
     st.elevationDeg = a.elevationDeg;
     st.anglesOf = light.direction;
   }
-  ImGui::PushItemWidth(-90.0f);
+  ImGui::PushItemWidth(-panelLabelWidth());
   bool anglesChanged = ImGui::DragFloat("Azimuth", &st.azimuthDeg, 0.5f, -180.0f, 180.0f, "%.1f deg",
                                         ImGuiSliderFlags_AlwaysClamp);
   helpMarker("Where the light comes from, around the vertical axis: 0 = from +Z (the front), 90 = from +X.");
@@ -239,7 +246,7 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
       "On: the light keeps its direction relative to the camera while you orbit (a headlamp "
       "when it points along the view). Off: it stays fixed in the world. Key: L");
 
-  ImGui::PushItemWidth(-90.0f);
+  ImGui::PushItemWidth(-panelLabelWidth());
   changed |= ImGui::ColorEdit3("Colour", &light.color.x, ImGuiColorEditFlags_Float);
   changed |= ImGui::SliderFloat("Ambient", &light.ambientIntensity, 0.0f, kAmbientMax, "%.3f",
                                 ImGuiSliderFlags_AlwaysClamp);
@@ -254,7 +261,7 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
 bool normalsPanel(Settings& settings) {
   bool changed = false;
   NormalSettings& n = settings.normals;
-  ImGui::PushItemWidth(-90.0f);
+  ImGui::PushItemWidth(-panelLabelWidth());
   static const NormalMode modes[] = {NormalMode::File, NormalMode::Face, NormalMode::Vertex};
   static const char* const modeNames[] = {"file", "face (flat)", "vertex (smooth)"};
   // "##mode": the section header above is "Normals" too, and one ID for both kept the combo shut.
@@ -291,7 +298,7 @@ bool normalsPanel(Settings& settings) {
 bool shadingPanel(Settings& settings) {
   bool changed = false;
   ImGui::TextUnformatted("Shading");
-  ImGui::SameLine(90.0f);
+  ImGui::SameLine(ImGui::CalcTextSize("Shading").x + 2.0f * ImGui::GetStyle().ItemSpacing.x);
   if (ImGui::RadioButton("per fragment", settings.shading == Shading::Fragment)) {
     changed |= settings.shading != Shading::Fragment;
     settings.shading = Shading::Fragment;
@@ -304,7 +311,7 @@ bool shadingPanel(Settings& settings) {
   helpMarker(
       "Per fragment: the normal is interpolated and renormalized per pixel (the seed, Phong "
       "shading). Per vertex: the lighting is computed at the vertices and interpolated (Gouraud). Key: G");
-  ImGui::PushItemWidth(-90.0f);
+  ImGui::PushItemWidth(-panelLabelWidth());
   static const NormalMatrixMode nms[] = {NormalMatrixMode::InverseTranspose, NormalMatrixMode::World};
   static const char* const nmNames[] = {"inverse transpose", "world matrix (seed)"};
   changed |= enumCombo("Normal matrix", settings.normalMatrix, nms, nmNames);
@@ -341,76 +348,6 @@ bool shadingPanel(Settings& settings) {
   changed |= ImGui::ColorEdit3("Background", &bg.x);
   ImGui::PopItemWidth();
   return changed;
-}
-
-void cosineLawDrawing(float angleDeg, float cosTheta, float width) {
-  const float h = width * 0.55f;
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  ImGui::Dummy(ImVec2(width, h));
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + h), IM_COL32(28, 30, 36, 255), 4.0f);
-  const ImVec2 o(p0.x + width * 0.42f, p0.y + h * 0.82f);
-  const float len = h * 0.65f;
-  // The surface, and the normal straight up.
-  dl->AddLine(ImVec2(p0.x + 8.0f, o.y), ImVec2(p0.x + width - 8.0f, o.y), IM_COL32(170, 170, 170, 255), 2.0f);
-  dl->AddLine(o, ImVec2(o.x, o.y - len), IM_COL32(110, 200, 255, 255), 2.0f);
-  dl->AddText(ImVec2(o.x + 3.0f, o.y - len - 2.0f), IM_COL32(110, 200, 255, 255), "N");
-  // The direction toward the light at the angle, on the right.
-  const float a = std::clamp(angleDeg, 0.0f, 180.0f) * kPi / 180.0f;
-  const ImVec2 l(o.x + std::sin(a) * len, o.y - std::cos(a) * len);
-  dl->AddLine(o, l, IM_COL32(255, 200, 40, 255), 2.0f);
-  dl->AddCircleFilled(l, 4.0f, IM_COL32(255, 200, 40, 255));
-  dl->AddText(ImVec2(l.x + 4.0f, l.y - 6.0f), IM_COL32(255, 200, 40, 255), "L");
-  // The angle θ as an arc.
-  const int steps = 16;
-  for (int i = 0; i < steps; ++i) {
-    const float t0 = a * i / steps, t1 = a * (i + 1) / steps, r = len * 0.3f;
-    dl->AddLine(ImVec2(o.x + std::sin(t0) * r, o.y - std::cos(t0) * r),
-                ImVec2(o.x + std::sin(t1) * r, o.y - std::cos(t1) * r), IM_COL32(230, 230, 230, 255), 1.5f);
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.1f deg", angleDeg);
-  dl->AddText(ImVec2(o.x + 6.0f, o.y - len * 0.3f - 14.0f), IM_COL32(230, 230, 230, 255), buf);
-  // cos θ: the light's projection on N, and a bar of the diffuse factor.
-  if (angleDeg < 90.0f) {
-    const ImVec2 foot(o.x, l.y);
-    dl->AddLine(l, foot, IM_COL32(255, 200, 40, 110), 1.0f);
-    dl->AddLine(ImVec2(o.x - 3.0f, o.y), ImVec2(o.x - 3.0f, foot.y), IM_COL32(255, 255, 255, 220), 3.0f);
-  }
-  const float barX = p0.x + width - 26.0f, barTop = o.y - len;
-  dl->AddRect(ImVec2(barX, barTop), ImVec2(barX + 12.0f, o.y), IM_COL32(120, 120, 120, 255));
-  dl->AddRectFilled(ImVec2(barX, o.y - len * std::clamp(cosTheta, 0.0f, 1.0f)), ImVec2(barX + 12.0f, o.y),
-                    IM_COL32(240, 240, 240, 255));
-  std::snprintf(buf, sizeof buf, "cos %.3f", cosTheta);
-  dl->AddText(ImVec2(p0.x + 8.0f, p0.y + 4.0f), IM_COL32(230, 230, 230, 255), buf);
-  if (angleDeg >= 90.0f)
-    dl->AddText(ImVec2(p0.x + 8.0f, p0.y + 20.0f), IM_COL32(255, 130, 110, 255),
-                "facing away: max(0, .) = 0");
-}
-
-void probeContents(const ProbeSample& s, const Settings& settings) {
-  if (!s.valid) {
-    ImGui::TextDisabled("Hover the model to probe a pixel.");
-    return;
-  }
-  ImGui::Text("N  %+.3f %+.3f %+.3f  (surface normal)", s.normal.x + 0.0f, s.normal.y + 0.0f,
-              s.normal.z + 0.0f);
-  ImGui::Text("L  %+.3f %+.3f %+.3f  (to the light)", s.toLight.x + 0.0f, s.toLight.y + 0.0f,
-              s.toLight.z + 0.0f);
-  ImGui::Text("angle %.2f deg   cos = %.4f%s", s.angleDeg, s.cosTheta,
-              settings.shading == Shading::Vertex ? " (interpolated)" : "");
-  auto swatch = [](const char* label, const glm::vec3& c) {
-    ImGui::ColorButton(label, ImVec4(std::min(c.r, 1.0f), std::min(c.g, 1.0f), std::min(c.b, 1.0f), 1.0f),
-                       ImGuiColorEditFlags_NoTooltip, ImVec2(14.0f, 14.0f));
-    ImGui::SameLine();
-    ImGui::Text("%-8s %.3f %.3f %.3f", label, c.r, c.g, c.b);
-  };
-  swatch("surface", s.surface);
-  swatch("ambient", s.ambient);
-  swatch("diffuse", s.diffuse);
-  swatch("= pixel", s.result);
-  ImGui::TextDisabled("pixel = surface x colour x (ambient + diffuse cos)");
-  cosineLawDrawing(s.angleDeg, s.cosTheta, std::max(160.0f, ImGui::GetContentRegionAvail().x));
 }
 
 }  // namespace lightlab

@@ -14,6 +14,9 @@ inline constexpr float kIntensityStep = 0.05f;
 inline constexpr float kAmbientMax = 1.0f;
 inline constexpr float kDiffuseMax = 2.0f;
 
+/// The width the sidebar keeps right of its fields for their labels, in the current font.
+float panelLabelWidth();
+
 /// Adds `delta` to an intensity, clamped to [0, max] and rounded to 1e-4 so repeated key presses
 /// land on exact steps instead of drifting.
 float stepIntensity(float value, float delta, float max);
@@ -45,10 +48,5 @@ bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& set
 bool normalsPanel(Settings& settings);
 /// Shading per fragment or vertex, normal matrix, view mode, background.
 bool shadingPanel(Settings& settings);
-
-/// The pixel probe window's contents: N, L, angle, cos θ, the colour split, the cosine-law drawing.
-void probeContents(const ProbeSample& sample, const Settings& settings);
-/// A small drawing of the cosine law: the surface, N, the incoming light at `angleDeg`, cos θ.
-void cosineLawDrawing(float angleDeg, float cosTheta, float width);
 
 }  // namespace lightlab

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "arcball.hpp"
@@ -188,7 +189,8 @@ ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const Shaded
   } else {
     s.cosTheta = cosine(s.normal);
   }
-  s.angleDeg = std::acos(std::clamp(glm::dot(s.normal, s.toLight), -1.0f, 1.0f)) * 180.0f / 3.14159265358979f;
+  s.signedCos = std::clamp(glm::dot(s.normal, s.toLight), -1.0f, 1.0f);
+  s.angleDeg = std::acos(s.signedCos) * 180.0f / 3.14159265358979f;
 
   glm::vec4 surface(1.0f);
   if (mesh.material >= 0 && static_cast<std::size_t>(mesh.material) < scene.materials.size()) {
@@ -214,6 +216,30 @@ ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const Shaded
   s.position = hit.position;
   s.valid = true;
   return s;
+}
+
+std::string probeCosineText(const ProbeSample& s, Shading shading) {
+  char text[96];
+  // + 0.0f: a -0 prints as 0.
+  if (shading == Shading::Vertex) {
+    std::snprintf(text, sizeof text, "cos = %.3f (interpolated; here N.L = %.3f)", s.cosTheta + 0.0f,
+                  s.signedCos + 0.0f);
+  } else if (s.signedCos < 0.0f) {
+    std::snprintf(text, sizeof text, "cos = %.3f (clamped to 0)", s.signedCos);
+  } else {
+    std::snprintf(text, sizeof text, "cos = %.3f", s.cosTheta + 0.0f);
+  }
+  return text;
+}
+
+std::string probeFormulaText(const ProbeSample& s, const DirectionalLight& light) {
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "pixel = surface x colour x (ambient + diffuse x cos)\n"
+                "      = surface x (%.2f, %.2f, %.2f) x (%.3f + %.3f x %.3f)",
+                light.color.r, light.color.g, light.color.b, light.ambientIntensity, light.diffuseIntensity,
+                s.cosTheta + 0.0f);
+  return text;
 }
 
 }  // namespace lightlab

@@ -3,6 +3,7 @@
 // splits that pixel's colour into ambient and diffuse parts. No GL, so it runs in unit tests.
 #include <functional>
 #include <glm/glm.hpp>
+#include <string>
 
 #include "normal_matrix.hpp"
 #include "normals.hpp"
@@ -49,6 +50,7 @@ struct ProbeSample {
   glm::vec3 toLight{0.0f};             ///< -direction, unit
   float angleDeg = 0.0f;               ///< between normal and toLight
   float cosTheta = 0.0f;    ///< max(0, N·L) as the pixel uses it (interpolated for vertex shading)
+  float signedCos = 0.0f;   ///< N·L before the clamp (of the interpolated normal): below 0 faces away
   glm::vec3 surface{1.0f};  ///< texture × factor × vertex colour (linear under output.srgb)
   glm::vec3 ambient{0.0f};  ///< surface × colour × ambient
   glm::vec3 diffuse{0.0f};  ///< surface × colour × diffuse × cos θ
@@ -58,5 +60,12 @@ struct ProbeSample {
 /// Evaluates the lighting at `hit` as the shaders do for `settings` (fragment or vertex shading).
 ProbeSample probeSurface(const SurfaceHit& hit, const Scene& scene, const ShadedMesh& shaded,
                          const Settings& settings);
+
+/// The probe's cosine line: "cos = -0.276 (clamped to 0)" where the surface faces away, "cos = 0.853"
+/// otherwise; under vertex shading the interpolated value the pixel uses, and the signed one beside it.
+std::string probeCosineText(const ProbeSample& sample, Shading shading);
+/// The seed's equation, then on a second line with this pixel's numbers, the light's colour included:
+/// "      = surface x (1.00, 1.00, 1.00) x (0.100 + 0.800 x 0.853)".
+std::string probeFormulaText(const ProbeSample& sample, const DirectionalLight& light);
 
 }  // namespace lightlab

@@ -7,9 +7,12 @@ add_executable(ui_logic_test
   edit_state_test.cpp
   input_trickle_test.cpp
   editor_files_test.cpp
+  file_listing_test.cpp
   orbit_camera_test.cpp
   probe_test.cpp
+  probe_pins_test.cpp
   session_recovery_test.cpp
+  ui_scale_test.cpp
   undo_history_test.cpp
   viewport_input_test.cpp
   widget_ids_test.cpp
