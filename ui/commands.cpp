@@ -57,6 +57,7 @@ void closeAll(Ctx& c) {
 // ACT wraps a statement as a command's action.
 // clang-format off
 #define ACT(statement) [](Ctx& c, int mods) { (void)c; (void)mods; statement; }
+// Long function: the table itself, a row per command.
 std::vector<Command> makeCommands() {
   constexpr int C = kModCtrl, S = kModShift;
   constexpr KeyChord no{};

@@ -20,7 +20,7 @@ void PathDialog::open(std::string title, std::string confirm, std::string path, 
 
 BrowseOptions modelBrowse() {
   BrowseOptions o;
-  o.filter = {"glTF (.gltf, .glb)", {".gltf", ".glb"}};
+  o.filter = {"glTF files (.gltf, .glb)", {".gltf", ".glb"}};
   o.builtins = true;
   return o;
 }
@@ -35,7 +35,7 @@ BrowseOptions setupBrowse(bool saving) {
 
 BrowseOptions exportBrowse() {
   BrowseOptions o;
-  o.filter = {"glTF (.gltf, .glb)", {".gltf", ".glb"}};
+  o.filter = {"glTF files (.gltf, .glb)", {".gltf", ".glb"}};
   o.saving = true;
   return o;
 }
