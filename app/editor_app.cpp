@@ -317,6 +317,10 @@ void Editor::sidebar() {
                    ImGuiWindowFlags_NoBringToFrontOnFocus);
   m_panelWidth = ImGui::GetWindowWidth();
   const glm::mat3 viewRot = glm::mat3(camera().view);
+  // The sections scroll; Accuracy & cost and the stats line stay at the bottom, in view at any size.
+  const float text = ImGui::GetTextLineHeightWithSpacing(), frame = ImGui::GetFrameHeightWithSpacing();
+  const float bottom = 2.0f * frame + 3.0f * text + 3.0f * ImGui::GetStyle().ItemSpacing.y;
+  ImGui::BeginChild("##sections", ImVec2(0.0f, -bottom));
   if (ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen))
     lightPanel(m_settings, m_lightUi, viewRot);
   if (ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) normalsPanel(m_settings);
@@ -324,6 +328,7 @@ void Editor::sidebar() {
   if (ImGui::CollapsingHeader("Pixel probe")) {
     ImGui::Checkbox("Probe the pixel under the mouse (P)", &m_windows.probe);
   }
+  ImGui::EndChild();
   if (ImGui::CollapsingHeader("Accuracy & cost", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(m_accuracy.measuring || !m_scene);
     if (ImGui::Button("Measure##sidebar")) {
@@ -338,10 +343,6 @@ void Editor::sidebar() {
                               : m_accuracy.hasReport ? "each option's error and cost, measured"
                                                      : "error and cost of each accuracy option");
   }
-  // The stats line sits at the bottom of the panel.
-  const float lineH = ImGui::GetTextLineHeightWithSpacing() * 2.0f + 8.0f;
-  if (ImGui::GetCursorPosY() < ImGui::GetWindowHeight() - lineH)
-    ImGui::SetCursorPosY(ImGui::GetWindowHeight() - lineH);
   ImGui::Separator();
   const std::size_t tris = m_scene ? m_scene->triangleCount() : 0;
   ImGui::TextDisabled("frame %.1f ms | %zu tris | normals %.2f ms", m_frameMs, tris, m_normalsMs);

@@ -105,7 +105,7 @@ std::vector<Command> makeCommands() {
      ACT(c.host.stepUiScale(1)), nullptr, nullptr},
     {"ui-smaller",         "Smaller UI",             {{kKeyMinus, C}, {kKeyKpSubtract, C}}, "View", false, rep,
      ACT(c.host.stepUiScale(-1)), nullptr, nullptr},
-    {"ui-reset",           "UI at the monitor's scale", {{kKey0, C}, {kKeyKp0, C}}, "View", false, false,
+    {"ui-reset",           "Reset UI scale", {{kKey0, C}, {kKeyKp0, C}}, "View", false, false,
      ACT(c.host.stepUiScale(0)), nullptr, nullptr},
     {"probe",              "Pixel probe",            {{kKeyP, 0}, no},     "View", false, false,
      ACT(c.windows.probe = !c.windows.probe), [](const Ctx& c) { return c.windows.probe; }, nullptr},

@@ -9,26 +9,52 @@
 
 namespace lightlab {
 
+float projectedSphereRadius(const glm::mat4& view, const glm::mat4& proj, glm::vec2 size,
+                            const glm::vec3& centre, float radius, glm::vec2& centrePixel) {
+  const glm::vec3 cView = glm::vec3(view * glm::vec4(centre, 1.0f));
+  const float d = glm::length(cView);
+  if (!(d > radius * 1.01f) || !projectToPixel(view, proj, centre, size, centrePixel)) return 0.0f;
+  // The silhouette is where the cone from the eye touches the sphere: tangent points at angle
+  // asin(r / d) off the line to the centre, a tangent's length from the eye. Off the axis of a
+  // perspective view it projects to an ellipse, larger than r over the distance suggests.
+  const glm::vec3 w = cView / d;
+  const glm::vec3 a = std::abs(w.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  const glm::vec3 u = glm::normalize(glm::cross(w, a)), v = glm::cross(w, u);
+  const float sinA = radius / d, cosA = std::sqrt(1.0f - sinA * sinA), tangent = d * cosA;
+  const glm::mat4 inverseView = glm::inverse(view);
+  float extent = 0.0f;
+  constexpr int kPoints = 48;
+  for (int i = 0; i < kPoints; ++i) {
+    const float phi = 6.2831853f * float(i) / float(kPoints);
+    const glm::vec3 p = tangent * (cosA * w + sinA * (std::cos(phi) * u + std::sin(phi) * v));
+    glm::vec2 px;
+    // A tangent point behind the eye (a very wide view): the ring cannot enclose it anyway.
+    if (!projectToPixel(view, proj, glm::vec3(inverseView * glm::vec4(p, 1.0f)), size, px)) continue;
+    extent = std::max(extent, glm::length(px - centrePixel));
+  }
+  return extent;
+}
+
 GizmoLayout layoutGizmo(const glm::mat4& view, const glm::mat4& proj, glm::vec2 origin, glm::vec2 size,
                         const Bounds& bounds, const glm::vec3& direction) {
   GizmoLayout g;
   g.viewRotation = glm::mat3(view);
   const float shortSide = std::max(1.0f, std::min(size.x, size.y));
-  const glm::vec3 c = bounds.center();
   const float r = bounds.empty() ? 1.0f : bounds.radius();
-  glm::vec2 pc;
   g.center = origin + 0.5f * size;
   g.radius = 0.35f * shortSide;
-  const glm::vec3 cView = glm::vec3(view * glm::vec4(c, 1.0f));
-  const float dist = -cView.z;
-  if (projectToPixel(view, proj, c, size, pc) && dist > r * 1.01f) {
+  glm::vec2 pc;
+  const float extent = projectedSphereRadius(view, proj, size, bounds.center(), r, pc);
+  if (extent > 0.0f) {
     g.center = origin + glm::clamp(pc, glm::vec2(0.0f), size);
-    // Apparent radius of the sphere: tan of its angular radius over the projection's tan(fov/2).
-    const float tanAngular = r / std::sqrt(dist * dist - r * r);
-    g.radius = tanAngular * proj[1][1] * 0.5f * size.y;
+    // Outside the projected bounding sphere, by the sun's own size, so the ring (and a sun on it)
+    // never lies on the model.
+    g.radius = extent * 1.02f + kSunClearance;
   }
-  // Far away the sphere is a dot, close up it fills the screen: keep the gizmo grabbable either way.
-  g.radius = std::clamp(std::isfinite(g.radius) ? g.radius : 0.0f, 0.12f * shortSide, 0.42f * shortSide);
+  // Far away the sphere is a dot: keep the gizmo grabbable. Close up, the sun must stay on screen: a
+  // model zoomed past the viewport's edges has the ring on it again, as no ring could be outside it.
+  const float maxRadius = 0.5f * shortSide;  // at worst the sun's centre on the edge: half shown, grabbable
+  g.radius = std::clamp(std::isfinite(g.radius) ? g.radius : 0.0f, 0.12f * shortSide, maxRadius);
   glm::vec3 sun;
   if (!normalizedDirection(-(g.viewRotation * direction), sun)) sun = {0.0f, 0.0f, 1.0f};
   g.handle = g.center + g.radius * glm::vec2(sun.x, -sun.y);

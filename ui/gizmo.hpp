@@ -14,13 +14,22 @@ namespace lightlab {
 /// Where the gizmo sits on screen this frame (pixels, top-left origin, in ImGui's coordinates).
 struct GizmoLayout {
   glm::vec2 center{0.0f};  ///< the bounding sphere's centre
-  float radius = 100.0f;   ///< its apparent radius, kept to a usable size
+  float radius = 100.0f;   ///< the ring: outside the sphere's projection, at least a usable size
   glm::vec2 handle{0.0f};  ///< the sun: where the light comes from
   bool handleInFront = true;
   glm::mat3 viewRotation{1.0f};  ///< world to view
 };
 
-/// Lays the gizmo out for the camera `view`/`proj` over a viewport at `origin` of `size` pixels.
+/// Pixels the ring keeps outside the model's projected bounding sphere: the sun's disc and rays.
+inline constexpr float kSunClearance = 16.0f;
+
+/// The largest distance, in pixels, from the projected centre of a sphere to its projected silhouette
+/// (an ellipse off the view's axis); 0 when the eye is inside it or it is behind. `centrePixel` is set.
+float projectedSphereRadius(const glm::mat4& view, const glm::mat4& proj, glm::vec2 size,
+                            const glm::vec3& centre, float radius, glm::vec2& centrePixel);
+
+/// Lays the gizmo out for the camera `view`/`proj` over a viewport at `origin` of `size` pixels: the
+/// ring around the model's projected bounding sphere, outside it.
 GizmoLayout layoutGizmo(const glm::mat4& view, const glm::mat4& proj, glm::vec2 origin, glm::vec2 size,
                         const Bounds& bounds, const glm::vec3& direction);
 

@@ -212,8 +212,11 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
   DirectionalLight& light = settings.light;
 
   ImGui::BeginGroup();
-  changed |= lightSphereWidget("##sun", light.direction, settings, viewRotation,
-                               40.0f * ImGui::GetFontSize() / 13.0f);
+  // Smaller in a short window, so more of the sidebar is in view without scrolling.
+  const float u = ImGui::GetFontSize() / 13.0f;
+  const bool shortWindow = ImGui::GetMainViewport()->WorkSize.y < 900.0f * u;
+  changed |=
+      lightSphereWidget("##sun", light.direction, settings, viewRotation, (shortWindow ? 30.0f : 40.0f) * u);
   ImGui::EndGroup();
 
   // Angles: re-derived only when the direction changed elsewhere, so azimuth survives the poles.

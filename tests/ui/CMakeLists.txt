@@ -7,6 +7,7 @@ add_executable(ui_logic_test
   edit_state_test.cpp
   input_trickle_test.cpp
   editor_files_test.cpp
+  gizmo_ring_test.cpp
   file_listing_test.cpp
   orbit_camera_test.cpp
   probe_test.cpp
