@@ -219,7 +219,7 @@ std::string savedWhen(const fs::path& file) {
 std::string describeSetup(const Settings& s) {
   char text[256];
   std::snprintf(text, sizeof text,
-                "light direction (%.3f, %.3f, %.3f), ambient %.3f, diffuse %.3f\n"
+                "light travelling along (%.3f, %.3f, %.3f), ambient %.3f, diffuse %.3f\n"
                 "normals %s, %s shading, view %s",
                 s.light.direction.x, s.light.direction.y, s.light.direction.z, s.light.ambientIntensity,
                 s.light.diffuseIntensity, toString(s.normals.mode), toString(s.shading), toString(s.view));

@@ -236,7 +236,7 @@ void Editor::viewportOverlay() {
   if (gizmo.dragging()) {
     const AzimuthElevation a = toAzimuthElevation(m_settings.light.direction, m_lightUi.azimuthDeg);
     char buf[64];
-    std::snprintf(buf, sizeof buf, "az %.0f  el %.0f", a.azimuthDeg, a.elevationDeg);
+    std::snprintf(buf, sizeof buf, "from az %.0f  el %.0f", a.azimuthDeg, a.elevationDeg);
     dl->AddText(ImVec2(layout.handle.x + 16.0f, layout.handle.y - 20.0f), IM_COL32(255, 240, 200, 255), buf);
   }
   drawPinMarks(dl, pinMarks(m_pins, cam.view, cam.proj, rect.size), rect.origin);

@@ -58,7 +58,7 @@ bool enumCombo(const char* label, Enum& value, const Enum (&values)[N], const ch
 
 float panelLabelWidth() {
   // The widest label with its help marker, in the current font: nothing is cut at any UI scale.
-  return ImGui::CalcTextSize("Normal matrix (?)").x + 2.0f * ImGui::GetStyle().ItemInnerSpacing.x;
+  return ImGui::CalcTextSize("From elevation (?)").x + 2.0f * ImGui::GetStyle().ItemInnerSpacing.x;
 }
 
 float stepIntensity(float value, float delta, float max) {
@@ -154,7 +154,7 @@ bool lightSphereWidget(const char* id, glm::vec3& direction, const Settings& set
   dl->AddCircle(s, 5.5f, IM_COL32(20, 20, 20, 255), 16);
   if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
     ImGui::SetTooltip(
-        "Click or drag to place the sun (seen from the camera).\n"
+        "Click or drag to place the sun: where the light comes from (seen from the camera).\n"
         "The ring is the far side. Shift snaps to 15 degrees.");
   return changed;
 }
@@ -182,9 +182,10 @@ bool directionFields(DirectionalLight& light, LightPanelState& st) {
     anyActive |= ImGui::IsItemActive();
   }
   ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
-  ImGui::TextUnformatted("Direction");
+  ImGui::TextUnformatted("Travels along");
   helpMarker(
-      "The way the light travels (world X, Y, Z). Normalized when you leave the fields; "
+      "Direction: the way the light travels (world X, Y, Z), from the sun toward the model; the opposite of "
+      "where it comes from. Normalized when you leave the fields; "
       "a zero vector has no direction and is refused.");
   if (st.xyzWasActive && !anyActive) {
     glm::vec3 dir;
@@ -227,12 +228,16 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
     st.anglesOf = light.direction;
   }
   ImGui::PushItemWidth(-panelLabelWidth());
-  bool anglesChanged = ImGui::DragFloat("Azimuth", &st.azimuthDeg, 0.5f, -180.0f, 180.0f, "%.1f deg",
+  bool anglesChanged = ImGui::DragFloat("From azimuth", &st.azimuthDeg, 0.5f, -180.0f, 180.0f, "%.1f deg",
                                         ImGuiSliderFlags_AlwaysClamp);
-  helpMarker("Where the light comes from, around the vertical axis: 0 = from +Z (the front), 90 = from +X.");
-  anglesChanged |= ImGui::DragFloat("Elevation", &st.elevationDeg, 0.5f, -90.0f, 90.0f, "%.1f deg",
+  helpMarker(
+      "Azimuth: where the light comes from, around the vertical axis: 0 = from +Z (the front), 90 = from "
+      "+X. The direction below is where it travels: the opposite way.");
+  anglesChanged |= ImGui::DragFloat("From elevation", &st.elevationDeg, 0.5f, -90.0f, 90.0f, "%.1f deg",
                                     ImGuiSliderFlags_AlwaysClamp);
-  helpMarker("Height of the light above the horizon: 90 = straight down, -90 = from below.");
+  helpMarker(
+      "Elevation: how high the light comes from, above the horizon: 90 = from straight above (it travels "
+      "down), -90 = from below.");
   if (anglesChanged) {
     glm::vec3 dir = fromAzimuthElevation({st.azimuthDeg, st.elevationDeg});
     if (ImGui::GetIO().KeyShift) dir = snapDirection(dir, 15.0f);
