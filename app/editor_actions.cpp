@@ -182,6 +182,7 @@ void Editor::takeScreenshot() {
     std::vector<std::uint8_t> pixels = target.readRgba();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (s.output.background.a < 1.0f) unpremultiplyAlpha(pixels);
+    if (m_shot.annotated) annotateShot(pixels, target.width(), target.height(), s);
     writePng(path.string(), target.width(), target.height(), pixels, settingsToJson(s),
              s.output.pngCompression);
     std::cout << "lightlab: wrote " << path.string() << "\n" << std::flush;

@@ -70,6 +70,8 @@ class Editor : public CommandHost {
   ProbeSample probeAt(const SurfaceHit& hit);
   void updatePins();
   void probeWindowFrame();
+  // Draws the pinned probes' marks and their legend into a screenshot taken with `settings`.
+  void annotateShot(std::vector<std::uint8_t>& pixels, int width, int height, const Settings& settings);
   void updateProbe();
   void drawViewport();
 

@@ -1,8 +1,11 @@
 // The editor's view: the numpad views, the UI scale, the pinned probes and their marks.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "annotate.hpp"
 #include "editor_app.hpp"
 #include "editor_window.hpp"
 #include "probe_panel.hpp"
@@ -69,6 +72,16 @@ ProbeSample Editor::probeAt(const SurfaceHit& hit) {
 
 void Editor::updatePins() {
   m_pins.update([this](const SurfaceHit& hit) { return probeAt(hit); });
+}
+
+void Editor::annotateShot(std::vector<std::uint8_t>& pixels, int width, int height, const Settings& s) {
+  if (!m_scene || m_pins.pins().empty()) return;
+  const CameraMatrices cam =
+      cameraMatrices(s.camera, m_scene->bounds, float(width) / float(std::max(height, 1)));
+  // A shot larger than the viewport gets its marks larger too, so they read the same.
+  const int scale = std::max(1, int(std::lround(float(height) / float(std::max(1, viewportPixels().y)))));
+  annotateImage(pixels, width, height, pinMarks(m_pins, cam.view, cam.proj, glm::vec2(width, height)),
+                pinLegendLines(m_pins), scale);
 }
 
 void Editor::probeWindowFrame() {
