@@ -8,6 +8,7 @@
 #include "annotate.hpp"
 #include "editor_app.hpp"
 #include "editor_window.hpp"
+#include "gizmo.hpp"
 #include "probe_panel.hpp"
 #include "ui_map.hpp"
 #include "ui_scale.hpp"
@@ -51,6 +52,10 @@ bool Editor::pinClick(const InputEvent& e) {
   const glm::vec2 mouse(float(e.x), float(e.y));
   if (!viewportRect().contains(mouse)) return false;
   const CameraMatrices cam = camera();
+  // On the sun, Shift+drag turns the light in 15-degree steps, as without the probe.
+  const GizmoLayout layout = layoutGizmo(cam.view, cam.proj, viewportRect().origin, viewportRect().size,
+                                         m_scene->bounds, m_settings.light.direction);
+  if (m_input.gizmo().overHandle(layout, mouse)) return false;
   const Ray ray =
       pixelRay(cam.view, cam.proj, mouse - viewportRect().origin + glm::vec2(0.5f), viewportRect().size);
   const SurfaceHit hit = pickSurface(ray, *m_scene, shadedSource());

@@ -81,8 +81,7 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
   m_iniPath = iniPath;
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::LoadIniSettingsFromDisk(m_iniPath.c_str());
-  m_fontPixels = 13.0f;
-  applyUiScale();
+  m_fontPixels = 13.0f;  // the atlas is built by the first newFrame, as ImGui's backend would
   // We install our callbacks and forward to the backend ourselves, so the order is ours.
   ImGui_ImplGlfw_InitForOpenGL(m_window, false);
   ImGui_ImplOpenGL3_Init("#version 330 core");
