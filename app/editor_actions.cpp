@@ -46,18 +46,18 @@ void Editor::handleDrops() {
 // One path dialog at a time: the one asked for takes the keyboard.
 void Editor::openModelDialog() {
   closeDialogs();
-  m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : "");
+  m_openDialog.open("Open model", "Open", m_scene ? m_scene->source : "", modelBrowse());
 }
 
 void Editor::loadSetupDialog() {
   closeDialogs();
-  m_loadDialog.open("Load light setup", "Load", m_settingsPath);
+  m_loadDialog.open("Load light setup", "Load", m_settingsPath, setupBrowse(false));
 }
 
 void Editor::saveSetup() {
   if (m_settingsPath.empty()) {
     closeDialogs();
-    m_saveDialog.open("Save light setup", "Save", "light.json");
+    m_saveDialog.open("Save light setup", "Save", "light.json", setupBrowse(true));
   } else {
     saveSettings(m_settingsPath);
   }
@@ -65,12 +65,14 @@ void Editor::saveSetup() {
 
 void Editor::saveSetupAs() {
   closeDialogs();
-  m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath);
+  m_saveDialog.open("Save light setup", "Save", m_settingsPath.empty() ? "light.json" : m_settingsPath,
+                    setupBrowse(true));
 }
 
 void Editor::exportDialog() {
   closeDialogs();
-  m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb");
+  m_exportDialog.open("Export glTF", "Export", modelStem(m_scene ? m_scene->source : "") + "_lit.glb",
+                      exportBrowse());
 }
 
 void Editor::addRecent(const std::string& path) {
@@ -186,6 +188,7 @@ void Editor::adoptScene(std::unique_ptr<Scene> scene, const std::string& source)
   m_view.invalidate();
   m_hit = {};
   m_probe = {};
+  m_pins.clear();  // they were points of the old scene
   m_probeScene = nullptr;
   if (m_keepCameraOnLoad) {
     m_keepCameraOnLoad = false;  // the start-up setup's own camera
@@ -322,6 +325,7 @@ void Editor::takeScreenshot() {
     std::vector<std::uint8_t> pixels = target.readRgba();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (s.output.background.a < 1.0f) unpremultiplyAlpha(pixels);
+    if (m_shot.annotated) annotateShot(pixels, target.width(), target.height(), s);
     writePng(path.string(), target.width(), target.height(), pixels, settingsToJson(s),
              s.output.pngCompression);
     std::cout << "lightlab: wrote " << path.string() << "\n" << std::flush;
@@ -359,7 +363,7 @@ std::string savedWhen(const fs::path& file) {
 std::string describeSetup(const Settings& s) {
   char text[256];
   std::snprintf(text, sizeof text,
-                "light direction (%.3f, %.3f, %.3f), ambient %.3f, diffuse %.3f\n"
+                "light travelling along (%.3f, %.3f, %.3f), ambient %.3f, diffuse %.3f\n"
                 "normals %s, %s shading, view %s",
                 s.light.direction.x, s.light.direction.y, s.light.direction.z, s.light.ambientIntensity,
                 s.light.diffuseIntensity, toString(s.normals.mode), toString(s.shading), toString(s.view));

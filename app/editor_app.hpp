@@ -18,6 +18,7 @@
 #include "panels.hpp"
 #include "probe.hpp"
 #include "probe_locator.hpp"
+#include "probe_pins.hpp"
 #include "renderer.hpp"
 #include "session_recovery.hpp"
 #include "viewport_input.hpp"
@@ -66,6 +67,15 @@ class Editor : public CommandHost {
   void accuracyWindow();
   void runAccuracy();
   void updateFollowCamera();
+  // The view (editor_view.cpp). Applies the monitor's content scale times the user's factor when
+  // either changed; pins the probe under a Shift+click (true: the click is taken); the probe window.
+  void updateUiScale();
+  bool pinClick(const InputEvent& event);
+  ProbeSample probeAt(const SurfaceHit& hit);
+  void updatePins();
+  void probeWindowFrame();
+  // Draws the pinned probes' marks and their legend into a screenshot taken with `settings`.
+  void annotateShot(std::vector<std::uint8_t>& pixels, int width, int height, const Settings& settings);
   void updateProbe();
   void drawViewport();
   /// The surface under window point `mouse` from the viewport's last image, ray-cast on the CPU only
@@ -87,6 +97,8 @@ class Editor : public CommandHost {
   void screenshot() override { m_shotRequested = true; }
   void frameModel() override { frameScene(); }
   void resetCamera() override;
+  void viewFrom(float yawDeg, float pitchDeg) override;
+  void stepUiScale(int step) override;
   void closeDialogs() override;
   void quit() override { m_quit = true; }
 
@@ -146,6 +158,12 @@ class Editor : public CommandHost {
   float m_menuHeight = 19.0f, m_panelWidth = 360.0f;
   float m_viewportW = 1.0f, m_viewportH = 1.0f;  ///< window units
 
+  float m_userUiScale = 1.0f;      ///< Ctrl+= / Ctrl+-, kept in ui.json
+  float m_contentScale = 0.0f;     ///< the monitor's, as last applied (0: not yet)
+  float m_uiScale = 1.0f;          ///< the two together
+  bool m_sidebarRescaled = false;  ///< the sidebar takes its width for the new scale next frame
+  std::string m_uiScalePath;
+
   EditorWindows m_windows;
   bool m_quit = false;
   PathDialog m_openDialog, m_loadDialog, m_saveDialog, m_exportDialog;
@@ -155,9 +173,11 @@ class Editor : public CommandHost {
   std::string m_settingsPath;
   std::string m_message;
   bool m_messageError = false;
+  std::chrono::steady_clock::time_point m_messageShown;  ///< it dismisses itself messageLifetime() later
 
   SurfaceHit m_hit;
   ProbeSample m_probe;
+  ProbePins m_pins;
   glm::vec2 m_probeMouse{-1.0f};
   CameraSettings m_probeCamera;
   NormalSettings m_probeNormals;

@@ -3,11 +3,14 @@
 # naming). Issues no GL calls of its own and includes nothing of app/.
 add_library(lightlab_ui STATIC
   accuracy_panel.cpp
+  annotate.cpp
   arcball.cpp
   commands.cpp
   dialogs.cpp
   edit_state.cpp
   editor_files.cpp
+  file_browser.cpp
+  file_listing.cpp
   frame_stats.cpp
   probe_locator.cpp
   gizmo.cpp
@@ -15,8 +18,11 @@ add_library(lightlab_ui STATIC
   orbit_camera.cpp
   panels.cpp
   probe.cpp
+  probe_panel.cpp
+  probe_pins.cpp
   session_recovery.cpp
   ui_map.cpp
+  ui_scale.cpp
   viewport_input.cpp
 )
 target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

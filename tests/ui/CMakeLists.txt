@@ -2,16 +2,21 @@
 # arcball, orbit camera, naming, probe.
 add_executable(ui_logic_test
   accuracy_panel_test.cpp
+  annotate_test.cpp
   arcball_test.cpp
   background_load_test.cpp
   commands_test.cpp
   edit_state_test.cpp
   input_trickle_test.cpp
   editor_files_test.cpp
+  gizmo_ring_test.cpp
+  file_listing_test.cpp
   orbit_camera_test.cpp
   probe_locator_test.cpp
   probe_test.cpp
+  probe_pins_test.cpp
   session_recovery_test.cpp
+  ui_scale_test.cpp
   undo_history_test.cpp
   viewport_input_test.cpp
   widget_ids_test.cpp
