@@ -234,6 +234,8 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
     ms["context"] = msSince(start);
     RendererOptions options;
     options.keepCpuStreams = settings.arrows.show;  // arrows are built from the CPU streams in this frame
+    // One frame per tile: drawn in full it skips the targets' writes and the relight pass's reads.
+    options.relight = false;
     Renderer renderer(options);
     const std::vector<ShadingNeeds> needs = loading.needs.get();
     start = Clock::now();
