@@ -85,7 +85,8 @@ TEST(LoadProgress, RisesThroughTheStagesToOne) {
 TEST(LoadProgress, LargeFileAdvancesInManySteps) {
   // A cancel is polled where progress is reported; a 1M-triangle file validated in one piece would
   // leave the caller waiting for its whole validation.
-  const std::vector<Report> reports = progressOf(sphereFile(1000000), 0);
+  // One thread: with two, how many chunks the loading thread itself finishes (and reports) varies.
+  const std::vector<Report> reports = progressOf(sphereFile(1000000), 1);
   const auto count = [&](const std::string& stage) {
     return std::count_if(reports.begin(), reports.end(), [&](const Report& r) { return r.stage == stage; });
   };
