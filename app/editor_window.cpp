@@ -58,6 +58,10 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
     return false;
   }
   m_glfwReady = true;
+  // Before the context: the driver's start-up can take seconds on a loaded machine, and a stop asked
+  // meanwhile must still end the editor cleanly (the loop sees it before its first frame).
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -97,8 +101,6 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
   glfwSetWindowRefreshCallback(m_window, onRefresh);
   glfwSetFramebufferSizeCallback(m_window, onFramebufferSize);
   glfwSetMonitorCallback(ImGui_ImplGlfw_MonitorCallback);
-  std::signal(SIGINT, requestStop);
-  std::signal(SIGTERM, requestStop);
   return true;
 }
 
