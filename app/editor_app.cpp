@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "accuracy.hpp"
+#include "accuracy_worker.hpp"
 #include "arcball.hpp"
 #include "editor_window.hpp"
 #include "gizmo.hpp"
@@ -69,15 +70,7 @@ void Editor::frame() {
 }
 
 void Editor::afterPresent() {
-  if (m_accuracy.measuring) {
-    // Synchronous (about half a second on llvmpipe), once "measuring..." has been presented.
-    if (m_accuracyWaitFrames > 0) {
-      --m_accuracyWaitFrames;
-    } else {
-      runAccuracy();
-    }
-    m_window.requestFrames(2);
-  }
+  pollAccuracy();
   // One undo step per finished edit: commit only once no widget or gizmo drag is in progress.
   if (m_edits.endFrame(m_settings, m_lightUi.followCamera,
                        ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive))
@@ -244,39 +237,6 @@ void Editor::viewportOverlay() {
   }
 }
 
-void Editor::accuracyWindow() {
-  if (!m_windows.accuracy) return;
-  m_accuracy.stale = m_accuracy.hasReport &&
-                     (!m_scene || m_scene->source != m_accuracySource || m_settings != m_accuracySettings);
-  ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Accuracy & cost", &m_windows.accuracy, ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (accuracyContents(m_accuracy, m_settings) && m_scene) {
-      m_accuracy.measuring = true;
-      m_accuracyWaitFrames = 1;
-    }
-  }
-  ImGui::End();
-}
-
-void Editor::runAccuracy() {
-  m_accuracy.measuring = false;
-  if (!m_scene) return;
-  try {
-    AccuracyOptions options;
-    const glm::ivec2 pixels = viewportPixels();
-    const glm::ivec2 size = accuracyRenderSize(pixels.x, pixels.y);
-    options.width = size.x;
-    options.height = size.y;
-    m_accuracy.report = measureAccuracy(*m_scene, m_settings, options);
-    m_accuracy.hasReport = true;
-    m_accuracy.stale = false;
-    m_accuracySettings = m_settings;
-    m_accuracySource = m_scene->source;
-  } catch (const std::exception& e) {
-    setMessage(std::string("Accuracy & cost: ") + e.what(), true);
-  }
-}
-
 void Editor::menuBar() {
   CommandContext context{m_settings, m_lightUi, m_windows, *this};
   const std::string label =
@@ -319,14 +279,11 @@ void Editor::sidebar() {
   }
   if (ImGui::CollapsingHeader("Accuracy & cost", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(m_accuracy.measuring || !m_scene);
-    if (ImGui::Button("Measure##sidebar")) {
-      m_accuracy.measuring = true;
-      m_accuracyWaitFrames = 1;
-      m_windows.accuracy = true;
-    }
+    if (ImGui::Button("Measure##sidebar")) runAccuracy();
+    UiMap::item("accuracy measure sidebar");
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::Checkbox("Show the table", &m_windows.accuracy);
+    ImGui::Checkbox("Show the plot", &m_windows.accuracy);
     ImGui::TextDisabled("%s", m_accuracy.measuring   ? "measuring..."
                               : m_accuracy.hasReport ? "each option's error and cost, measured"
                                                      : "error and cost of each accuracy option");

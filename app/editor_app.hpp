@@ -22,6 +22,7 @@
 namespace lightlab {
 
 class EditorWindow;
+class AccuracyWorker;
 
 /// What the command line asks of the editor.
 struct EditorOptions {
@@ -59,8 +60,10 @@ class Editor : public CommandHost {
   void messageOverlay();
   // Says in the message line how many vertices fell back to +Z normals, when that count changes.
   void reportFallbackNormals(std::size_t count);
+  // The Accuracy window and the measurement on its worker (editor_accuracy.cpp).
   void accuracyWindow();
   void runAccuracy();
+  void pollAccuracy();
   void updateFollowCamera();
   void updateProbe();
   void drawViewport();
@@ -140,10 +143,13 @@ class Editor : public CommandHost {
   NormalSettings m_probeNormals;
   const Scene* m_probeScene = nullptr;
 
-  // Accuracy & cost: measured on request, after the frame that shows "measuring..." is on screen.
+  // Accuracy & cost: measured on request on a worker thread with a GL context of its own.
   AccuracyPanelState m_accuracy;
-  int m_accuracyWaitFrames = 0;
-  Settings m_accuracySettings;
+  std::unique_ptr<AccuracyWorker> m_accuracyWorker;
+  std::chrono::steady_clock::time_point m_accuracyStart;
+  Settings m_accuracySettings, m_measuringSettings;  ///< what the report / the running measurement used
+  const Scene* m_accuracyScene = nullptr;
+  const Scene* m_measuringScene = nullptr;
   std::string m_accuracySource;
 
   std::unique_ptr<OffscreenTarget> m_msaa;  ///< only while the settings ask for MSAA

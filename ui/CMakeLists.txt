@@ -3,6 +3,7 @@
 # naming). Issues no GL calls of its own and includes nothing of app/.
 add_library(lightlab_ui STATIC
   accuracy_panel.cpp
+  pareto_plot.cpp
   arcball.cpp
   commands.cpp
   dialogs.cpp

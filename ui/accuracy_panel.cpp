@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ui_map.hpp"
+
 namespace lightlab {
 
 std::string formatAccuracyError(const ErrorStat& error, const std::string& unit) {
@@ -15,19 +17,6 @@ std::string formatAccuracyError(const ErrorStat& error, const std::string& unit)
     std::snprintf(buf, sizeof buf, "%.3f / %.3f deg", error.mean, error.max);
   else
     std::snprintf(buf, sizeof buf, "%.2f / %.0f %s", error.mean, error.max, unit.c_str());
-  return buf;
-}
-
-std::string formatCost(double ms) {
-  char buf[32];
-  if (!std::isfinite(ms) || ms < 0.0)
-    std::snprintf(buf, sizeof buf, "?");
-  else if (ms >= 0.1)
-    std::snprintf(buf, sizeof buf, "%.2f ms", ms);
-  else if (ms >= 1e-4)
-    std::snprintf(buf, sizeof buf, "%.1f us", ms * 1e3);
-  else
-    std::snprintf(buf, sizeof buf, "%.1f ns", ms * 1e6);
   return buf;
 }
 
@@ -47,6 +36,40 @@ const char* accuracyOptionLabel(AccuracyOption option) {
   return "?";
 }
 
+std::string measuredAgainst(const AccuracyOptionReport& o) {
+  using M = AccuracyOptionReport::Measure;
+  if (o.measure == M::DifferenceFromFile)
+    return "the normals stored in the file (not exact: a difference, not an error)";
+  if (o.measure == M::Disagreement) return "nothing exact: how far the smoothing methods disagree";
+  switch (o.option) {
+    case AccuracyOption::Weighting:
+    case AccuracyOption::Weld:
+      return "the surface's exact normals";
+    case AccuracyOption::Shading:
+      return "the picture lit per pixel";
+    case AccuracyOption::Msaa:
+      return "a picture with 16 samples a pixel";
+    case AccuracyOption::NormalMatrix:
+      return "normals bent by the exact (inverse transpose) rule";
+  }
+  return "";
+}
+
+std::string timeCovers(AccuracyOption option) {
+  switch (option) {
+    case AccuracyOption::Weighting:
+    case AccuracyOption::Weld:
+      return "recomputing the smooth normals of every mesh";
+    case AccuracyOption::Shading:
+      return "drawing one frame";
+    case AccuracyOption::Msaa:
+      return "drawing one frame with its edge smoothing";
+    case AccuracyOption::NormalMatrix:
+      return "bending the normals' matrices for one frame";
+  }
+  return "";
+}
+
 bool isCurrentChoice(AccuracyOption option, const std::string& choice, const Settings& settings) {
   switch (option) {
     case AccuracyOption::Weighting:
@@ -63,78 +86,117 @@ bool isCurrentChoice(AccuracyOption option, const std::string& choice, const Set
   return false;
 }
 
-bool accuracyContents(const AccuracyPanelState& state, const Settings& settings) {
-  bool clicked = false;
-  ImGui::BeginDisabled(state.measuring);
-  clicked = ImGui::Button("Measure");
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (state.measuring) {
-    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "measuring...");
-  } else if (state.hasReport) {
-    ImGui::TextDisabled("%dx%d, took %.0f ms", state.report.width, state.report.height,
-                        state.report.measureMs);
-  } else {
-    ImGui::TextDisabled("error and cost of each option, for this scene");
-  }
-  if (!state.hasReport) return clicked;
-  if (state.stale)
-    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.4f, 1.0f), "The scene or settings changed: measure again.");
+namespace {
 
+void measureRow(AccuracyPanelState& state, AccuracyPanelAction& action) {
+  if (state.measuring) {
+    ImGui::BeginDisabled(state.cancelling);
+    action.cancel = ImGui::Button("Cancel##accuracy");
+    UiMap::item("accuracy cancel");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    char overlay[64];
+    // Without progress reports the bar says only that it is alive (the elapsed time).
+    std::snprintf(overlay, sizeof overlay, "%s %.1f s", state.cancelling ? "cancelling" : "measuring",
+                  state.elapsedS);
+    ImGui::ProgressBar(state.progress > 0.0f ? state.progress : std::fmod(float(state.elapsedS) * 0.3f, 1.0f),
+                       ImVec2(-1.0f, 0.0f), overlay);
+    UiMap::value("accuracy progress", std::to_string(state.progress));
+  } else {
+    action.measure = ImGui::Button("Measure##accuracy");
+    UiMap::item("accuracy measure");
+    ImGui::SameLine();
+    if (!state.status.empty())
+      ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1.0f), "%s", state.status.c_str());
+    else if (state.hasReport)
+      ImGui::TextDisabled("%dx%d, took %.1f s", state.report.width, state.report.height,
+                          state.report.measureMs / 1000.0);
+    else
+      ImGui::TextDisabled("what each option costs in time, and what it buys");
+  }
+  UiMap::value("accuracy state", state.measuring ? "measuring" : state.hasReport ? "done" : "idle");
+  UiMap::value("accuracy status", state.status);
+}
+
+void choiceTable(const AccuracyPanelState& state, const Settings& settings, AccuracyPanelAction& action) {
   const ImU32 highlight = ImGui::GetColorU32(ImVec4(0.85f, 0.65f, 0.15f, 0.35f));
-  const ImVec4 currentText(1.0f, 0.9f, 0.5f, 1.0f);
-  if (ImGui::BeginTable("accuracy", 4,
-                        ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                            ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit)) {
-    ImGui::TableSetupColumn("option");
-    ImGui::TableSetupColumn("choice");
-    ImGui::TableSetupColumn("error (mean / max)");
-    ImGui::TableSetupColumn("cost");
-    ImGui::TableHeadersRow();
-    for (const AccuracyOptionReport& o : state.report.options) {
-      for (std::size_t i = 0; i < o.choices.size(); ++i) {
-        const AccuracyChoice& c = o.choices[i];
-        const bool current = isCurrentChoice(o.option, c.name, settings);
-        ImGui::TableNextRow();
-        if (current) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, highlight);
-        ImGui::TableNextColumn();
-        if (i == 0) {
-          if (o.inUse)
-            ImGui::TextUnformatted(accuracyOptionLabel(o.option));
-          else
-            ImGui::TextDisabled("%s (unused)", accuracyOptionLabel(o.option));
-          if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("error against: %s\ncost: %s%s", o.reference.c_str(), o.cost.c_str(),
-                              o.inUse ? "" : "\nnot in use: the current normal mode does not smooth");
-        }
-        ImGui::TableNextColumn();
-        std::string name = c.name;
-        if (c.reference) name += " (ref)";
-        if (!c.note.empty()) name += " (" + c.note + ")";
-        if (current)
-          ImGui::TextColored(currentText, "> %s", name.c_str());
-        else
-          ImGui::Text("  %s", name.c_str());
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(formatAccuracyError(c.error, o.errorUnit).c_str());
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(formatCost(c.costMs).c_str());
+  if (!ImGui::BeginTable("accuracy", 3,
+                         ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                             ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit))
+    return;
+  ImGui::TableSetupColumn("choice");
+  ImGui::TableSetupColumn("error (average / worst)");
+  ImGui::TableSetupColumn("time (ms)");
+  ImGui::TableHeadersRow();
+  for (const AccuracyOptionReport& o : state.report.options) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextDisabled("%s%s", accuracyOptionLabel(o.option), o.inUse ? "" : " (not in use)");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("error against %s\ntime: %s", measuredAgainst(o).c_str(),
+                        timeCovers(o.option).c_str());
+    for (const AccuracyChoice& c : o.choices) {
+      const bool current = isCurrentChoice(o.option, c.name, settings);
+      ImGui::TableNextRow();
+      if (current) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, highlight);
+      ImGui::TableNextColumn();
+      const std::string label = choiceLabel(o.option, c.name) + (c.note.empty() ? "" : " (" + c.note + ")");
+      ImGui::PushID(&c);
+      if (ImGui::Selectable(label.c_str(), current) && !current) {
+        action.apply = true;
+        action.settings = applyChoice(settings, o.option, c);
       }
+      ImGui::PopID();
+      ImGui::TableNextColumn();
+      const bool pixels = c.pixelError.measured;
+      ImGui::TextUnformatted(
+          formatAccuracyError(pixels ? c.pixelError : c.error, pixels ? "/255" : o.errorUnit).c_str());
+      ImGui::TableNextColumn();
+      std::string t = formatMs(c.costMs);
+      if (c.costMaxMs > c.costMinMs && c.costMinMs > 0.0)
+        t += "  (" + formatMs(c.costMinMs) + " - " + formatMs(c.costMaxMs) + ")";
+      ImGui::TextUnformatted(t.c_str());
     }
-    ImGui::EndTable();
   }
-  if (ImGui::TreeNode("Measured against")) {
-    for (const AccuracyOptionReport& o : state.report.options) {
-      ImGui::BulletText("%s", accuracyOptionLabel(o.option));
-      ImGui::Indent();
-      ImGui::TextWrapped("error: %s", o.reference.c_str());
-      ImGui::TextWrapped("cost: %s", o.cost.c_str());
-      ImGui::Unindent();
-    }
-    ImGui::TextWrapped("%s", state.report.glRenderer.c_str());
-    ImGui::TreePop();
+  ImGui::EndTable();
+}
+
+}  // namespace
+
+AccuracyPanelAction accuracyContents(AccuracyPanelState& state, const Settings& settings) {
+  AccuracyPanelAction action;
+  measureRow(state, action);
+  if (!state.hasReport) return action;
+  if (state.stale)
+    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.4f, 1.0f),
+                       "Stale: the scene or settings changed since. Measure again.");
+  UiMap::value("accuracy stale", state.stale ? "1" : "0");
+
+  if (!state.axisChosen) state.axis = defaultPlotAxis(state.report);
+  ImGui::TextUnformatted("error:");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("in the picture (1/255)", state.axis == PlotAxis::Pixels)) {
+    state.axis = PlotAxis::Pixels;
+    state.axisChosen = true;
   }
-  return clicked;
+  ImGui::SameLine();
+  if (ImGui::RadioButton("in the normals (degrees)", state.axis == PlotAxis::Degrees)) {
+    state.axis = PlotAxis::Degrees;
+    state.axisChosen = true;
+  }
+  const std::vector<PlotPoint> points = plotPoints(state.report, state.axis, settings);
+  const int clicked = paretoPlot(state.report, points, state.axis, 230.0f);
+  ImGui::TextDisabled(
+      "time per frame or rebuild, log scale; filled points are on the front (nothing beats them)");
+  if (clicked >= 0) {
+    const PlotPoint& p = points[std::size_t(clicked)];
+    const AccuracyOptionReport& o = state.report.options[p.option];
+    action.settings = applyChoice(settings, o.option, o.choices[p.choice]);
+    action.apply = !(action.settings == settings);
+  }
+  choiceTable(state, settings, action);
+  ImGui::TextDisabled("%s", state.report.glRenderer.c_str());
+  return action;
 }
 
 }  // namespace lightlab

@@ -2,6 +2,7 @@
 # arcball, orbit camera, naming, probe.
 add_executable(ui_logic_test
   accuracy_panel_test.cpp
+  pareto_plot_test.cpp
   arcball_test.cpp
   commands_test.cpp
   edit_state_test.cpp

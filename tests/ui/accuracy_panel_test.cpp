@@ -17,11 +17,13 @@ TEST(AccuracyPanel, ErrorCellsSayMeanThenMaxOrThatThereIsNoReference) {
   EXPECT_EQ(formatAccuracyError(e, "/255"), "22.82 / 69 /255");
 }
 
-TEST(AccuracyPanel, CostsPickAReadableUnit) {
-  EXPECT_EQ(formatCost(12.1974), "12.20 ms");
-  EXPECT_EQ(formatCost(0.0604), "60.4 us");
-  EXPECT_EQ(formatCost(1.44e-5), "14.4 ns");
-  EXPECT_EQ(formatCost(-1.0), "?");
+TEST(AccuracyPanel, CostsAreInMillisecondsWithSensibleDigits) {
+  EXPECT_EQ(formatMs(152.4), "152 ms");
+  EXPECT_EQ(formatMs(12.1974), "12.2 ms");
+  EXPECT_EQ(formatMs(6.4249), "6.42 ms");
+  EXPECT_EQ(formatMs(0.0604), "0.060 ms");
+  EXPECT_EQ(formatMs(1.44e-5), "< 0.001 ms");
+  EXPECT_EQ(formatMs(-1.0), "?");
 }
 
 TEST(AccuracyPanel, TheHighlightFollowsTheLiveSettings) {
