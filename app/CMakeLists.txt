@@ -5,6 +5,6 @@ target_link_libraries(lightlab-render PRIVATE lightlab_render lightlab_headless 
 
 if(LIGHTLAB_BUILD_EDITOR)
   add_executable(lightlab editor_main.cpp editor_window.cpp editor_app.cpp editor_actions.cpp
-                          editor_accuracy.cpp accuracy_worker.cpp)
+                          editor_accuracy.cpp accuracy_worker.cpp error_map_view.cpp)
   target_link_libraries(lightlab PRIVATE lightlab_ui lightlab_render glfw OpenGL::GL CLI11::CLI11 lightlab_warnings)
 endif()

@@ -3,11 +3,15 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <thread>
 
 #include "accuracy_worker.hpp"
 #include "editor_app.hpp"
 #include "editor_window.hpp"
+#include "error_map_view.hpp"
+#include "ui_map.hpp"
 
 namespace lightlab {
 
@@ -99,6 +103,33 @@ void Editor::pollAccuracy() {
   const bool interacting = m_input.dragging() || ImGui::IsAnyItemActive();
   const auto next = m_frameStart + std::chrono::milliseconds(100);
   if (m_accuracy.measuring && !interacting && next > now) std::this_thread::sleep_until(next);
+}
+
+// The error map view: drawn over the viewport (under the gizmo), with its legend in degrees.
+void Editor::errorMapOverlay() {
+  if (!m_windows.errorMap || !m_scene) {
+    m_errorMap.reset();
+    return;
+  }
+  try {
+    if (!m_errorMap) m_errorMap = std::make_unique<ErrorMapView>();
+    m_errorMap->update(*m_scene, *m_renderer, m_settings, camera(), viewportPixels());
+  } catch (const std::exception& e) {
+    m_windows.errorMap = false;
+    m_errorMap.reset();
+    setMessage(std::string("Error map: ") + e.what(), true);
+    return;
+  }
+  const ViewportRect r = viewportRect();
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  // GL keeps rows bottom-up: v runs from 1 at the top to 0 at the bottom.
+  dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(m_errorMap->texture())),
+               ImVec2(r.origin.x, r.origin.y), ImVec2(r.origin.x + r.size.x, r.origin.y + r.size.y),
+               ImVec2(0, 1), ImVec2(1, 0));
+  errorMapLegend(r.origin + r.size - glm::vec2(12.0f, 12.0f), m_errorMap->scaleDeg(), m_errorMap->measure());
+  char p99[48];
+  std::snprintf(p99, sizeof p99, "%.3g", double(m_errorMap->p99Deg()));
+  UiMap::value("error map p99", p99);
 }
 
 }  // namespace lightlab

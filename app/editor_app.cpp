@@ -12,6 +12,7 @@
 #include "accuracy_worker.hpp"
 #include "arcball.hpp"
 #include "editor_window.hpp"
+#include "error_map_view.hpp"
 #include "gizmo.hpp"
 #include "gl.hpp"
 #include "quote.hpp"
@@ -197,6 +198,7 @@ void Editor::buildUi() {
   m_viewportW = std::max(1.0f, float(winW) - m_panelWidth);
   m_viewportH = std::max(1.0f, float(winH) - m_menuHeight);
 
+  errorMapOverlay();
   viewportOverlay();
   dialogs();
   helpWindow(&m_windows.help);
@@ -284,6 +286,9 @@ void Editor::sidebar() {
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::Checkbox("Show the plot", &m_windows.accuracy);
+    ImGui::SameLine();
+    ImGui::Checkbox("Error map", &m_windows.errorMap);
+    UiMap::item("error map");
     ImGui::TextDisabled("%s", m_accuracy.measuring   ? "measuring..."
                               : m_accuracy.hasReport ? "each option's error and cost, measured"
                                                      : "error and cost of each accuracy option");

@@ -23,6 +23,7 @@ namespace lightlab {
 
 class EditorWindow;
 class AccuracyWorker;
+class ErrorMapView;
 
 /// What the command line asks of the editor.
 struct EditorOptions {
@@ -64,6 +65,7 @@ class Editor : public CommandHost {
   void accuracyWindow();
   void runAccuracy();
   void pollAccuracy();
+  void errorMapOverlay();
   void updateFollowCamera();
   void updateProbe();
   void drawViewport();
@@ -151,6 +153,7 @@ class Editor : public CommandHost {
   const Scene* m_accuracyScene = nullptr;
   const Scene* m_measuringScene = nullptr;
   std::string m_accuracySource;
+  std::unique_ptr<ErrorMapView> m_errorMap;  ///< while the error map view is on
 
   std::unique_ptr<OffscreenTarget> m_msaa;  ///< only while the settings ask for MSAA
   int m_maxSamples = 0;

@@ -9,6 +9,7 @@ add_library(lightlab_ui STATIC
   dialogs.cpp
   edit_state.cpp
   editor_files.cpp
+  error_map.cpp
   gizmo.cpp
   input_trickle.cpp
   orbit_camera.cpp

@@ -91,6 +91,8 @@ std::vector<Command> makeCommands() {
      ACT(c.windows.probe = !c.windows.probe), [](const Ctx& c) { return c.windows.probe; }, nullptr},
     {"accuracy",           "Accuracy & cost",        {no, no},             "View", false, false,
      ACT(c.windows.accuracy = !c.windows.accuracy), [](const Ctx& c) { return c.windows.accuracy; }, nullptr},
+    {"error-map",          "Error map view",         {no, no},             "View", false, false,
+     ACT(c.windows.errorMap = !c.windows.errorMap), [](const Ctx& c) { return c.windows.errorMap; }, nullptr},
     {"help",               "Keys and mouse",         {{kKeyH, 0}, {kKeyF1, 0}}, "Help", false, false,
      ACT(c.windows.help = !c.windows.help), [](const Ctx& c) { return c.windows.help; }, nullptr},
 

@@ -15,6 +15,7 @@ struct EditorWindows {
   bool help = false;
   bool probe = false;
   bool accuracy = false;
+  bool errorMap = false;  ///< the error map view over the viewport
   bool screenshotOptions = false;
 };
 

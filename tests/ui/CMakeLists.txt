@@ -3,6 +3,7 @@
 add_executable(ui_logic_test
   accuracy_panel_test.cpp
   pareto_plot_test.cpp
+  error_map_test.cpp
   arcball_test.cpp
   commands_test.cpp
   edit_state_test.cpp

@@ -1,0 +1,194 @@
+#include "error_map_view.hpp"
+
+#include "gl.hpp"
+#include "gl_objects.hpp"
+#include "normal_matrix.hpp"
+#include "shader_program.hpp"
+
+namespace lightlab {
+
+namespace {
+
+// The reference normal rides in xyz; w carries the vertex's disagreement when there is no reference
+// (uDisagreement), so one program draws both kinds.
+constexpr const char* kVertex = R"(
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aShade;
+layout(location = 2) in vec4 aRef;
+uniform mat4 uMvp;
+uniform mat3 uShadeMatrix;
+uniform mat3 uRefMatrix;
+out vec3 vShade;
+out vec3 vRef;
+out float vDisagreement;
+void main() {
+  gl_Position = uMvp * vec4(aPos, 1.0);
+  vShade = uShadeMatrix * aShade;
+  vRef = uRefMatrix * aRef.xyz;
+  vDisagreement = aRef.w;
+}
+)";
+
+constexpr const char* kFragment = R"(
+in vec3 vShade;
+in vec3 vRef;
+in float vDisagreement;
+uniform int uDisagreement;
+out vec4 fragAngle;
+void main() {
+  float a = vDisagreement;
+  if (uDisagreement == 0) {
+    vec3 s = normalize(vShade), r = normalize(vRef);
+    a = degrees(atan(length(cross(s, r)), dot(s, r)));
+  }
+  fragAngle = vec4(a, 0.0, 0.0, 1.0);
+}
+)";
+
+struct Corner {
+  glm::vec3 pos, shade;
+  glm::vec4 ref;
+};
+
+}  // namespace
+
+struct ErrorMapView::Gl {
+  ShaderProgram program{{kVertex}, {kFragment}, ""};
+  struct MeshGl {
+    gl::VertexArray vao;
+    gl::Buffer vbo;
+    GLsizei corners = 0;
+    bool disagreement = false;
+  };
+  std::vector<MeshGl> meshes;
+  gl::Framebuffer fbo{gl::NoCreate};
+  gl::Texture angles{gl::NoCreate}, colours;
+  gl::Renderbuffer depth{gl::NoCreate};
+};
+
+ErrorMapView::ErrorMapView() : m_gl(std::make_unique<Gl>()) {}
+ErrorMapView::~ErrorMapView() = default;
+
+unsigned ErrorMapView::texture() const {
+  return m_gl->colours.id();
+}
+
+void ErrorMapView::update(const Scene& scene, Renderer& renderer, const Settings& settings,
+                          const CameraMatrices& camera, glm::ivec2 size) {
+  const bool meshesChanged = !m_valid || m_scene != &scene || m_normals != settings.normals;
+  if (meshesChanged) buildMeshes(scene, renderer, settings.normals);
+  if (meshesChanged || m_size != size || !(m_camera == settings.camera) ||
+      m_normalMatrix != settings.normalMatrix)
+    render(scene, settings, camera, size);
+  m_scene = &scene;
+  m_normals = settings.normals;
+  m_normalMatrix = settings.normalMatrix;
+  m_camera = settings.camera;
+  m_size = size;
+  m_valid = true;
+}
+
+// One vertex per corner: the shaded mesh's normal beside the original vertex's reference, which the
+// corners share (ShadedMesh keeps the mesh's triangle order).
+void ErrorMapView::buildMeshes(const Scene& scene, Renderer& renderer, const NormalSettings& normals) {
+  m_gl->meshes.clear();
+  bool anyFile = false, anyDisagreement = false;
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
+    const ShadedMesh& shaded = renderer.shadedMesh(int(m), normals);
+    Gl::MeshGl g;
+    g.disagreement = mesh.normals.size() != mesh.positions.size();
+    const std::vector<float> dis =
+        g.disagreement ? weightingDisagreement(mesh, normals.weld) : std::vector<float>{};
+    std::vector<Corner> corners;
+    if (shaded.indices.size() == mesh.indices.size()) {
+      corners.resize(mesh.indices.size());
+      for (std::size_t c = 0; c < corners.size(); ++c) {
+        const std::uint32_t v = mesh.indices[c];
+        corners[c].pos = mesh.positions[v];
+        corners[c].shade = shaded.vertices[shaded.indices[c]].m_normal;
+        corners[c].ref =
+            g.disagreement ? glm::vec4(0.0f, 0.0f, 1.0f, dis[v]) : glm::vec4(mesh.normals[v], 0.0f);
+      }
+    }
+    anyDisagreement |= g.disagreement;
+    anyFile |= !g.disagreement;
+    g.corners = GLsizei(corners.size());
+    glBindVertexArray(g.vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(corners.size() * sizeof(Corner)), corners.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Corner),
+                          reinterpret_cast<void*>(offsetof(Corner, pos)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Corner),
+                          reinterpret_cast<void*>(offsetof(Corner, shade)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Corner),
+                          reinterpret_cast<void*>(offsetof(Corner, ref)));
+    m_gl->meshes.push_back(std::move(g));
+  }
+  glBindVertexArray(0);
+  // The built-ins' normals are analytic; a file's are only what its exporter computed.
+  const bool builtin = scene.source.rfind("builtin:", 0) == 0;
+  m_measure = anyDisagreement && !anyFile ? ErrorMapMeasure::Disagreement
+              : builtin                   ? ErrorMapMeasure::Exact
+                                          : ErrorMapMeasure::FileNormals;
+}
+
+void ErrorMapView::render(const Scene& scene, const Settings& settings, const CameraMatrices& camera,
+                          glm::ivec2 size) {
+  Gl& g = *m_gl;
+  if (m_size != size || !g.fbo.id()) {
+    g.fbo = gl::Framebuffer();
+    g.angles = gl::Texture();
+    g.depth = gl::Renderbuffer();
+    glBindTexture(GL_TEXTURE_2D, g.angles.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, size.x, size.y, 0, GL_RED, GL_FLOAT, nullptr);
+    glBindRenderbuffer(GL_RENDERBUFFER, g.depth.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.angles.id(), 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth.id());
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.id());
+  glViewport(0, 0, size.x, size.y);
+  const float background[4] = {-1.0f, 0.0f, 0.0f, 0.0f};
+  glClearBufferfv(GL_COLOR, 0, background);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  g.program.use();
+  const glm::mat4 viewProj = camera.proj * camera.view;
+  for (const MeshInstance& inst : scene.instances) {
+    if (inst.mesh < 0 || std::size_t(inst.mesh) >= g.meshes.size()) continue;
+    const Gl::MeshGl& mesh = g.meshes[std::size_t(inst.mesh)];
+    const glm::mat4 mvp = viewProj * inst.world;
+    const glm::mat3 shade = normalMatrix(inst.world, settings.normalMatrix);
+    const glm::mat3 ref = normalMatrix(inst.world, NormalMatrixMode::InverseTranspose);
+    glUniformMatrix4fv(g.program.uniform("uMvp"), 1, GL_FALSE, &mvp[0][0]);
+    glUniformMatrix3fv(g.program.uniform("uShadeMatrix"), 1, GL_FALSE, &shade[0][0]);
+    glUniformMatrix3fv(g.program.uniform("uRefMatrix"), 1, GL_FALSE, &ref[0][0]);
+    glUniform1i(g.program.uniform("uDisagreement"), mesh.disagreement ? 1 : 0);
+    glBindVertexArray(mesh.vao.id());
+    glDrawArrays(GL_TRIANGLES, 0, mesh.corners);
+  }
+  glBindVertexArray(0);
+  std::vector<float> angles(std::size_t(size.x) * std::size_t(size.y));
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, size.x, size.y, GL_RED, GL_FLOAT, angles.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  m_p99 = errorPercentile99(angles);
+  m_scale = errorMapScale(m_p99);
+  const std::vector<std::uint8_t> rgba = colourErrorMap(angles, m_scale);
+  glBindTexture(GL_TEXTURE_2D, g.colours.id());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size.x, size.y, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+}  // namespace lightlab

@@ -1,0 +1,114 @@
+#include "error_map.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "normals.hpp"
+
+namespace lightlab {
+
+std::vector<float> weightingDisagreement(const Mesh& mesh, bool weld) {
+  const Weighting all[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
+  std::vector<std::vector<glm::vec3>> n;
+  for (Weighting w : all)
+    n.push_back(weld ? weldedVertexNormals(mesh.positions, mesh.indices, w)
+                     : vertexNormals(mesh.positions, mesh.indices, w));
+  std::vector<bool> used(mesh.positions.size(), false);
+  for (std::uint32_t i : mesh.indices)
+    if (i < used.size()) used[i] = true;
+  std::vector<float> out(mesh.positions.size(), 0.0f);
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    if (!used[v]) continue;
+    double worst = 0.0;
+    for (std::size_t a = 0; a < n.size(); ++a)
+      for (std::size_t b = a + 1; b < n.size(); ++b) {
+        // atan2 keeps the small angles that matter here exact (acos near 1 does not).
+        const glm::dvec3 p(n[a][v]), q(n[b][v]);
+        worst = std::max(worst, std::atan2(glm::length(glm::cross(p, q)), glm::dot(p, q)));
+      }
+    out[v] = float(glm::degrees(worst));
+  }
+  return out;
+}
+
+float errorMapScale(float value) {
+  static const float steps[] = {0.1f, 0.2f, 0.5f, 1.0f, 2.0f, 5.0f, 10.0f, 20.0f, 45.0f, 90.0f, 180.0f};
+  for (float s : steps)
+    if (value <= s) return s;
+  return 180.0f;
+}
+
+float errorPercentile99(const std::vector<float>& angles) {
+  std::vector<float> covered;
+  for (float a : angles)
+    if (a >= 0.0f && std::isfinite(a)) covered.push_back(a);
+  if (covered.empty()) return 0.0f;
+  const std::size_t k =
+      std::min(covered.size() - 1, std::size_t(std::ceil(0.99 * double(covered.size()))) - 1);
+  std::nth_element(covered.begin(), covered.begin() + std::ptrdiff_t(k), covered.end());
+  return covered[k];
+}
+
+glm::u8vec3 errorRamp(float t) {
+  static const glm::vec3 stops[] = {
+      {20, 30, 110}, {30, 150, 220}, {60, 200, 110}, {245, 225, 60}, {230, 50, 40}};
+  t = std::isfinite(t) ? std::clamp(t, 0.0f, 1.0f) : 1.0f;
+  const float x = t * 4.0f;
+  const int i = std::min(3, int(x));
+  const glm::vec3 c = glm::mix(stops[i], stops[i + 1], x - float(i));
+  return glm::u8vec3(glm::round(c));
+}
+
+std::vector<std::uint8_t> colourErrorMap(const std::vector<float>& angles, float scaleDeg) {
+  std::vector<std::uint8_t> rgba(angles.size() * 4);
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const glm::u8vec3 c = angles[i] < 0.0f ? glm::u8vec3(40, 40, 44) : errorRamp(angles[i] / scaleDeg);
+    rgba[4 * i] = c.r;
+    rgba[4 * i + 1] = c.g;
+    rgba[4 * i + 2] = c.b;
+    rgba[4 * i + 3] = 255;
+  }
+  return rgba;
+}
+
+const char* errorMapTitle(ErrorMapMeasure measure) {
+  switch (measure) {
+    case ErrorMapMeasure::Exact:
+      return "angle from the exact normals";
+    case ErrorMapMeasure::FileNormals:
+      return "difference from the file's normals";
+    case ErrorMapMeasure::Disagreement:
+      return "how far the smoothing methods disagree";
+  }
+  return "";
+}
+
+void errorMapLegend(glm::vec2 corner, float scaleDeg, ErrorMapMeasure measure) {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const float w = 260.0f, barH = 14.0f, pad = 8.0f;
+  const ImVec2 lo(corner.x - w - 2.0f * pad, corner.y - barH - 44.0f);
+  dl->AddRectFilled(lo, ImVec2(corner.x, corner.y), IM_COL32(0, 0, 0, 190), 4.0f);
+  const char* title = errorMapTitle(measure);
+  dl->AddText(ImVec2(lo.x + pad, lo.y + 4.0f), IM_COL32(235, 235, 235, 255), title);
+  const float x0 = lo.x + pad, y0 = lo.y + 22.0f;
+  const int n = 64;
+  for (int i = 0; i < n; ++i) {
+    const glm::u8vec3 c = errorRamp((float(i) + 0.5f) / float(n));
+    dl->AddRectFilled(ImVec2(x0 + w * float(i) / n, y0), ImVec2(x0 + w * float(i + 1) / n, y0 + barH),
+                      IM_COL32(c.r, c.g, c.b, 255));
+  }
+  for (int k = 0; k <= 4; k += 2) {
+    const float v = scaleDeg * float(k) / 4.0f, x = x0 + w * float(k) / 4.0f;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, k == 4 ? "%g deg+" : "%g", double(v));
+    const float tw = ImGui::CalcTextSize(buf).x;
+    dl->AddLine(ImVec2(x, y0 + barH), ImVec2(x, y0 + barH + 3.0f), IM_COL32(235, 235, 235, 255));
+    dl->AddText(ImVec2(std::min(x - tw * 0.5f, corner.x - pad - tw), y0 + barH + 3.0f),
+                IM_COL32(235, 235, 235, 255), buf);
+  }
+}
+
+}  // namespace lightlab

@@ -1,0 +1,39 @@
+#pragma once
+// The error map view's logic: per vertex, how far the smoothing methods disagree (for models with no
+// reference normals), the legend's scale, the colour ramp and the legend itself. No GL calls.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "scene.hpp"
+
+namespace lightlab {
+
+/// What an error map pixel measures.
+enum class ErrorMapMeasure {
+  Exact,        ///< the angle from exact (analytic) normals: the built-ins
+  FileNormals,  ///< the angle from the file's NORMAL, which is not exact: a difference, not an error
+  Disagreement  ///< no reference: the largest angle between any two weightings at the vertex
+};
+
+/// Per vertex of `mesh`, the largest angle in degrees between its normals under uniform, area, angle
+/// and Max weighting (welded first when `weld`). 0 at a vertex no triangle uses.
+std::vector<float> weightingDisagreement(const Mesh& mesh, bool weld);
+
+/// The legend's top: the smallest of 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 45, 90, 180 degrees at or above
+/// `value` (typically the 99th percentile of the pixels), so maps of similar error share a scale.
+float errorMapScale(float value);
+/// The 99th percentile of the covered pixels' angles (negative values mark background), 0 if none.
+float errorPercentile99(const std::vector<float>& angles);
+/// The ramp's colour at t in 0..1 (dark blue, cyan, green, yellow, red), clamped outside.
+glm::u8vec3 errorRamp(float t);
+/// RGBA8 pixels for `angles` (background, negative, drawn dark grey) on the scale 0..scaleDeg.
+std::vector<std::uint8_t> colourErrorMap(const std::vector<float>& angles, float scaleDeg);
+
+/// The legend's title: "angle from the exact normals", "difference from the file's normals", ...
+const char* errorMapTitle(ErrorMapMeasure measure);
+/// Draws the legend (ramp, ticks in degrees, title) with its bottom-right corner at `corner`.
+void errorMapLegend(glm::vec2 corner, float scaleDeg, ErrorMapMeasure measure);
+
+}  // namespace lightlab
