@@ -286,6 +286,7 @@ void Editor::sidebar() {
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::Checkbox("Show the plot", &m_windows.accuracy);
+    UiMap::item("accuracy show plot");
     ImGui::SameLine();
     ImGui::Checkbox("Error map", &m_windows.errorMap);
     UiMap::item("error map");

@@ -102,6 +102,7 @@ void measureRow(AccuracyPanelState& state, AccuracyPanelAction& action) {
     ImGui::ProgressBar(state.progress > 0.0f ? state.progress : std::fmod(float(state.elapsedS) * 0.3f, 1.0f),
                        ImVec2(-1.0f, 0.0f), overlay);
     UiMap::value("accuracy progress", std::to_string(state.progress));
+    UiMap::value("accuracy elapsed", overlay);
   } else {
     action.measure = ImGui::Button("Measure##accuracy");
     UiMap::item("accuracy measure");

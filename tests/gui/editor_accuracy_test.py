@@ -1,0 +1,168 @@
+#!/usr/bin/env python3
+"""The Accuracy window as a user meets it, in the real editor under Xvfb: Measure runs on a worker
+thread with a progress bar (frames keep coming and the light can be dragged meanwhile), a click on a
+plot point applies that choice and Ctrl+Z undoes it in one step, Cancel ends a measurement, the error
+map view colours the model, and quitting in the middle of a measurement ends the editor promptly.
+
+usage: editor_accuracy_test.py LIGHTLAB OUTPUT_DIR
+"""
+import json
+import os
+import sys
+import time
+
+from gui_harness import Checks, Display, Editor, fresh_dir
+
+check = Checks()
+SUN_RGB = (255, 200, 40)  # the gizmo's sun handle (ui/gizmo.hpp kSunHandleColor)
+MEASURE_TIMEOUT = float(os.environ.get("LIGHTLAB_GUI_MEASURE_TIMEOUT", "180"))
+
+
+def coloured_fraction(screen, box):
+    """The share of pixels in box whose channels differ by more than 40: the grey sphere has none."""
+    x0, y0, x1, y1 = box
+    n = hits = 0
+    for y in range(y0, y1, 3):
+        for x in range(x0, x1, 3):
+            p = screen.px(x, y)
+            hits += max(p) - min(p) > 40
+            n += 1
+    return hits / max(n, 1)
+
+
+def main():
+    lightlab, out_dir = os.path.abspath(sys.argv[1]), fresh_dir(os.path.abspath(sys.argv[2]))
+    setup = os.path.join(out_dir, "setup.json")
+    # The light from +X puts the sun handle on the sphere's right, clear of the Accuracy window.
+    with open(setup, "w") as f:
+        json.dump({"light": {"direction": [-1, 0, 0]}}, f)
+    display = Display(out_dir)
+    ed = None
+    try:
+        ed = Editor(lightlab, display, out_dir, ["builtin:sphere:40000", "--settings", setup])
+
+        def saved():
+            before = os.path.getmtime(setup)
+            ed.xdo("mousemove", 300, 760)
+            ed.xdo("key", "ctrl+s")
+            ed.wait_for(lambda: os.path.getmtime(setup) != before, "Ctrl+S")
+            time.sleep(0.1)
+            return json.load(open(setup))
+
+        def state():
+            return ed.value("accuracy state")
+
+        # ---- measure, with the viewport alive meanwhile
+        view_box = (10, 30, 1280 - 380, 790)
+        sun = ed.grab("before.png").find(SUN_RGB, view_box)  # found first: the scan takes a moment
+        check(sun is not None, "the sun handle is visible")
+        ed.click("accuracy measure sidebar")
+        ed.wait_for(lambda: state() == "measuring", "the measurement to start")
+        dragged = False
+        if sun is not None:
+            ed.xdo("mousemove", sun[0], sun[1])
+            time.sleep(0.2)
+            check(state() == "measuring", "the drag starts while it measures")
+            ed.xdo("mousedown", 1)
+            for i in range(1, 16):
+                ed.xdo("mousemove", sun[0] - 4 * i, sun[1] - 8 * i)
+                time.sleep(0.03)
+            ed.xdo("mouseup", 1)
+        check(ed.item("accuracy cancel") is not None, "while measuring, the window shows Cancel beside its progress")
+        seen = set()
+        t_end = time.time() + 1.0
+        while time.time() < t_end and state() == "measuring":
+            seen.add(ed.value("accuracy elapsed"))
+            time.sleep(0.05)
+        check(len(seen) >= 3, "frames keep coming while it measures (%d progress texts in 1 s)" % len(seen))
+        if sun is not None:
+            after = ed.grab("dragged.png").find(SUN_RGB, view_box)
+            dragged = after is not None and after[1] < sun[1] - 40
+            check(dragged, "the light followed the drag during the measurement (%s -> %s)" % (sun, after))
+
+        ed.wait_for(lambda: state() == "done", "the measurement to finish", timeout=MEASURE_TIMEOUT)
+        if dragged:
+            check(ed.value("accuracy stale") == "1", "the light moved during the measurement: its report is stale")
+        before = saved()
+        if dragged:
+            check(before["light"]["direction"] != [-1, 0, 0], "the drag during the measurement changed the light")
+        ed.click("accuracy measure")
+        ed.wait_for(lambda: state() == "measuring", "the second measurement to start")
+        ed.wait_for(lambda: state() == "done", "the second measurement to finish", timeout=MEASURE_TIMEOUT)
+        check(ed.value("accuracy stale") == "0", "measured again, undisturbed, the report is current")
+        ed.grab("plot.png")
+
+        # ---- click a point, then undo
+        point = ed.wait_for(lambda: ed.value("plot.weighting.angle"), "the angle weighting's point")
+        x, y = (int(v) for v in point.split())
+        ed.xdo("mousemove", x, y)
+        time.sleep(0.3)
+        ed.grab("hover.png")
+        ed.xdo("click", 1)
+        time.sleep(0.5)
+        clicked = saved()
+        check(clicked["normals"]["weighting"] == "angle" and clicked["normals"]["mode"] == "vertex",
+              "clicking the angle point applies angle-weighted smooth normals (saved %s)" % clicked["normals"])
+        check(clicked["light"] == before["light"], "the click changes nothing but its option")
+        check(ed.value("accuracy stale") == "0", "applying a measured choice keeps the report current")
+        ed.xdo("mousemove", 300, 760)
+        ed.xdo("key", "ctrl+z")
+        time.sleep(0.4)
+        undone = saved()
+        check(undone["normals"] == before["normals"], "one Ctrl+Z undoes the click (%s)" % undone["normals"])
+        check(undone["light"] == before["light"], "and only the click: the drag before it stays")
+
+        # ---- Cancel
+        ed.click("accuracy measure")
+        ed.wait_for(lambda: state() == "measuring", "the third measurement to start")
+        ed.click("accuracy cancel")
+        ed.wait_for(lambda: state() != "measuring", "the cancelled measurement to end", timeout=MEASURE_TIMEOUT)
+        check(ed.value("accuracy status") == "cancelled", "Cancel ends the measurement as cancelled (%s)"
+              % ed.value("accuracy status"))
+
+        # ---- the error map, with face normals so the angles are large
+        ed.click("accuracy show plot")  # closes the window, uncovering the model
+        try:
+            ed.wait_for(lambda: ed.item("accuracy measure") is None, "the Accuracy window to close", timeout=3)
+        except RuntimeError:
+            print("the first click on 'Show the plot' did not close the window: clicking again", flush=True)
+            ed.click("accuracy show plot")
+            ed.wait_for(lambda: ed.item("accuracy measure") is None, "the Accuracy window to close")
+        ed.xdo("mousemove", 300, 760)
+        ed.xdo("key", "n")
+        time.sleep(0.5)
+        box = (380, 330, 540, 490)  # inside the sphere, left of the sun handle
+        plain = coloured_fraction(ed.grab("faces.png"), box)
+        ed.click("error map")
+        p99 = ed.wait_for(lambda: ed.value("error map p99"), "the error map")
+        time.sleep(0.5)
+        mapped = coloured_fraction(ed.grab("error_map.png"), box)
+        check(plain < 0.05, "the lit picture is grey (%.0f%% coloured pixels)" % (100 * plain))
+        check(mapped > 0.6, "the error map colours the model (%.0f%% coloured pixels)" % (100 * mapped))
+        # Face normals of a sphere of 40000 triangles lean a few degrees from the exact ones.
+        check(0.3 < float(p99) < 10.0, "the face normals' 99th-percentile angle is a few degrees (%s)" % p99)
+
+        # ---- quit in the middle of a measurement
+        ed.click("accuracy measure sidebar")
+        ed.wait_for(lambda: state() == "measuring", "the last measurement to start")
+        started = time.time()
+        ed.xdo("key", "ctrl+q")
+        try:
+            code = ed.proc.wait(timeout=MEASURE_TIMEOUT)
+        except Exception:  # noqa: BLE001
+            code = None
+        check(code == 0, "Ctrl+Q during a measurement ends the editor cleanly (exit %s after %.1f s)"
+              % (code, time.time() - started))
+    except Exception as e:  # noqa: BLE001 - any failure of the harness is a test failure
+        check(False, "harness: %s" % e)
+    finally:
+        if ed:
+            if ed.alive():
+                ed.stop()
+            print(ed.output()[-2000:], flush=True)
+        display.close()
+    return check.result()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
