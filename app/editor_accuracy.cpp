@@ -2,6 +2,7 @@
 // stale, and applying a clicked choice as one undoable edit.
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -38,7 +39,10 @@ void Editor::accuracyWindow() {
                      (m_scene.get() != m_accuracyScene || !m_scene || m_scene->source != m_accuracySource ||
                       !(measuredBasis(m_settings) == measuredBasis(m_accuracySettings)));
   ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(680.0f, 620.0f), ImGuiCond_FirstUseEver);
+  // Large enough for the plot and the table, small enough to leave some of a 1024x700 viewport.
+  ImGui::SetNextWindowSize(ImVec2(std::min(680.0f, std::max(420.0f, m_viewportW - 120.0f)),
+                                  std::min(620.0f, std::max(300.0f, m_viewportH - 60.0f))),
+                           ImGuiCond_FirstUseEver);
   if (ImGui::Begin("Accuracy & cost", &m_windows.accuracy)) {
     const AccuracyPanelAction action = accuracyContents(m_accuracy, m_settings);
     if (action.measure) runAccuracy();

@@ -97,7 +97,9 @@ std::vector<PlotPoint> plotPoints(const AccuracyReport& report, PlotAxis axis, c
 }
 
 glm::vec2 PlotMapping::toScreen(double costMs, double error) const {
-  const double tx = (std::log10(plotCost(costMs)) - logCostMin) / std::max(1e-9, logCostMax - logCostMin);
+  // Points arrive clamped (plotPoints); the grid's decades below kMinCostMs must not be.
+  const double tx =
+      (std::log10(std::max(costMs, 1e-12)) - logCostMin) / std::max(1e-9, logCostMax - logCostMin);
   const double ty = error / std::max(1e-12, errorMax);
   return {float(min.x + tx * (max.x - min.x)), float(max.y - ty * (max.y - min.y))};
 }
@@ -262,7 +264,8 @@ void drawAxes(ImDrawList* dl, const PlotMapping& m, PlotAxis axis) {
     dl->AddLine(ImVec2(x, m.min.y), ImVec2(x, m.max.y), grid);
     char label[32];
     std::snprintf(label, sizeof label, "%g ms", std::pow(10.0, k));
-    dl->AddText(ImVec2(x - ImGui::CalcTextSize(label).x * 0.5f, m.max.y + 2.0f), text, label);
+    const float tw = ImGui::CalcTextSize(label).x;
+    dl->AddText(ImVec2(std::min(x - tw * 0.5f, m.max.x + 6.0f - tw), m.max.y + 2.0f), text, label);
   }
   for (int i = 0; i <= 2; ++i) {
     const double e = m.errorMax * i / 2.0 / 1.15;
@@ -302,6 +305,7 @@ int paretoPlot(const AccuracyReport& report, const std::vector<PlotPoint>& point
   }
   const int hot =
       hovered ? hitTest(points, m, {ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y}, 8.0f) : -1;
+  std::vector<glm::vec2> labelled;  // where names went: a second one on the same spot would garble both
   for (std::size_t i = 0; i < points.size(); ++i) {
     const PlotPoint& p = points[i];
     const ImU32 c = optionColor(p.option);
@@ -317,7 +321,11 @@ int paretoPlot(const AccuracyReport& report, const std::vector<PlotPoint>& point
       dl->AddCircle(im(at), 8.0f, int(i) == hot ? IM_COL32(255, 255, 255, 255) : IM_COL32(255, 220, 120, 255),
                     16, 2.0f);
       const std::string& name = report.options[p.option].choices[p.choice].name;
-      dl->AddText(ImVec2(at.x + 9.0f, at.y - 16.0f), IM_COL32(255, 235, 190, 255), name.c_str());
+      const bool taken = std::any_of(labelled.begin(), labelled.end(),
+                                     [&](glm::vec2 q) { return glm::length(q - at) < 14.0f; });
+      if (!taken || int(i) == hot)
+        dl->AddText(ImVec2(at.x + 9.0f, at.y - 16.0f), IM_COL32(255, 235, 190, 255), name.c_str());
+      labelled.push_back(at);
     }
     if (UiMap::enabled()) {
       char pos[48];
