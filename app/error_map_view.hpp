@@ -4,6 +4,7 @@
 // over the viewport as a texture. Recomputed only when the scene, normals, camera or size change.
 #include <glm/glm.hpp>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "camera.hpp"
@@ -36,6 +37,8 @@ class ErrorMapView {
 
   std::unique_ptr<Gl> m_gl;
   const Scene* m_scene = nullptr;
+  std::string m_source;  ///< with the pointer: a new scene at a freed one's address still counts
+  std::size_t m_triangles = 0;
   NormalSettings m_normals;
   NormalMatrixMode m_normalMatrix = NormalMatrixMode::InverseTranspose;
   CameraSettings m_camera;
