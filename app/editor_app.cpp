@@ -9,8 +9,10 @@
 #include <iostream>
 
 #include "accuracy.hpp"
+#include "accuracy_worker.hpp"
 #include "arcball.hpp"
 #include "editor_window.hpp"
+#include "error_map_view.hpp"
 #include "gizmo.hpp"
 #include "gl.hpp"
 #include "probe_panel.hpp"
@@ -90,15 +92,7 @@ void Editor::afterPresent() {
     m_firstPictureMs = ms;
   }
   if (m_firstPictureMs >= 0.0) UiMap::value("firstPictureMs", std::to_string(m_firstPictureMs));
-  if (m_accuracy.measuring) {
-    // Synchronous (about half a second on llvmpipe), once "measuring..." has been presented.
-    if (m_accuracyWaitFrames > 0) {
-      --m_accuracyWaitFrames;
-    } else {
-      runAccuracy();
-    }
-    m_window.requestFrames(2);
-  }
+  pollAccuracy();
   // One undo step per finished edit: commit only once no widget or gizmo drag is in progress.
   if (m_edits.endFrame(m_settings, m_lightUi.followCamera,
                        ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive))
@@ -253,6 +247,7 @@ void Editor::buildUi() {
   m_viewportW = std::max(1.0f, float(winW) - m_panelWidth);
   m_viewportH = std::max(1.0f, float(winH) - m_menuHeight);
 
+  errorMapOverlay();
   viewportOverlay();
   dialogs();
   helpWindow(&m_windows.help);
@@ -286,39 +281,6 @@ void Editor::viewportOverlay() {
     const ImVec2 m(m_input.mouse().x, m_input.mouse().y);
     dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 200), 16, 1.5f);
     dl->AddCircle(m, 7.5f, IM_COL32(0, 0, 0, 160), 16, 1.0f);
-  }
-}
-
-void Editor::accuracyWindow() {
-  if (!m_windows.accuracy) return;
-  m_accuracy.stale = m_accuracy.hasReport &&
-                     (!m_scene || m_scene->source != m_accuracySource || m_settings != m_accuracySettings);
-  ImGui::SetNextWindowPos(ImVec2(12.0f, m_menuHeight + 12.0f), ImGuiCond_FirstUseEver);
-  if (ImGui::Begin("Accuracy & cost", &m_windows.accuracy, ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (accuracyContents(m_accuracy, m_settings) && m_scene) {
-      m_accuracy.measuring = true;
-      m_accuracyWaitFrames = 1;
-    }
-  }
-  ImGui::End();
-}
-
-void Editor::runAccuracy() {
-  m_accuracy.measuring = false;
-  if (!m_scene) return;
-  try {
-    AccuracyOptions options;
-    const glm::ivec2 pixels = viewportPixels();
-    const glm::ivec2 size = accuracyRenderSize(pixels.x, pixels.y);
-    options.width = size.x;
-    options.height = size.y;
-    m_accuracy.report = measureAccuracy(*m_scene, m_settings, options);
-    m_accuracy.hasReport = true;
-    m_accuracy.stale = false;
-    m_accuracySettings = m_settings;
-    m_accuracySource = m_scene->source;
-  } catch (const std::exception& e) {
-    setMessage(std::string("Accuracy & cost: ") + e.what(), true);
   }
 }
 
@@ -375,14 +337,15 @@ void Editor::sidebar() {
   ImGui::EndChild();
   if (ImGui::CollapsingHeader("Accuracy & cost", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::BeginDisabled(m_accuracy.measuring || !m_scene);
-    if (ImGui::Button("Measure##sidebar")) {
-      m_accuracy.measuring = true;
-      m_accuracyWaitFrames = 1;
-      m_windows.accuracy = true;
-    }
+    if (ImGui::Button("Measure##sidebar")) runAccuracy();
+    UiMap::item("accuracy measure sidebar");
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::Checkbox("Show the table", &m_windows.accuracy);
+    ImGui::Checkbox("Show the plot", &m_windows.accuracy);
+    UiMap::item("accuracy show plot");
+    ImGui::SameLine();
+    ImGui::Checkbox("Error map", &m_windows.errorMap);
+    UiMap::item("error map");
     ImGui::TextDisabled("%s", m_accuracy.measuring   ? "measuring..."
                               : m_accuracy.hasReport ? "each option's error and cost, measured"
                                                      : "error and cost of each accuracy option");

@@ -27,6 +27,8 @@
 namespace lightlab {
 
 class EditorWindow;
+class AccuracyWorker;
+class ErrorMapView;
 
 /// What the command line asks of the editor.
 struct EditorOptions {
@@ -64,8 +66,11 @@ class Editor : public CommandHost {
   void messageOverlay();
   // Says in the message line how many vertices fell back to +Z normals, when that count changes.
   void reportFallbackNormals(std::size_t count);
+  // The Accuracy window and the measurement on its worker (editor_accuracy.cpp).
   void accuracyWindow();
   void runAccuracy();
+  void pollAccuracy();
+  void errorMapOverlay();
   void updateFollowCamera();
   // The view (editor_view.cpp). Applies the monitor's content scale times the user's factor when
   // either changed; pins the probe under a Shift+click (true: the click is taken); the probe window.
@@ -184,11 +189,15 @@ class Editor : public CommandHost {
   const Scene* m_probeScene = nullptr;
   ProbeLocator m_locator;  ///< the probed triangle from the image's point, not a cast over every triangle
 
-  // Accuracy & cost: measured on request, after the frame that shows "measuring..." is on screen.
+  // Accuracy & cost: measured on request on a worker thread with a GL context of its own.
   AccuracyPanelState m_accuracy;
-  int m_accuracyWaitFrames = 0;
-  Settings m_accuracySettings;
+  std::unique_ptr<AccuracyWorker> m_accuracyWorker;
+  std::chrono::steady_clock::time_point m_accuracyStart;
+  Settings m_accuracySettings, m_measuringSettings;  ///< what the report / the running measurement used
+  const Scene* m_accuracyScene = nullptr;
+  const Scene* m_measuringScene = nullptr;
   std::string m_accuracySource;
+  std::unique_ptr<ErrorMapView> m_errorMap;  ///< while the error map view is on
 
   ViewportView m_view;
   int m_maxSamples = 0;

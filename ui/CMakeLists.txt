@@ -4,6 +4,7 @@
 add_library(lightlab_ui STATIC
   accuracy_panel.cpp
   annotate.cpp
+  pareto_plot.cpp
   arcball.cpp
   commands.cpp
   dialogs.cpp
@@ -13,6 +14,7 @@ add_library(lightlab_ui STATIC
   file_listing.cpp
   frame_stats.cpp
   probe_locator.cpp
+  error_map.cpp
   gizmo.cpp
   input_trickle.cpp
   orbit_camera.cpp
