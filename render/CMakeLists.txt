@@ -2,6 +2,7 @@
 # one (libOSMesa headless, libGL in the editor), which resolves the core-profile prototypes.
 add_library(lightlab_render STATIC
   accuracy.cpp
+  accuracy_exact.cpp
   accuracy_renders.cpp
   atomic_file.cpp
   builtin_models.cpp
@@ -33,6 +34,7 @@ add_library(lightlab_render STATIC
   renderer.cpp
   scene.cpp
   quote.cpp
+  reference_surfaces.cpp
   scene_source.cpp
   settings.cpp
   settings_schema.cpp

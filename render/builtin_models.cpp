@@ -2,6 +2,7 @@
 
 #include <stb/stb_image.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/constants.hpp>
@@ -9,6 +10,7 @@
 
 #include "error.hpp"
 #include "lightlab/lightlab_assets.hpp"
+#include "reference_surfaces.hpp"
 
 namespace lightlab {
 namespace {
@@ -115,7 +117,9 @@ int sideFor(long triangles, int fallback) {
 }  // namespace
 
 const std::vector<std::string>& builtinNames() {
-  static const std::vector<std::string> names = {"pyramid", "cube", "sphere", "torus", "plane"};
+  static const std::vector<std::string> names = {"pyramid",     "cube",     "sphere",    "torus",
+                                                 "plane",       "uvsphere", "icosphere", "ellipsoid",
+                                                 "heightfield", "cylinder"};
   return names;
 }
 
@@ -181,6 +185,13 @@ Mesh makeTorus(float R, float r, int major, int minor) {
 Scene makeBuiltin(const std::string& spec) {
   std::string name;
   long triangles = 0;
+  // The reference surfaces, and any NAME:N:irregular, are reference_surfaces' own.
+  const std::string head = spec.substr(0, spec.find(':'));
+  if ((isSurfaceName(head) && head != "torus") || std::count(spec.begin(), spec.end(), ':') == 2) {
+    Scene surface = makeSurfaceScene(parseSurfaceSpec(spec));
+    surface.source = "builtin:" + spec;
+    return surface;
+  }
   parseSpec(spec, name, triangles);
   Scene scene;
   scene.source = "builtin:" + spec;

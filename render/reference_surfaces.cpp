@@ -1,0 +1,509 @@
+#include "reference_surfaces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <glm/gtc/constants.hpp>
+#include <map>
+#include <tuple>
+
+#include "error.hpp"
+
+namespace lightlab {
+namespace {
+
+constexpr double kPi = glm::pi<double>();
+constexpr double kTorusR = 1.0, kTorusTube = 0.4;
+const glm::dvec3 kEllipsoidAxes{1.2, 0.8, 0.6};
+constexpr double kCylinderRadius = 0.6, kCylinderHalfHeight = 0.8;
+// The cylinder's axis is tilted 60 degrees towards the default camera so a cap and the side both show.
+constexpr double kCylinderTilt = -kPi / 3.0;
+// Irregular vertices move up to this share of a grid cell, along the surface.
+constexpr double kJitter = 0.3;
+constexpr long kMaxTriangles = 20'000'000;
+
+// splitmix64: the same numbers on every platform (std::uniform_real_distribution is not specified).
+struct Rng {
+  std::uint64_t state;
+  double next() {  // in [-1, 1)
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return double(z >> 11) * 0x1p-52 - 1.0;
+  }
+};
+
+struct Point {
+  glm::dvec3 p, n;
+};
+using ParamFn = std::function<Point(double u, double v)>;  // u, v in [0, 1]
+
+// A (u, v) grid over a parametrized surface. A pole row is one vertex (the sphere's poles, a cap's centre).
+struct Grid {
+  int nu = 2, nv = 2;
+  bool wrapU = false, wrapV = false, poleLow = false, poleHigh = false;
+};
+
+void addVertex(Mesh& m, const Point& pt) {
+  m.positions.emplace_back(pt.p);
+  m.normals.emplace_back(glm::normalize(pt.n));
+}
+
+// Appends the grid's vertices and triangles; `rng` jitters interior vertices and flips diagonals.
+void addGrid(Mesh& m, const Grid& g, const ParamFn& f, Rng* rng) {
+  const auto base = std::uint32_t(m.positions.size());
+  const int rows = g.wrapV ? g.nv : g.nv + 1, cols = g.wrapU ? g.nu : g.nu + 1;
+  std::vector<std::uint32_t> rowStart(static_cast<std::size_t>(rows));
+  std::uint32_t next = base;
+  for (int j = 0; j < rows; ++j) {
+    rowStart[std::size_t(j)] = next;
+    const bool pole = (j == 0 && g.poleLow) || (j == g.nv && g.poleHigh);
+    if (pole) {
+      addVertex(m, f(0.0, double(j) / g.nv));
+      ++next;
+      continue;
+    }
+    const bool edgeRow = !g.wrapV && (j == 0 || j == g.nv);
+    for (int i = 0; i < cols; ++i) {
+      const bool edgeCol = !g.wrapU && (i == 0 || i == g.nu);
+      double du = 0.0, dv = 0.0;
+      if (rng && !edgeRow) du = edgeCol ? 0.0 : kJitter * rng->next();
+      if (rng && !edgeRow) dv = kJitter * rng->next();
+      addVertex(m, f((i + du) / g.nu, (j + dv) / g.nv));
+      ++next;
+    }
+  }
+  auto at = [&](int i, int j) {
+    j = g.wrapV ? j % g.nv : j;
+    const bool pole = (j == 0 && g.poleLow) || (j == g.nv && g.poleHigh);
+    return rowStart[std::size_t(j)] + (pole ? 0u : std::uint32_t(g.wrapU ? i % g.nu : i));
+  };
+  for (int j = 0; j < g.nv; ++j)
+    for (int i = 0; i < g.nu; ++i) {
+      const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if (a == b)
+        m.indices.insert(m.indices.end(), {a, c, d});
+      else if (c == d)
+        m.indices.insert(m.indices.end(), {a, b, c});
+      else if (rng && rng->next() < 0.0)
+        m.indices.insert(m.indices.end(), {a, b, d, b, c, d});
+      else
+        m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+    }
+}
+
+// Counter-clockwise seen from outside, whatever order the grid produced.
+void orientOutward(Mesh& m) {
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const glm::dvec3 a(m.positions[m.indices[t]]), b(m.positions[m.indices[t + 1]]),
+        c(m.positions[m.indices[t + 2]]);
+    const glm::dvec3 n =
+        glm::dvec3(m.normals[m.indices[t]] + m.normals[m.indices[t + 1]] + m.normals[m.indices[t + 2]]);
+    if (glm::dot(glm::cross(b - a, c - a), n) < 0.0) std::swap(m.indices[t + 1], m.indices[t + 2]);
+  }
+}
+
+glm::dvec3 sphereDir(double u, double v) {  // v from the +Y pole (0) to the -Y pole (1), as makeUvSphere
+  const double theta = kPi * v, phi = 2.0 * kPi * u;
+  return {std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi)};
+}
+
+double heightF(double x, double y) {
+  return 0.25 * std::sin(3.0 * x) * std::cos(2.0 * y) + 0.2 * std::exp(-3.0 * (x * x + y * y));
+}
+glm::dvec3 heightNormal(double x, double y) {
+  const double g = 0.2 * std::exp(-3.0 * (x * x + y * y));
+  const double fx = 0.75 * std::cos(3.0 * x) * std::cos(2.0 * y) - 6.0 * x * g;
+  const double fy = -0.5 * std::sin(3.0 * x) * std::sin(2.0 * y) - 6.0 * y * g;
+  return glm::normalize(glm::dvec3(-fx, -fy, 1.0));
+}
+
+// The cylinder's frame: local z is its axis.
+glm::dmat3 cylinderFrame() {
+  const double c = std::cos(kCylinderTilt), s = std::sin(kCylinderTilt);
+  return glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, c, s), glm::dvec3(0, -s, c));
+}
+
+int sideFor(long triangles, double perSquare) {
+  return std::max(3, int(std::lround(std::sqrt(double(triangles) / perSquare))));
+}
+
+Mesh makeIcosphere(long triangles, Rng* rng) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  const glm::dvec3 v[12] = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  const int n = std::max(1, int(std::lround(std::sqrt(double(triangles) / 20.0))));
+  Mesh m;
+  m.name = "icosphere";
+  // A point is its weights on the icosahedron's corners, sorted by corner: shared edge points are
+  // computed from the same terms in the same order on both faces, so they weld exactly.
+  std::map<std::vector<std::pair<int, int>>, std::uint32_t> index;
+  auto vertex = [&](const int c[3], int wa, int wb) {
+    std::vector<std::pair<int, int>> key;
+    const int w[3] = {wa, wb, n - wa - wb};
+    for (int k = 0; k < 3; ++k)
+      if (w[k] > 0) key.emplace_back(c[k], w[k]);
+    std::sort(key.begin(), key.end());
+    const auto found = index.find(key);
+    if (found != index.end()) return found->second;
+    glm::dvec3 p(0.0);
+    for (const auto& [corner, weight] : key) p += double(weight) * v[corner];
+    p = glm::normalize(p);
+    const auto id = std::uint32_t(m.positions.size());
+    m.positions.emplace_back(p);
+    m.normals.emplace_back(p);
+    index.emplace(std::move(key), id);
+    return id;
+  };
+  for (const auto& f : faces)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        m.indices.insert(m.indices.end(), {vertex(f, i, j), vertex(f, i + 1, j), vertex(f, i, j + 1)});
+        if (i + j + 1 < n)
+          m.indices.insert(m.indices.end(),
+                           {vertex(f, i + 1, j), vertex(f, i + 1, j + 1), vertex(f, i, j + 1)});
+      }
+  if (rng) {  // along the sphere: a tangent step, then back onto it
+    const double step = kJitter * 1.1 / n;
+    for (std::size_t k = 0; k < m.positions.size(); ++k) {
+      const glm::dvec3 p(m.positions[k]);
+      const glm::dvec3 e1 =
+          glm::normalize(glm::cross(p, std::abs(p.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
+      const glm::dvec3 e2 = glm::cross(p, e1);
+      const glm::dvec3 q = glm::normalize(p + step * (rng->next() * e1 + rng->next() * e2));
+      m.positions[k] = glm::vec3(q);
+      m.normals[k] = glm::vec3(q);
+    }
+  }
+  orientOutward(m);
+  return m;
+}
+
+Mesh makeCylinder(long triangles, Rng* rng) {
+  const glm::dmat3 frame = cylinderFrame();
+  const int nu = sideFor(triangles, 5.0 / 3.0), nv = std::max(1, nu / 3), nc = std::max(1, nu / 4);
+  Mesh m;
+  m.name = "cylinder";
+  auto ring = [](double u) { return glm::dvec2(std::cos(2.0 * kPi * u), std::sin(2.0 * kPi * u)); };
+  addGrid(
+      m, Grid{nu, nv, true, false, false, false},
+      [&](double u, double v) {
+        const glm::dvec2 r = ring(u);
+        return Point{frame * glm::dvec3(kCylinderRadius * r, kCylinderHalfHeight * (2.0 * v - 1.0)),
+                     frame * glm::dvec3(r, 0.0)};
+      },
+      rng);
+  for (double side : {-1.0, 1.0})
+    addGrid(
+        m, Grid{nu, nc, true, false, true, false},
+        [&](double u, double v) {
+          return Point{frame * glm::dvec3(kCylinderRadius * v * ring(u), side * kCylinderHalfHeight),
+                       frame * glm::dvec3(0.0, 0.0, side)};
+        },
+        rng);
+  orientOutward(m);
+  return m;
+}
+
+Mesh makeGridSurface(const SurfaceSpec& spec, Rng* rng) {
+  Mesh m;
+  m.name = toString(spec.kind);
+  const long n = spec.triangles;
+  switch (spec.kind) {
+    case SurfaceKind::UvSphere: {
+      const int rings = sideFor(n, 4.0);
+      addGrid(
+          m, Grid{2 * rings, rings, true, false, true, true},
+          [](double u, double v) {
+            return Point{sphereDir(u, v), sphereDir(u, v)};
+          },
+          rng);
+      break;
+    }
+    case SurfaceKind::Ellipsoid: {
+      const int rings = sideFor(n, 4.0);
+      addGrid(
+          m, Grid{2 * rings, rings, true, false, true, true},
+          [](double u, double v) {
+            const glm::dvec3 s = sphereDir(u, v);
+            return Point{kEllipsoidAxes * s, s / kEllipsoidAxes};
+          },
+          rng);
+      break;
+    }
+    case SurfaceKind::Torus: {
+      const int minor = sideFor(n, 4.0);
+      addGrid(
+          m, Grid{2 * minor, minor, true, true, false, false},
+          [](double u, double v) {
+            const glm::dvec3 d(std::cos(2 * kPi * u), std::sin(2 * kPi * u), 0.0);
+            const glm::dvec3 nrm = std::cos(2 * kPi * v) * d + glm::dvec3(0, 0, std::sin(2 * kPi * v));
+            return Point{kTorusR * d + kTorusTube * nrm, nrm};
+          },
+          rng);
+      break;
+    }
+    case SurfaceKind::HeightField: {
+      const int side = sideFor(n, 2.0);
+      addGrid(
+          m, Grid{side, side, false, false, false, false},
+          [](double u, double v) {
+            const double x = 2.0 * u - 1.0, y = 2.0 * v - 1.0;
+            return Point{{x, y, heightF(x, y)}, heightNormal(x, y)};
+          },
+          rng);
+      m.material = 1;  // open: both sides lit
+      break;
+    }
+    default:
+      break;
+  }
+  orientOutward(m);
+  return m;
+}
+
+// The ray's parameter range inside the sphere of `radius` around the origin, or false.
+bool clipToSphere(const glm::dvec3& o, const glm::dvec3& d, double radius, double& t0, double& t1) {
+  const double a = glm::dot(d, d), b = glm::dot(o, d), c = glm::dot(o, o) - radius * radius;
+  const double disc = b * b - a * c;
+  if (disc < 0.0) return false;
+  const double s = std::sqrt(disc);
+  t0 = std::max(0.0, (-b - s) / a);
+  t1 = (-b + s) / a;
+  return t1 > t0;
+}
+
+std::optional<SurfaceHit> hitUnitSphere(const glm::dvec3& o, const glm::dvec3& d) {
+  double t0 = 0, t1 = 0;
+  if (!clipToSphere(o, d, 1.0, t0, t1)) return std::nullopt;
+  const double t = t0 > 0.0 ? t0 : t1;
+  const glm::dvec3 p = o + t * d;
+  return SurfaceHit{t, p, glm::normalize(p)};
+}
+
+std::optional<SurfaceHit> hitCylinder(const glm::dvec3& origin, const glm::dvec3& dir) {
+  const glm::dmat3 frame = cylinderFrame();
+  const glm::dmat3 inv = glm::transpose(frame);
+  const glm::dvec3 o = inv * origin, d = inv * dir;
+  double best = 1e300;
+  glm::dvec3 normal(0.0);
+  const double a = d.x * d.x + d.y * d.y, b = o.x * d.x + o.y * d.y,
+               c = o.x * o.x + o.y * o.y - kCylinderRadius * kCylinderRadius;
+  if (a > 0.0 && b * b - a * c >= 0.0) {
+    const double t = (-b - std::sqrt(b * b - a * c)) / a;
+    const glm::dvec3 p = o + t * d;
+    if (t > 0.0 && std::abs(p.z) <= kCylinderHalfHeight) {
+      best = t;
+      normal = glm::normalize(glm::dvec3(p.x, p.y, 0.0));
+    }
+  }
+  for (double side : {-1.0, 1.0}) {
+    if (d.z == 0.0) break;
+    const double t = (side * kCylinderHalfHeight - o.z) / d.z;
+    const glm::dvec3 p = o + t * d;
+    if (t > 0.0 && t < best && p.x * p.x + p.y * p.y <= kCylinderRadius * kCylinderRadius &&
+        d.z * side < 0.0) {
+      best = t;
+      normal = {0.0, 0.0, side};
+    }
+  }
+  if (best == 1e300) return std::nullopt;
+  return SurfaceHit{best, origin + best * dir, frame * normal};
+}
+
+double torusDistance(const glm::dvec3& p) {
+  return glm::length(glm::dvec2(glm::length(glm::dvec2(p.x, p.y)) - kTorusR, p.z)) - kTorusTube;
+}
+
+// Sphere tracing on the torus's exact distance function, which never steps past the surface.
+std::optional<SurfaceHit> hitTorus(const glm::dvec3& o, const glm::dvec3& dir) {
+  const glm::dvec3 d = glm::normalize(dir);
+  double t = 0, t1 = 0;
+  if (!clipToSphere(o, d, kTorusR + kTorusTube + 1e-6, t, t1)) return std::nullopt;
+  for (int i = 0; i < 2000 && t <= t1; ++i) {
+    const glm::dvec3 p = o + t * d;
+    const double dist = torusDistance(p);
+    if (dist < 1e-12) {
+      const glm::dvec3 ringPoint = kTorusR * glm::normalize(glm::dvec3(p.x, p.y, 0.0));
+      return SurfaceHit{t / glm::length(dir), p, glm::normalize(p - ringPoint)};
+    }
+    t += dist;
+  }
+  return std::nullopt;
+}
+
+// March the height above the surface along the ray inside the field's box, then bisect the crossing.
+std::optional<SurfaceHit> hitHeightField(const glm::dvec3& o, const glm::dvec3& d) {
+  double t0 = 0.0, t1 = 1e300;
+  const glm::dvec3 lo(-1, -1, -0.5), hi(1, 1, 0.5);
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0.0) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return std::nullopt;
+      continue;
+    }
+    double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  if (t0 >= t1) return std::nullopt;
+  auto above = [&](double t) {
+    const glm::dvec3 p = o + t * d;
+    return p.z - heightF(p.x, p.y);
+  };
+  constexpr int kSteps = 400;
+  double prevT = t0, prev = above(t0);
+  for (int i = 1; i <= kSteps; ++i) {
+    const double t = t0 + (t1 - t0) * i / kSteps, h = above(t);
+    if ((prev > 0.0) != (h > 0.0)) {
+      double a = prevT, b = t;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (a + b);
+        ((above(mid) > 0.0) == (prev > 0.0) ? a : b) = mid;
+      }
+      const glm::dvec3 p = o + 0.5 * (a + b) * d;
+      return SurfaceHit{0.5 * (a + b), p, heightNormal(p.x, p.y)};
+    }
+    prevT = t;
+    prev = h;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const std::vector<SurfaceKind>& surfaceKinds() {
+  static const std::vector<SurfaceKind> kinds = {SurfaceKind::UvSphere,    SurfaceKind::Icosphere,
+                                                 SurfaceKind::Torus,       SurfaceKind::Ellipsoid,
+                                                 SurfaceKind::HeightField, SurfaceKind::Cylinder};
+  return kinds;
+}
+
+const char* toString(SurfaceKind kind) {
+  switch (kind) {
+    case SurfaceKind::UvSphere:
+      return "uvsphere";
+    case SurfaceKind::Icosphere:
+      return "icosphere";
+    case SurfaceKind::Torus:
+      return "torus";
+    case SurfaceKind::Ellipsoid:
+      return "ellipsoid";
+    case SurfaceKind::HeightField:
+      return "heightfield";
+    case SurfaceKind::Cylinder:
+      return "cylinder";
+  }
+  return "?";
+}
+
+Mesh makeSurfaceMesh(const SurfaceSpec& spec) {
+  Rng rng{spec.seed * 0x2545F4914F6CDD1Dull + std::uint64_t(spec.kind)};
+  Rng* jitter = spec.irregular ? &rng : nullptr;
+  Mesh m;
+  if (spec.kind == SurfaceKind::Icosphere)
+    m = makeIcosphere(spec.triangles, jitter);
+  else if (spec.kind == SurfaceKind::Cylinder)
+    m = makeCylinder(spec.triangles, jitter);
+  else
+    m = makeGridSurface(spec, jitter);
+  return m;
+}
+
+Scene makeSurfaceScene(const SurfaceSpec& spec) {
+  Scene scene;
+  scene.source = std::string("builtin:") + toString(spec.kind) + ":" + std::to_string(spec.triangles) +
+                 (spec.irregular ? ":irregular" : "");
+  scene.materials.push_back(Material{});
+  Material twoSided;
+  twoSided.doubleSided = true;
+  scene.materials.push_back(twoSided);
+  scene.meshes.push_back(makeSurfaceMesh(spec));
+  scene.instances.push_back(MeshInstance{0, glm::mat4(1.0f)});
+  scene.bounds = computeWorldBounds(scene);
+  return scene;
+}
+
+bool isSurfaceName(const std::string& name) {
+  for (SurfaceKind k : surfaceKinds())
+    if (name == toString(k)) return true;
+  return false;
+}
+
+SurfaceSpec parseSurfaceSpec(const std::string& spec) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const auto colon = spec.find(':', start);
+    parts.push_back(spec.substr(start, colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  SurfaceSpec s;
+  const std::string where = "builtin:" + spec;
+  if (parts[0] == "sphere") parts[0] = "uvsphere";
+  if (!isSurfaceName(parts[0])) throw Error(where, "not a reference surface");
+  for (SurfaceKind k : surfaceKinds())
+    if (parts[0] == toString(k)) s.kind = k;
+  if (parts.size() > 3) throw Error(where, "expected NAME[:TRIANGLES][:irregular]");
+  if (parts.size() >= 2) {
+    char* end = nullptr;
+    const long n = std::strtol(parts[1].c_str(), &end, 10);
+    if (parts[1].empty() || *end != '\0' || n < 2 || n > kMaxTriangles)
+      throw Error(where, "the triangle count must be a whole number from 2 to 20000000");
+    s.triangles = n;
+  }
+  if (parts.size() == 3) {
+    if (parts[2] != "irregular" && parts[2] != "regular")
+      throw Error(where, "expected :irregular or :regular");
+    s.irregular = parts[2] == "irregular";
+  }
+  return s;
+}
+
+std::optional<SurfaceSpec> surfaceForSource(const std::string& source) {
+  const std::string prefix = "builtin:";
+  if (source.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  const std::string spec = source.substr(prefix.size());
+  const std::string name = spec.substr(0, spec.find(':'));
+  if (name != "sphere" && !isSurfaceName(name)) return std::nullopt;
+  try {
+    SurfaceSpec s = parseSurfaceSpec(spec);
+    // builtin:sphere and builtin:torus without a count are makeBuiltin's own default sizes; the spec's
+    // count only matters for building, and the kind is all the references need.
+    return s;
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<SurfaceHit> intersectSurface(SurfaceKind kind, const glm::dvec3& origin,
+                                           const glm::dvec3& dir) {
+  switch (kind) {
+    case SurfaceKind::UvSphere:
+    case SurfaceKind::Icosphere:
+      return hitUnitSphere(origin, dir);
+    case SurfaceKind::Ellipsoid: {
+      auto hit = hitUnitSphere(origin / kEllipsoidAxes, dir / kEllipsoidAxes);
+      if (!hit) return hit;
+      hit->point = origin + hit->t * dir;
+      hit->normal = glm::normalize(hit->point / (kEllipsoidAxes * kEllipsoidAxes));
+      return hit;
+    }
+    case SurfaceKind::Torus:
+      return hitTorus(origin, dir);
+    case SurfaceKind::HeightField:
+      return hitHeightField(origin, dir);
+    case SurfaceKind::Cylinder:
+      return hitCylinder(origin, dir);
+  }
+  return std::nullopt;
+}
+
+}  // namespace lightlab
