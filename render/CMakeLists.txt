@@ -3,6 +3,7 @@
 add_library(lightlab_render STATIC
   accuracy.cpp
   accuracy_exact.cpp
+  accuracy_normals.cpp
   accuracy_renders.cpp
   atomic_file.cpp
   builtin_models.cpp

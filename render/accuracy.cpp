@@ -9,155 +9,124 @@
 #include "accuracy_detail.hpp"
 #include "normal_matrix.hpp"
 #include "normals.hpp"
+#include "reference_surfaces.hpp"
 #include "renderer.hpp"
 
 namespace lightlab {
+namespace accuracy_detail {
+
+std::vector<Timing> timeAlternating(std::size_t count, const std::function<void(std::size_t)>& work,
+                                    int maxRounds, double budgetMs, Progress& progress) {
+  for (std::size_t i = 0; i < count; ++i) {  // warm-up: caches, uploads, shader compiles
+    progress.poll();
+    work(i);
+  }
+  progress.step();
+  std::vector<std::vector<double>> runs(count);
+  const auto start = Clock::now();
+  for (int r = 0; r < std::max(1, maxRounds); ++r) {
+    for (std::size_t i = 0; i < count; ++i) {
+      progress.poll();
+      const auto t0 = Clock::now();
+      work(i);
+      runs[i].push_back(msSince(t0));
+    }
+    const double spent = msSince(start);
+    if (spent > budgetMs && (r >= 2 || spent / (r + 1) > budgetMs)) break;
+  }
+  progress.step();
+  std::vector<Timing> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    out[i].median = median(runs[i]);
+    out[i].min = *std::min_element(runs[i].begin(), runs[i].end());
+    out[i].max = *std::max_element(runs[i].begin(), runs[i].end());
+    out[i].rounds = int(runs[i].size());
+  }
+  return out;
+}
+
+ErrorStat statOf(std::vector<double>& values) {
+  ErrorStat e;
+  e.samples = values.size();
+  e.measured = !values.empty();
+  if (!e.measured) return e;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  e.mean = sum / double(values.size());
+  const std::size_t k = std::min(values.size() - 1, (values.size() * 99 + 99) / 100 - 1);
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(k), values.end());
+  e.p99 = values[k];
+  e.max = *std::max_element(values.begin(), values.end());
+  return e;
+}
+
+}  // namespace accuracy_detail
+
 namespace {
 
 using namespace accuracy_detail;
 
-// ---- normals --------------------------------------------------------------------------------------
-
-// Angular error of the vertex normals in `shaded` against each mesh's own NORMAL, at the vertices
-// triangles use (an unused vertex gets the fallback normal and would count as error it is not).
-// Needs shaded[i] in the vertex order of mesh i: Vertex mode without crease keeps it.
-ErrorStat normalError(const Scene& scene, const std::vector<ShadedMesh>& shaded) {
-  ErrorStat e;
-  double sum = 0.0;
-  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-    const Mesh& mesh = scene.meshes[m];
-    if (mesh.normals.size() != mesh.positions.size() || shaded[m].vertices.size() != mesh.positions.size())
-      continue;
-    std::vector<bool> used(mesh.positions.size(), false);
-    for (std::uint32_t i : mesh.indices) used[i] = true;
-    for (std::size_t v = 0; v < used.size(); ++v) {
-      if (!used[v] || !usable(mesh.normals[v])) continue;
-      const double a = angleDeg(glm::dvec3(shaded[m].vertices[v].m_normal), glm::dvec3(mesh.normals[v]));
-      sum += a;
-      e.max = std::max(e.max, a);
-      ++e.samples;
-    }
-  }
-  e.measured = e.samples > 0;
-  e.mean = e.measured ? sum / double(e.samples) : 0.0;
-  return e;
-}
-
-// Builds every mesh's streams `runs` times (fewer when a build is slow) and keeps the last result.
-double timeBuilds(const Scene& scene, const NormalSettings& ns, int runs, std::vector<ShadedMesh>& out) {
-  std::vector<double> times;
-  out.assign(scene.meshes.size(), ShadedMesh{});
-  for (int r = 0; r < std::max(1, runs); ++r) {
-    const auto start = Clock::now();
-    for (std::size_t m = 0; m < scene.meshes.size(); ++m) out[m] = buildShadedMesh(scene.meshes[m], ns);
-    times.push_back(msSince(start));
-    // A million-triangle mesh takes a good part of a second per build: a few runs say enough.
-    if (r == 0 && times[0] > 200.0) break;
-    if (r == 2 && times[0] > 40.0) break;
-  }
-  return median(times);
-}
-
-bool anyMeshSmoothed(const Scene& scene, NormalMode mode) {
-  if (mode == NormalMode::Vertex) return true;
-  if (mode == NormalMode::Face) return false;
-  for (const Mesh& m : scene.meshes)
-    if (m.normals.size() != m.positions.size()) return true;  // File falls back to Vertex here
-  return false;
-}
-
-bool anyReference(const Scene& scene) {
-  for (const Mesh& m : scene.meshes)
-    if (!m.normals.empty() && m.normals.size() == m.positions.size()) return true;
-  return false;
-}
-
-void measureNormals(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
-                    AccuracyReport& report) {
-  const bool inUse = anyMeshSmoothed(scene, settings.normals.mode);
-  const std::string reference = anyReference(scene)
-                                    ? "the mesh's own NORMAL attribute (analytic on the built-ins)"
-                                    : "no reference: the model has no normals of its own";
-  const std::string cost = "buildShadedMesh for all meshes (vertex mode, crease off), median of runs";
-  std::vector<ShadedMesh> shaded;
-
-  AccuracyOptionReport w{AccuracyOption::Weighting, "deg", reference, cost, inUse, {}};
-  for (Weighting wt : {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max}) {
-    // Crease off keeps the vertex order, so normals compare vertex for vertex with the file's.
-    const NormalSettings ns{NormalMode::Vertex, wt, settings.normals.weld, 180.0f};
-    AccuracyChoice c;
-    c.name = toString(wt);
-    c.current = wt == settings.normals.weighting;
-    c.costMs = timeBuilds(scene, ns, options.runs, shaded);
-    c.error = normalError(scene, shaded);
-    w.choices.push_back(c);
-  }
-  report.options.push_back(w);
-
-  AccuracyOptionReport weld{AccuracyOption::Weld, "deg", reference, cost, inUse, {}};
-  for (bool on : {false, true}) {
-    const NormalSettings ns{NormalMode::Vertex, settings.normals.weighting, on, 180.0f};
-    AccuracyChoice c;
-    c.name = on ? "on" : "off";
-    c.current = on == settings.normals.weld;
-    c.costMs = timeBuilds(scene, ns, options.runs, shaded);
-    c.error = normalError(scene, shaded);
-    weld.choices.push_back(c);
-  }
-  report.options.push_back(weld);
-}
-
 // ---- normal matrix --------------------------------------------------------------------------------
 
-void measureNormalMatrix(const Scene& scene, const Settings& settings, AccuracyReport& report) {
+void measureNormalMatrix(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
+                         Progress& progress, AccuracyReport& report) {
   AccuracyOptionReport r{AccuracyOption::NormalMatrix,
                          "deg",
                          "the inverse transpose: largest angle between the two transformed normals over "
                          "every instance's vertex normals (current normal settings)",
-                         "computing the instances' normal matrices for one frame (timed over 1e5 calls)",
+                         "computing the instances' normal matrices for one frame (timed over 1e5 calls, "
+                         "rounds alternating between the choices)",
                          true,
                          {}};
   std::vector<ShadedMesh> shaded(scene.meshes.size());
   for (std::size_t m = 0; m < scene.meshes.size(); ++m)
     shaded[m] = buildShadedMesh(scene.meshes[m], settings.normals);
 
-  for (NormalMatrixMode mode : {NormalMatrixMode::InverseTranspose, NormalMatrixMode::World}) {
+  const NormalMatrixMode modes[] = {NormalMatrixMode::InverseTranspose, NormalMatrixMode::World};
+  // One call takes nanoseconds: time many and scale to the frame's instance count.
+  constexpr int kCalls = 100000;
+  const std::size_t count = std::max<std::size_t>(1, scene.instances.size());
+  std::vector<glm::mat4> worlds;
+  for (const MeshInstance& inst : scene.instances) worlds.push_back(inst.world);
+  if (worlds.empty()) worlds.emplace_back(1.0f);
+  volatile float sink = 0.0f;  // keeps the calls from being optimized away
+  std::vector<Timing> times = timeAlternating(
+      2,
+      [&](std::size_t i) {
+        float acc = 0.0f;
+        for (int k = 0; k < kCalls; ++k)
+          acc += normalMatrix(worlds[std::size_t(k) % worlds.size()], modes[i])[0][0];
+        sink = acc;
+      },
+      5, 200.0, progress);
+  (void)sink;
+
+  for (std::size_t i = 0; i < 2; ++i) {
+    const NormalMatrixMode mode = modes[i];
     AccuracyChoice c;
     c.name = toString(mode);
     c.current = mode == settings.normalMatrix;
     c.reference = mode == NormalMatrixMode::InverseTranspose;
-    double sum = 0.0;
+    c.settings = settings;
+    c.settings.normalMatrix = mode;
+    std::vector<double> angles;
     for (const MeshInstance& inst : scene.instances) {
       const glm::dmat3 exact(normalMatrix(inst.world, NormalMatrixMode::InverseTranspose));
       const glm::dmat3 chosen(normalMatrix(inst.world, mode));
       for (const Vertex& v : shaded[std::size_t(inst.mesh)].vertices) {
         const glm::dvec3 a = exact * glm::dvec3(v.m_normal), b = chosen * glm::dvec3(v.m_normal);
         if (glm::dot(a, a) == 0.0 || glm::dot(b, b) == 0.0) continue;
-        const double angle = angleDeg(a, b);
-        sum += angle;
-        c.error.max = std::max(c.error.max, angle);
-        ++c.error.samples;
+        angles.push_back(angleDeg(a, b));
       }
     }
-    c.error.measured = c.error.samples > 0;
-    c.error.mean = c.error.measured ? sum / double(c.error.samples) : 0.0;
-
-    // One call takes nanoseconds: time many and scale to the frame's instance count.
-    constexpr int kCalls = 100000;
-    const std::size_t count = std::max<std::size_t>(1, scene.instances.size());
-    std::vector<glm::mat4> worlds;
-    for (const MeshInstance& inst : scene.instances) worlds.push_back(inst.world);
-    if (worlds.empty()) worlds.emplace_back(1.0f);
-    volatile float sink = 0.0f;  // keeps the calls from being optimized away
-    const auto start = Clock::now();
-    float acc = 0.0f;
-    for (int i = 0; i < kCalls; ++i) acc += normalMatrix(worlds[std::size_t(i) % worlds.size()], mode)[0][0];
-    const double total = msSince(start);
-    sink = acc;
-    (void)sink;
-    c.costMs = total / kCalls * double(count);
+    c.error = statOf(angles);
+    const double scale = double(count) / kCalls;
+    c.costMs = times[i].median * scale;
+    c.costMinMs = times[i].min * scale;
+    c.costMaxMs = times[i].max * scale;
     r.choices.push_back(c);
   }
+  (void)options;
   report.options.push_back(r);
 }
 
@@ -175,6 +144,30 @@ const char* toString(AccuracyOption option) {
       return "msaa";
     case AccuracyOption::NormalMatrix:
       return "normal-matrix";
+  }
+  return "?";
+}
+
+const char* toString(AccuracyOptionReport::Measure measure) {
+  switch (measure) {
+    case AccuracyOptionReport::Measure::Error:
+      return "error";
+    case AccuracyOptionReport::Measure::DifferenceFromFile:
+      return "difference-from-file";
+    case AccuracyOptionReport::Measure::Disagreement:
+      return "disagreement";
+  }
+  return "?";
+}
+
+const char* measureLabel(AccuracyOptionReport::Measure measure) {
+  switch (measure) {
+    case AccuracyOptionReport::Measure::Error:
+      return "error";
+    case AccuracyOptionReport::Measure::DifferenceFromFile:
+      return "difference from the file's normals";
+    case AccuracyOptionReport::Measure::Disagreement:
+      return "disagreement between the weightings";
   }
   return "?";
 }
@@ -200,11 +193,12 @@ AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings, con
   report.height = options.height;
   report.glRenderer = Renderer::glRendererName();
 
-  measureNormals(scene, settings, options, report);
-
-  measureRenders(scene, settings, options, report);
-
-  measureNormalMatrix(scene, settings, report);
+  // Steps: two per timed group (warm-up, rounds) for normals, frames and normal matrices.
+  Progress progress(options, 6);
+  progress.poll();
+  measureNormals(scene, settings, options, progress, report);
+  measureRenders(scene, settings, options, progress, report);
+  measureNormalMatrix(scene, settings, options, progress, report);
   // Present the options in the order the UI lists them.
   const AccuracyOption order[] = {AccuracyOption::Weighting, AccuracyOption::Weld, AccuracyOption::Shading,
                                   AccuracyOption::Msaa, AccuracyOption::NormalMatrix};
@@ -217,8 +211,17 @@ AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings, con
   return report;
 }
 
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json statJson(const ErrorStat& e) {
+  return {{"mean", e.mean}, {"p99", e.p99}, {"max", e.max}, {"samples", e.samples}};
+}
+
+}  // namespace
+
 std::string accuracyToJson(const AccuracyReport& report) {
-  using Json = nlohmann::ordered_json;
   Json j;
   j["scene"] = report.scene;
   j["size"] = {report.width, report.height};
@@ -232,17 +235,20 @@ std::string accuracyToJson(const AccuracyReport& report) {
     oj["error_unit"] = o.errorUnit;
     oj["reference"] = o.reference;
     oj["cost"] = o.cost;
+    oj["measure"] = toString(o.measure);
+    oj["measure_label"] = measureLabel(o.measure);
+    if (o.disagreement.measured) oj["disagreement"] = statJson(o.disagreement);
     Json choices = Json::array();
     for (const AccuracyChoice& c : o.choices) {
       Json cj;
       cj["choice"] = c.name;
       cj["current"] = c.current;
       cj["reference"] = c.reference;
-      if (c.error.measured)
-        cj["error"] = {{"mean", c.error.mean}, {"max", c.error.max}, {"samples", c.error.samples}};
-      else
-        cj["error"] = nullptr;  // no reference to measure against
+      cj["error"] = c.error.measured ? statJson(c.error) : Json();  // null: nothing to measure against
+      if (c.pixelError.measured) cj["pixel_error"] = statJson(c.pixelError);
       cj["cost_ms"] = c.costMs;
+      cj["cost_min_ms"] = c.costMinMs;
+      cj["cost_max_ms"] = c.costMaxMs;
       if (!c.note.empty()) cj["note"] = c.note;
       choices.push_back(cj);
     }

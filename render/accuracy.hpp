@@ -52,6 +52,9 @@ struct AccuracyOptionReport {
   /// What `error` is: an error against an exact reference, a difference from the file's own normals
   /// (which are not exact), or the methods' disagreement when nothing can serve as a reference.
   enum class Measure { Error, DifferenceFromFile, Disagreement } measure = Measure::Error;
+  /// Weighting only: per vertex the largest angle between any two weightings' normals (degrees), over
+  /// the vertices; below 0.1 degrees the choice of weighting does not matter.
+  ErrorStat disagreement{};
 };
 
 /// Everything one measurement found.
@@ -69,8 +72,11 @@ struct AccuracyReport {
 struct AccuracyOptions {
   int width = 1280;  ///< render size for the shading and MSAA measurements
   int height = 720;
-  int frames = 5;  ///< timed frames per choice, after one warm-up frame
-  int runs = 5;    ///< timed buildShadedMesh runs per choice (fewer on meshes that take long)
+  int frames = 5;  ///< timed rounds of frames (one frame per choice a round), after a warm-up round
+  int runs = 5;    ///< timed rounds of normals builds (fewer on meshes that take long)
+  /// Time the timed rounds of one group (normals, frames) may take before they stop early (3 rounds
+  /// at least, unless one round alone takes longer).
+  double budgetMs = 1500.0;
   std::vector<int> msaaChoices{0, 2, 4, 8};
   /// Called as the measurement advances (fraction 0..1), from the thread that measures.
   std::function<void(float fraction)> onProgress;
@@ -97,5 +103,22 @@ std::string accuracyToJson(const AccuracyReport& report);
 
 /// "weighting", "weld", "shading", "msaa", "normal-matrix".
 const char* toString(AccuracyOption option);
+/// "error", "difference-from-file", "disagreement".
+const char* toString(AccuracyOptionReport::Measure measure);
+/// What a measure is called where a user reads it: "error", "difference from the file's normals",
+/// "disagreement between the weightings".
+const char* measureLabel(AccuracyOptionReport::Measure measure);
+
+/// Whether the scene's own NORMALs are exact (a reference surface: builtin:sphere, torus, ellipsoid,
+/// ...), so differences from them are errors; a file's NORMAL is only what its exporter computed.
+bool hasExactNormals(const Scene& scene);
+
+/// Per vertex of `mesh` (vertex normals, `weld`, crease off), the largest angle in degrees between the
+/// normals any two weightings give it; 0 at vertices no triangle uses. For the disagreement view.
+std::vector<float> weightingDisagreementDeg(const Mesh& mesh, bool weld);
+
+/// Per vertex, the angle in degrees between the vertex normal `normals` gives (crease ignored) and the
+/// mesh's own NORMAL; empty when the mesh has none. An error where hasExactNormals, else a difference.
+std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals);
 
 }  // namespace lightlab

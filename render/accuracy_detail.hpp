@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "accuracy.hpp"
@@ -38,9 +39,49 @@ inline bool usable(const glm::vec3& n) {
   return len2 > 0.0f && std::isfinite(len2);
 }
 
+/// The median and the spread of one choice's timed runs, in ms.
+struct Timing {
+  double median = 0.0, min = 0.0, max = 0.0;
+  int rounds = 0;
+};
+
+/// Counts the measurement's steps for AccuracyOptions::onProgress and polls its cancel flag.
+class Progress {
+ public:
+  Progress(const AccuracyOptions& options, int total) : m_options(options), m_total(std::max(1, total)) {}
+  /// Throws MeasureCancelled once the cancel flag is set.
+  void poll() const {
+    if (m_options.cancel && m_options.cancel->load()) throw MeasureCancelled();
+  }
+  /// One step done (of the total given at construction).
+  void step() {
+    poll();
+    m_done = std::min(m_done + 1, m_total);
+    if (m_options.onProgress) m_options.onProgress(float(m_done) / float(m_total));
+  }
+
+ private:
+  const AccuracyOptions& m_options;
+  int m_total;
+  int m_done = 0;
+};
+
+/// Runs `work(i)` for each of `count` choices once to warm up, then in rounds that alternate between
+/// them (ABCABC...) so that a drift in the machine's speed hits every choice alike: `maxRounds` rounds,
+/// or fewer once `budgetMs` is spent (3 at least unless one round alone is over budget).
+std::vector<Timing> timeAlternating(std::size_t count, const std::function<void(std::size_t)>& work,
+                                    int maxRounds, double budgetMs, Progress& progress);
+
+/// Mean, 99th percentile and max of `values` (reordered).
+ErrorStat statOf(std::vector<double>& values);
+
+/// Normals: the weighting and weld rows (accuracy_normals.cpp).
+void measureNormals(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
+                    Progress& progress, AccuracyReport& report);
+
 /// Shading and MSAA: renders the scene with a renderer of its own (the caller's GL state and caches are
 /// left as they were) and appends their rows to the report.
 void measureRenders(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
-                    AccuracyReport& report);
+                    Progress& progress, AccuracyReport& report);
 
 }  // namespace lightlab::accuracy_detail

@@ -76,6 +76,19 @@ std::optional<ExactImage> exactImage(const Scene& scene, const Settings& s, int 
   const glm::dmat4 inv = glm::inverse(cam.viewProj);
   const bool rawView = s.view == ViewMode::Cosine;
 
+  // The colour seen along the ray through (nx, ny) in normalized device coordinates; covered or not.
+  auto shade = [&](double nx, double ny, bool& covered) {
+    glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 1.0, 1.0);
+    const glm::dvec3 origin = glm::dvec3(a) / a.w, far = glm::dvec3(b) / b.w;
+    covered = false;
+    const auto hit = intersectSurface(spec->kind, origin, far - origin);
+    if (!hit) return glm::dvec4(s.output.background);
+    glm::dvec3 n = hit->normal;
+    if (material.doubleSided && glm::dot(n, far - origin) > 0.0) n = -n;
+    const glm::dvec3 light = lightFactor(s, n, toLight);
+    covered = true;
+    return glm::dvec4(glm::clamp(rawView ? light : surface * light, 0.0, 1.0), 1.0);
+  };
   ExactImage img;
   img.width = width;
   img.height = height;
@@ -84,19 +97,26 @@ std::optional<ExactImage> exactImage(const Scene& scene, const Settings& s, int 
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       // Pixel centres, as the rasterizer samples them; row 0 is the top.
-      const double nx = 2.0 * (x + 0.5) / width - 1.0, ny = 1.0 - 2.0 * (y + 0.5) / height;
-      glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 1.0, 1.0);
-      const glm::dvec3 origin = glm::dvec3(a) / a.w, far = glm::dvec3(b) / b.w;
+      bool hit = false;
+      const glm::dvec4 c = shade(2.0 * (x + 0.5) / width - 1.0, 1.0 - 2.0 * (y + 0.5) / height, hit);
       const std::size_t p = std::size_t(y) * width + x;
-      glm::dvec4 c(s.output.background);
-      if (const auto hit = intersectSurface(spec->kind, origin, far - origin)) {
-        glm::dvec3 n = hit->normal;
-        if (material.doubleSided && glm::dot(n, far - origin) > 0.0) n = -n;
-        const glm::dvec3 light = lightFactor(s, n, toLight);
-        c = glm::dvec4(rawView ? light : surface * light, 1.0);
-        img.covered[p] = 1;
-      }
+      img.covered[p] = hit;
       for (int k = 0; k < 4; ++k) img.rgba[p * 4 + k] = toUnorm8(c[k]);
+    }
+  // At the silhouette a pixel shows the average over its area (what MSAA approximates): 4x4 rays.
+  const std::vector<std::uint8_t> edges = edgeMask(img.covered, width, height, 1);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const std::size_t p = std::size_t(y) * width + x;
+      if (!edges[p]) continue;
+      glm::dvec4 sum(0.0);
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+          bool hit = false;
+          sum += shade(2.0 * (x + (i + 0.5) / 4.0) / width - 1.0, 1.0 - 2.0 * (y + (j + 0.5) / 4.0) / height,
+                       hit);
+        }
+      for (int k = 0; k < 4; ++k) img.rgba[p * 4 + k] = toUnorm8(sum[k] / 16.0);
     }
   return img;
 }

@@ -4,8 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "accuracy_detail.hpp"
+#include "accuracy_exact.hpp"
 #include "gl.hpp"
 #include "offscreen.hpp"
 #include "renderer.hpp"
@@ -61,101 +65,11 @@ Mask coverageMask(int w, int h) {
   return mask;
 }
 
-// Grows a mask by one pixel, so the anti-aliased fringe just outside a silhouette counts too.
-Mask dilate(const Mask& m, int w, int h) {
-  Mask out(m.size(), 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      bool any = false;
-      for (int dy = -1; dy <= 1 && !any; ++dy)
-        for (int dx = -1; dx <= 1 && !any; ++dx) {
-          const int xx = x + dx, yy = y + dy;
-          any = xx >= 0 && yy >= 0 && xx < w && yy < h && m[std::size_t(yy) * w + xx];
-        }
-      out[std::size_t(y) * w + x] = any;
-    }
-  return out;
-}
-
-// Per pixel, the largest channel difference in 0..255, averaged and maximized over the mask.
-ErrorStat pixelDifference(const Pixels& a, const Pixels& b, const Mask& mask) {
-  ErrorStat e;
-  double sum = 0.0;
-  for (std::size_t p = 0; p < mask.size(); ++p) {
-    if (!mask[p]) continue;
-    int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a[p * 4 + c]) - int(b[p * 4 + c])));
-    sum += d;
-    e.max = std::max(e.max, double(d));
-    ++e.samples;
-  }
-  e.measured = e.samples > 0;
-  e.mean = e.measured ? sum / double(e.samples) : 0.0;
-  return e;
-}
-
 // Samples the bound draw framebuffer really has: drivers round requests (llvmpipe has only 4x).
 int boundSamples() {
   GLint s = 0;
   glGetIntegerv(GL_SAMPLES, &s);
   return s;
-}
-
-struct Timed {
-  Pixels pixels;
-  double ms = 0.0;
-};
-
-// One warm-up frame (shader compile, upload), then `frames` timed ones; `withReadback` puts the
-// resolve and readback inside the timing.
-Timed timeFrames(Renderer& renderer, const Settings& s, const OffscreenTarget& target, int frames,
-                 bool withReadback) {
-  target.bind();
-  renderer.draw(s, target.width(), target.height());
-  glFinish();
-  std::vector<double> times;
-  Timed out;
-  for (int i = 0; i < std::max(1, frames); ++i) {
-    target.bind();
-    const auto start = Clock::now();
-    renderer.draw(s, target.width(), target.height());
-    if (withReadback)
-      out.pixels = target.readRgba();
-    else
-      glFinish();
-    times.push_back(msSince(start));
-  }
-  if (!withReadback) out.pixels = target.readRgba();
-  out.ms = median(times);
-  return out;
-}
-
-void measureShading(Renderer& renderer, const Settings& base, const AccuracyOptions& options,
-                    AccuracyReport& report) {
-  AccuracyOptionReport r{
-      AccuracyOption::Shading,
-      "/255",
-      "per-fragment shading (the seed's Phong shading): largest channel difference a pixel, "
-      "over covered pixels, no MSAA",
-      "one frame, glFinish'ed, median after a warm-up frame (no readback)",
-      true,
-      {}};
-  OffscreenTarget target(options.width, options.height, 0);
-  Settings s = base;
-  s.output.msaa = 0;
-  s.shading = Shading::Fragment;
-  const Timed fragment = timeFrames(renderer, s, target, options.frames, false);
-  // The target still holds the last fragment frame's depth.
-  const Mask mask = coverageMask(target.width(), target.height());
-  s.shading = Shading::Vertex;
-  const Timed vertex = timeFrames(renderer, s, target, options.frames, false);
-
-  AccuracyChoice f{"fragment", base.shading == Shading::Fragment, true, {}, fragment.ms, "", {}, 0.0, 0.0, {}};
-  f.error = pixelDifference(fragment.pixels, fragment.pixels, mask);
-  AccuracyChoice v{"vertex", base.shading == Shading::Vertex, false, {}, vertex.ms, "", {}, 0.0, 0.0, {}};
-  v.error = pixelDifference(vertex.pixels, fragment.pixels, mask);
-  r.choices = {f, v};
-  report.options.push_back(r);
 }
 
 // A render with at least 16 samples a pixel: 16x MSAA where the driver has it, otherwise the largest
@@ -196,64 +110,172 @@ Pixels referenceRender(Renderer& renderer, const Settings& s, int w, int h, std:
   return out;
 }
 
-void measureMsaa(Renderer& renderer, const Settings& base, const AccuracyOptions& options,
-                 AccuracyReport& report) {
-  Settings s = base;
-  const int w = options.width, h = options.height;
-  std::string what;
-  s.output.msaa = 16;
-  const Pixels reference = referenceRender(renderer, s, w, h, what);
-  AccuracyOptionReport r{AccuracyOption::Msaa,
-                         "/255",
-                         what +
-                             ": largest channel difference a pixel, over covered pixels and one pixel "
-                             "around them",
-                         "one frame including the resolve and readback, median after a warm-up frame",
-                         true,
-                         {}};
+// One frame to time: a choice's settings and the target it draws into.
+struct Frame {
+  std::string name;
+  AccuracyOption option;
+  Settings settings;
+  int requested = 0, actual = 0;
+  std::string note;
+  std::unique_ptr<OffscreenTarget> target;
+  Pixels pixels;
+};
 
+// The MSAA rows: one per sample count the driver really runs ("2x runs as 4x" is the 4x row), at the
+// current shading; then the other shading at the current MSAA. No two share their settings.
+std::vector<Frame> framesToTime(const Settings& base, const AccuracyOptions& options, int w, int h) {
   std::vector<int> choices = options.msaaChoices;
   const int current = base.output.msaa <= 1 ? 0 : base.output.msaa;
   if (std::find(choices.begin(), choices.end(), current) == choices.end()) choices.push_back(current);
-  Mask mask;
-  std::vector<Timed> results;
-  std::vector<int> actual;
+  std::sort(choices.begin(), choices.end());
+  std::vector<Frame> frames;
+  std::vector<std::vector<int>> asked;  // per row, the requested counts it stands for
+  int currentActual = 0;
   for (int samples : choices) {
-    OffscreenTarget target(w, h, samples);
-    target.bind();
-    actual.push_back(boundSamples());
-    s.output.msaa = samples;
-    results.push_back(timeFrames(renderer, s, target, options.frames, true));
-    if (mask.empty() && samples <= 1) {  // the single-sample target still holds its depth
-      target.bind();
-      mask = dilate(coverageMask(w, h), w, h);
+    auto target = std::make_unique<OffscreenTarget>(w, h, samples);
+    target->bind();
+    const int actual = boundSamples() <= 1 ? 0 : boundSamples();
+    if (samples == current) currentActual = actual;
+    auto same =
+        std::find_if(frames.begin(), frames.end(), [&](const Frame& f) { return f.actual == actual; });
+    if (same != frames.end()) {  // the same work as a row already there: one row for both
+      asked[std::size_t(same - frames.begin())].push_back(samples);
+      continue;
+    }
+    Frame f;
+    f.name = std::to_string(actual);
+    f.option = AccuracyOption::Msaa;
+    f.settings = base;
+    f.actual = actual;
+    f.target = std::move(target);
+    frames.push_back(std::move(f));
+    asked.push_back({samples});
+  }
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    Frame& f = frames[i];
+    const std::vector<int>& a = asked[i];
+    // Clicking the row applies what runs, or the user's own request where it is one of them.
+    const bool hasCurrent = std::find(a.begin(), a.end(), current) != a.end();
+    f.requested = hasCurrent ? current : f.actual;
+    f.settings.output.msaa = f.requested;
+    std::string others;
+    for (int r : a)
+      if (r != f.actual) others += (others.empty() ? "" : " and ") + std::to_string(r) + "x";
+    if (!others.empty())
+      f.note = others +
+               (a.size() > 2 || others.find(" and ") != std::string::npos ? " run as " : " runs as ") +
+               (f.actual > 1 ? std::to_string(f.actual) + "x" : "no MSAA");
+  }
+  Frame other;
+  other.option = AccuracyOption::Shading;
+  other.settings = base;
+  other.settings.shading = base.shading == Shading::Fragment ? Shading::Vertex : Shading::Fragment;
+  other.name = toString(other.settings.shading);
+  other.requested = current;
+  other.actual = currentActual;
+  other.target = std::make_unique<OffscreenTarget>(w, h, current);
+  frames.push_back(std::move(other));
+  return frames;
+}
+
+AccuracyChoice choiceOf(const Frame& f, const Settings& base, const Timing& t) {
+  AccuracyChoice c;
+  c.name = f.name;
+  c.note = f.note;
+  c.settings = f.settings;
+  c.current = f.option == AccuracyOption::Msaa &&
+              std::max(1, f.settings.output.msaa) == std::max(1, base.output.msaa);
+  c.costMs = t.median;
+  c.costMinMs = t.min;
+  c.costMaxMs = t.max;
+  return c;
+}
+
+// Where the exact picture or the render covers a pixel.
+Mask eitherCovered(const Mask& a, const Mask& b) {
+  Mask m(a.size());
+  for (std::size_t p = 0; p < m.size(); ++p) m[p] = a[p] || b[p];
+  return m;
+}
+
+void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
+                   const AccuracyOptions& options, Progress& progress, AccuracyReport& report) {
+  const int w = options.width, h = options.height;
+  std::vector<Frame> frames = framesToTime(base, options, w, h);
+  const std::vector<Timing> times = timeAlternating(
+      frames.size(),
+      [&](std::size_t i) {
+        frames[i].target->bind();
+        renderer.draw(frames[i].settings, w, h);
+        frames[i].pixels = frames[i].target->readRgba();  // the resolve and the readback, for every row
+      },
+      options.frames, options.budgetMs, progress);
+
+  OffscreenTarget single(w, h, 0);
+  single.bind();
+  Settings plain = base;
+  plain.output.msaa = 0;
+  renderer.draw(plain, w, h);
+  const Mask covered = coverageMask(w, h);
+  const Mask edges = edgeMask(covered, w, h, 1);
+  std::string what;
+  Settings ref = base;
+  ref.output.msaa = 16;
+  const Pixels reference = referenceRender(renderer, ref, w, h, what);
+  const std::optional<ExactImage> exact = exactImage(scene, base, w, h);
+  const Pixels* currentPixels = nullptr;
+  for (const Frame& f : frames)
+    if (f.option == AccuracyOption::Msaa &&
+        f.settings.output.msaa == (base.output.msaa <= 1 ? 0 : base.output.msaa))
+      currentPixels = &f.pixels;
+  if (!currentPixels) currentPixels = &frames.front().pixels;
+
+  const std::string exactWords =
+      exact
+          ? "; pixel error: against the exact picture of the analytic surface (rays per pixel, 16 at edges), "
+            "over pixels either covers"
+          : "";
+  AccuracyOptionReport msaa{AccuracyOption::Msaa,
+                            "/255",
+                            what +
+                                ": largest channel difference a pixel, over edge pixels only (the "
+                                "silhouette, one pixel either side)" +
+                                exactWords,
+                            "one frame with its resolve and readback, median of rounds alternating between "
+                            "every MSAA and shading choice after a warm-up",
+                            true,
+                            {}};
+  AccuracyOptionReport shading{
+      AccuracyOption::Shading,
+      "/255",
+      std::string("the current ") + toString(base.shading) +
+          " shading at the current MSAA (listed as that MSAA row): largest channel difference a pixel, "
+          "over covered pixels" +
+          exactWords,
+      msaa.cost,
+      true,
+      {}};
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& f = frames[i];
+    AccuracyChoice c = choiceOf(f, base, times[i]);
+    if (exact) c.pixelError = pixelErrorStat(f.pixels, exact->rgba, eitherCovered(exact->covered, covered));
+    if (f.option == AccuracyOption::Msaa) {
+      c.error = pixelErrorStat(f.pixels, reference, edges);
+      msaa.choices.push_back(c);
+    } else {
+      c.error = pixelErrorStat(f.pixels, *currentPixels, covered);
+      c.reference = f.settings.shading == Shading::Fragment;
+      shading.choices.push_back(c);
     }
   }
-  if (mask.empty()) {  // no 0x choice asked for: take the coverage from a plain render
-    OffscreenTarget target(w, h, 0);
-    target.bind();
-    s.output.msaa = 0;
-    renderer.draw(s, w, h);
-    mask = dilate(coverageMask(w, h), w, h);
-  }
-  for (std::size_t i = 0; i < choices.size(); ++i) {
-    AccuracyChoice c;
-    c.name = std::to_string(choices[i]);
-    c.current = choices[i] == current;
-    c.costMs = results[i].ms;
-    c.error = pixelDifference(results[i].pixels, reference, mask);
-    const int requested = choices[i] <= 1 ? 0 : choices[i];
-    if (actual[i] != requested)
-      c.note = actual[i] > 1 ? "runs as " + std::to_string(actual[i]) + "x" : "runs without MSAA";
-    r.choices.push_back(c);
-  }
-  report.options.push_back(r);
+  report.options.push_back(shading);
+  report.options.push_back(msaa);
 }
 
 }  // namespace
 
 void measureRenders(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
-                    AccuracyReport& report) {
+                    Progress& progress, AccuracyReport& report) {
   const GlStateGuard guard;
   // A renderer of its own: the caller's caches and uploads stay as they were.
   Renderer renderer(RendererOptions{false});
@@ -261,8 +283,7 @@ void measureRenders(const Scene& scene, const Settings& settings, const Accuracy
   Settings s = settings;
   s.arrows.show = false;  // the arrows are lines over the surface, not part of its shading
   s.output.background.a = 1.0f;
-  measureShading(renderer, s, options, report);
-  measureMsaa(renderer, s, options, report);
+  measureFrames(renderer, scene, s, options, progress, report);
 }
 
 }  // namespace lightlab::accuracy_detail

@@ -80,19 +80,41 @@ TEST(Accuracy, SphereAngleWeightingBeatsUniformAgainstTheAnalyticNormals) {
   EXPECT_FALSE(r.find(AccuracyOption::Weighting)->inUse);
 }
 
-TEST(Accuracy, PyramidHasNoNormalReference) {
-  const AccuracyReport r = measure(makeBuiltin("pyramid"));
+// The pyramid has no normals of its own: nothing is an "error"; each weighting's row is its largest
+// angle to the others, and the option's disagreement is at least the angle between the uniform and the
+// area-weighted normal at the apex, computed here from the four faces.
+TEST(Accuracy, PyramidReportsDisagreementNotError) {
+  const Scene pyramid = makeBuiltin("pyramid");
+  const AccuracyReport r = measure(pyramid);
   expectSane(r);
   for (AccuracyOption o : {AccuracyOption::Weighting, AccuracyOption::Weld}) {
     const AccuracyOptionReport* rep = r.find(o);
     ASSERT_NE(rep, nullptr);
     EXPECT_TRUE(rep->inUse);  // no file normals: vertex normals are what it draws
+    EXPECT_EQ(rep->measure, AccuracyOptionReport::Measure::Disagreement);
     EXPECT_NE(rep->reference.find("no reference"), std::string::npos);
-    for (const AccuracyChoice& c : rep->choices) EXPECT_FALSE(c.error.measured) << c.name;
   }
-  const std::string json = accuracyToJson(r);
-  const auto j = nlohmann::json::parse(json);
-  EXPECT_TRUE(j["options"][0]["choices"][0]["error"].is_null());
+  const Mesh& m = pyramid.meshes[0];
+  glm::dvec3 uniform(0.0), area(0.0);
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+    const glm::dvec3 a(m.positions[m.indices[t]]), b(m.positions[m.indices[t + 1]]),
+        c(m.positions[m.indices[t + 2]]);
+    if (m.indices[t] != 3 && m.indices[t + 1] != 3 && m.indices[t + 2] != 3) continue;  // apex is vertex 3
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    uniform += glm::normalize(n);
+    area += n;
+  }
+  const double apex = glm::degrees(std::acos(glm::dot(glm::normalize(uniform), glm::normalize(area))));
+  const AccuracyOptionReport* w = r.find(AccuracyOption::Weighting);
+  ASSERT_TRUE(w->disagreement.measured);
+  EXPECT_GE(w->disagreement.max, apex - 1e-3);
+  const std::vector<float> perVertex = weightingDisagreementDeg(m, false);
+  ASSERT_EQ(perVertex.size(), 4u);
+  EXPECT_GE(perVertex[3], apex - 1e-3);
+  EXPECT_NEAR(*std::max_element(perVertex.begin(), perVertex.end()), w->disagreement.max, 1e-4);
+  const auto j = nlohmann::json::parse(accuracyToJson(r));
+  EXPECT_EQ(j["options"][0]["measure"], "disagreement");
+  EXPECT_EQ(j["options"][0]["measure_label"], "disagreement between the weightings");
   EXPECT_EQ(j["options"].size(), 5u);
 }
 
@@ -146,7 +168,8 @@ TEST(Accuracy, MsaaErrorDoesNotGrowWithMoreSamples) {
   expectSane(r);
   const AccuracyOptionReport* msaa = r.find(AccuracyOption::Msaa);
   ASSERT_NE(msaa, nullptr);
-  ASSERT_EQ(msaa->choices.size(), 4u);
+  // llvmpipe runs 2x and 8x as 4x: those are the one 4x row, not rows of their own.
+  ASSERT_GE(msaa->choices.size(), 2u);
   double last = 1e9;
   for (const AccuracyChoice& c : msaa->choices) {
     ASSERT_TRUE(c.error.measured) << c.name;
@@ -155,7 +178,7 @@ TEST(Accuracy, MsaaErrorDoesNotGrowWithMoreSamples) {
   }
   // Without MSAA the edges are staircases: clearly off the reference.
   EXPECT_GT(msaa->choices[0].error.max, 64.0);
-  EXPECT_GT(msaa->choices[0].error.mean, msaa->choices[2].error.mean);
+  EXPECT_GT(msaa->choices[0].error.mean, msaa->choices.back().error.mean);
   EXPECT_TRUE(msaa->choices[0].current);
 }
 
@@ -203,9 +226,10 @@ TEST(Accuracy, VertexShadingEqualsFragmentShadingOnAUniformlyLitQuadOnly) {
   const std::size_t covered = coveredPixels(plane, s);
   EXPECT_GT(covered, std::size_t(small().width * small().height / 4));
   EXPECT_EQ(v.error.samples, covered);
-  const AccuracyChoice& f = choice(flat, AccuracyOption::Shading, "fragment");
-  EXPECT_TRUE(f.reference && f.current && !v.reference);
-  EXPECT_EQ(f.error.samples, covered);
+  // The current fragment shading is the MSAA row "0", measured once; the shading option lists the other.
+  EXPECT_EQ(flat.find(AccuracyOption::Shading)->choices.size(), 1u);
+  EXPECT_TRUE(choice(flat, AccuracyOption::Msaa, "0").current);
+  EXPECT_FALSE(v.reference || v.current);
 
   // A coarse sphere: Gouraud interpolates colours across big triangles, so the two differ.
   const AccuracyReport coarse = measure(makeBuiltin("sphere:60"), s);
