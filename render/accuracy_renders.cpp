@@ -191,13 +191,6 @@ AccuracyChoice choiceOf(const Frame& f, const Settings& base, const Timing& t) {
   return c;
 }
 
-// Where the exact picture or the render covers a pixel.
-Mask eitherCovered(const Mask& a, const Mask& b) {
-  Mask m(a.size());
-  for (std::size_t p = 0; p < m.size(); ++p) m[p] = a[p] || b[p];
-  return m;
-}
-
 void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
                    const AccuracyOptions& options, Progress& progress, AccuracyReport& report) {
   const int w = options.width, h = options.height;
@@ -258,7 +251,8 @@ void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Frame& f = frames[i];
     AccuracyChoice c = choiceOf(f, base, times[i]);
-    if (exact) c.pixelError = pixelErrorStat(f.pixels, exact->rgba, eitherCovered(exact->covered, covered));
+    if (exact)
+      c.pixelError = pixelErrorStat(f.pixels, exact->rgba, interiorMask(exact->covered, covered, w, h, 1));
     if (f.option == AccuracyOption::Msaa) {
       c.error = pixelErrorStat(f.pixels, reference, edges);
       msaa.choices.push_back(c);
