@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "accuracy.hpp"
+#include "accuracy_report.hpp"
 #include "atomic_file.hpp"
 #include "error.hpp"
 #include "gltf_export.hpp"
@@ -279,6 +280,22 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
   return 0;
 }
 
+// --accuracy-report DIR: the report on its own (no model, no PNG), progress on stderr.
+int accuracyReportJob(const std::string& dir) {
+  try {
+    HeadlessContext context;
+    AccuracyReportOptions options;
+    options.onProgress = [](const std::string& line) {
+      std::cerr << "lightlab-render: " << line << std::endl;
+    };
+    for (const std::string& path : writeAccuracyReport(dir, options))
+      std::cerr << "lightlab-render: wrote " << printable(path) << "\n";
+  } catch (const std::exception& e) {
+    return fail(e.what(), 1);
+  }
+  return 0;
+}
+
 }  // namespace
 
 // Over 80 lines: it reads as the program's steps in order (options, usage, settings, render), and split
@@ -338,12 +355,20 @@ int main(int argc, char** argv) {
                "after the PNG, measure each accuracy option's error and cost and print them as JSON on "
                "stdout (the 'wrote' line goes to stderr)");
 
+  std::string reportDir;
+  app.add_option(
+         "--accuracy-report", reportDir,
+         "measure accuracy against cost on the reference surfaces and write report.md, report.csv and "
+         "SVG plots into DIR (no model or PNG; about a minute)")
+      ->type_name("DIR");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
+  if (!reportDir.empty()) return accuracyReportJob(reportDir);
   const auto* outputOpt = app.get_option("--output");
   const auto* exportOpt = app.get_option("--export-gltf");
   const auto* settingsOpt = app.get_option("--settings");

@@ -5,6 +5,8 @@ add_library(lightlab_render STATIC
   accuracy_exact.cpp
   accuracy_normals.cpp
   accuracy_renders.cpp
+  accuracy_report.cpp
+  accuracy_report_svg.cpp
   atomic_file.cpp
   builtin_models.cpp
   camera.cpp
@@ -50,3 +52,18 @@ target_link_libraries(lightlab_render
   PUBLIC glm::glm Threads::Threads
   PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG
           nlohmann_json::nlohmann_json PkgConfig::STB)
+
+# The accuracy report names the commit it measured: git describe when configured (ccache keeps rebuilds
+# cheap), or "unknown" outside a checkout.
+find_package(Git QUIET)
+set(lightlab_git_describe "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE lightlab_git_out
+                  RESULT_VARIABLE lightlab_git_rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(lightlab_git_rc EQUAL 0 AND lightlab_git_out)
+    set(lightlab_git_describe "${lightlab_git_out}")
+  endif()
+endif()
+set_source_files_properties(accuracy_report.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "LIGHTLAB_GIT_DESCRIBE=\"${lightlab_git_describe}\"")

@@ -216,6 +216,11 @@ void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
   ref.output.msaa = 16;
   const Pixels reference = referenceRender(renderer, ref, w, h, what);
   const std::optional<ExactImage> exact = exactImage(scene, base, w, h);
+  Mask exactEdges;
+  if (exact) {  // the silhouette of the surface or of the mesh, a pixel either side
+    exactEdges = edgeMask(exact->covered, w, h, 1);
+    for (std::size_t p = 0; p < exactEdges.size(); ++p) exactEdges[p] = exactEdges[p] || edges[p];
+  }
   const Pixels* currentPixels = nullptr;
   for (const Frame& f : frames)
     if (f.option == AccuracyOption::Msaa &&
@@ -223,17 +228,16 @@ void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
       currentPixels = &f.pixels;
   if (!currentPixels) currentPixels = &frames.front().pixels;
 
-  const std::string exactWords =
-      exact
-          ? "; pixel error: against the exact picture of the analytic surface (rays per pixel, 16 at edges), "
-            "over pixels either covers"
-          : "";
+  const std::string exactNote =
+      exact ? "; pixel error: against the exact picture of the analytic surface (a ray a "
+              "pixel, 16 at its silhouette)"
+            : "";
   AccuracyOptionReport msaa{AccuracyOption::Msaa,
                             "/255",
                             what +
                                 ": largest channel difference a pixel, over edge pixels only (the "
                                 "silhouette, one pixel either side)" +
-                                exactWords,
+                                exactNote + (exactNote.empty() ? "" : ", over the same edges"),
                             "one frame with its resolve and readback, median of rounds alternating between "
                             "every MSAA and shading choice after a warm-up",
                             true,
@@ -244,20 +248,22 @@ void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
       std::string("the current ") + toString(base.shading) +
           " shading at the current MSAA (listed as that MSAA row): largest channel difference a pixel, "
           "over covered pixels" +
-          exactWords,
+          exactNote +
+          (exactNote.empty() ? "" : ", over pixels both cover, a pixel in from either silhouette"),
       msaa.cost,
       true,
       {}};
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Frame& f = frames[i];
     AccuracyChoice c = choiceOf(f, base, times[i]);
-    if (exact)
-      c.pixelError = pixelErrorStat(f.pixels, exact->rgba, interiorMask(exact->covered, covered, w, h, 1));
     if (f.option == AccuracyOption::Msaa) {
+      if (exact) c.pixelError = pixelErrorStat(f.pixels, exact->rgba, exactEdges);
       c.error = pixelErrorStat(f.pixels, reference, edges);
       msaa.choices.push_back(c);
     } else {
       c.error = pixelErrorStat(f.pixels, *currentPixels, covered);
+      if (exact)
+        c.pixelError = pixelErrorStat(f.pixels, exact->rgba, interiorMask(exact->covered, covered, w, h, 1));
       c.reference = f.settings.shading == Shading::Fragment;
       shading.choices.push_back(c);
     }

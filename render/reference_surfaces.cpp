@@ -5,8 +5,7 @@
 #include <cstdlib>
 #include <functional>
 #include <glm/gtc/constants.hpp>
-#include <map>
-#include <tuple>
+#include <unordered_map>
 
 #include "error.hpp"
 
@@ -21,6 +20,7 @@ constexpr double kCylinderRadius = 0.6, kCylinderHalfHeight = 0.8;
 constexpr double kCylinderTilt = -kPi / 3.0;
 // Irregular vertices move up to this share of a grid cell, along the surface.
 constexpr double kJitter = 0.3;
+// 20 n^2 triangles with n below 2^16 keeps the icosphere's packed keys exact.
 constexpr long kMaxTriangles = 20'000'000;
 
 // splitmix64: the same numbers on every platform (std::uniform_real_distribution is not specified).
@@ -142,23 +142,31 @@ Mesh makeIcosphere(long triangles, Rng* rng) {
   Mesh m;
   m.name = "icosphere";
   // A point is its weights on the icosahedron's corners, sorted by corner: shared edge points are
-  // computed from the same terms in the same order on both faces, so they weld exactly.
-  std::map<std::vector<std::pair<int, int>>, std::uint32_t> index;
+  // computed from the same terms in the same order on both faces, so they weld exactly. The key packs
+  // up to three (corner, weight) pairs of 4 + 16 bits.
+  std::unordered_map<std::uint64_t, std::uint32_t> index;
+  index.reserve(std::size_t(10) * n * n + 2);
   auto vertex = [&](const int c[3], int wa, int wb) {
-    std::vector<std::pair<int, int>> key;
+    std::pair<int, int> terms[3];
+    int count = 0;
     const int w[3] = {wa, wb, n - wa - wb};
     for (int k = 0; k < 3; ++k)
-      if (w[k] > 0) key.emplace_back(c[k], w[k]);
-    std::sort(key.begin(), key.end());
+      if (w[k] > 0) terms[count++] = {c[k], w[k]};
+    for (int a = 0; a < count; ++a)  // at most three: sorted in place (std::sort trips GCC 12's bounds check)
+      for (int b = a + 1; b < count; ++b)
+        if (terms[b] < terms[a]) std::swap(terms[a], terms[b]);
+    std::uint64_t key = 0;
+    for (int k = 0; k < count; ++k)
+      key = (key << 20) | (std::uint64_t(terms[k].first) << 16) | std::uint64_t(terms[k].second);
     const auto found = index.find(key);
     if (found != index.end()) return found->second;
     glm::dvec3 p(0.0);
-    for (const auto& [corner, weight] : key) p += double(weight) * v[corner];
+    for (int k = 0; k < count; ++k) p += double(terms[k].second) * v[terms[k].first];
     p = glm::normalize(p);
     const auto id = std::uint32_t(m.positions.size());
     m.positions.emplace_back(p);
     m.normals.emplace_back(p);
-    index.emplace(std::move(key), id);
+    index.emplace(key, id);
     return id;
   };
   for (const auto& f : faces)

@@ -81,14 +81,23 @@ TEST(AccuracyMeasures, UniformErrorFallsAsTheTessellationGrows) {
 TEST(AccuracyMeasures, PerFragmentIsCloserToTheExactPictureThanPerVertexOnACoarseSphere) {
   Settings s;
   s.light.direction = {0.5f, -0.4f, -0.7f};
-  const AccuracyReport r = measure(loadScene("builtin:uvsphere:300"), s);
-  const AccuracyChoice* fragment = find(r, AccuracyOption::Msaa, "0");  // the current settings
-  const AccuracyChoice* vertex = find(r, AccuracyOption::Shading, "vertex");
+  const Scene coarse = loadScene("builtin:uvsphere:300");
+  const AccuracyReport fromFragment = measure(coarse, s);
+  s.shading = Shading::Vertex;
+  const AccuracyReport fromVertex = measure(coarse, s);
+  // Each report lists the other shading as its shading row; the current one is an MSAA row.
+  const AccuracyChoice* vertex = find(fromFragment, AccuracyOption::Shading, "vertex");
+  const AccuracyChoice* fragment = find(fromVertex, AccuracyOption::Shading, "fragment");
   ASSERT_TRUE(fragment && vertex);
   ASSERT_TRUE(fragment->pixelError.measured && vertex->pixelError.measured);
+  EXPECT_EQ(fragment->pixelError.samples, vertex->pixelError.samples);
   EXPECT_GT(vertex->pixelError.mean, 1.5 * fragment->pixelError.mean);
+  // MSAA rows are judged at the silhouette: 4x is nearer the exact (area-averaged) edge than none.
+  EXPECT_LT(find(fromFragment, AccuracyOption::Msaa, "4")->pixelError.mean,
+            find(fromFragment, AccuracyOption::Msaa, "0")->pixelError.mean);
   // A loaded file has no exact picture.
-  EXPECT_FALSE(find(measure(loadScene("builtin:cube")), AccuracyOption::Msaa, "0")->pixelError.measured);
+  EXPECT_FALSE(
+      find(measure(loadScene("builtin:cube")), AccuracyOption::Shading, "vertex")->pixelError.measured);
 }
 
 // The sphere written with area-weighted normals and read back: its NORMAL is what the exporter
