@@ -38,6 +38,7 @@ add_library(lightlab_render STATIC
   scene.cpp
   quote.cpp
   reference_surfaces.cpp
+  reference_surfaces_hit.cpp
   scene_source.cpp
   settings.cpp
   settings_schema.cpp

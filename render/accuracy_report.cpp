@@ -103,7 +103,7 @@ double meanOf(const std::vector<float>& v) {
 // ---- error against tessellation (Jin, Lewis and West 2005, figures 5-10) --------------------------
 
 void tessellationSection(Out& out) {
-  const int cols = 3, pw = 360, ph = 270;
+  const int cols = 3, pw = 400, ph = 280;
   std::string body;
   out.md << "## Error against tessellation\n\n"
          << "Mean angle (degrees) between each weighting's vertex normals and the surface's exact normals, "
@@ -118,7 +118,12 @@ void tessellationSection(Out& out) {
     for (bool irregular : {false, true}) {
       std::vector<svg::Series> lines(4);
       for (std::size_t w = 0; w < 4; ++w)
-        lines[w] = {irregular ? "" : toString(kWeightings[w]), svg::colorFor(w), irregular, true, true, {}};
+        lines[w] = {toString(kWeightings[w]) + std::string(irregular ? ", irregular" : ", regular"),
+                    svg::colorFor(w),
+                    irregular,
+                    true,
+                    true,
+                    {}};
       for (long n : out.options->sizes) {
         const Mesh mesh = makeSurfaceMesh({kind, n, irregular, 1});
         const auto tris = long(mesh.triangleCount());
@@ -340,6 +345,10 @@ void costSection(Out& out) {
   o.width = w;
   o.height = h;
   o.msaaChoices = {0, 2, 4, 8, 16};
+  // More rounds than the editor's quick look: the report's costs should hold on a busy machine.
+  o.runs = 15;
+  o.frames = 9;
+  o.budgetMs = 4000.0;
   Settings s = reportSettings(w, h);
   s.normals.mode = NormalMode::Vertex;
   const std::string source = "builtin:ellipsoid:200000:irregular";
@@ -359,18 +368,17 @@ void costSection(Out& out) {
           c.error.measured) {
         normals.emplace_back(c.costMs, c.error.mean);
         normalNames.push_back(name);
-      } else if ((opt.option == AccuracyOption::Shading || opt.option == AccuracyOption::Msaa) &&
-                 c.pixelError.measured) {
+      } else if (opt.option == AccuracyOption::Msaa && c.pixelError.measured) {
         frames.emplace_back(c.costMs, c.pixelError.mean);
-        frameNames.push_back(name);
+        frameNames.push_back(name + "x");
       }
     }
   std::string body =
-      svg::panel(paretoPlot("Normals: " + source, "mean error (deg)", normals, normalNames), 0, 0, 420, 340);
-  body += svg::panel(paretoPlot("Frames: " + std::to_string(w) + "x" + std::to_string(h),
-                                "mean pixel error (1/255)", frames, frameNames),
-                     420, 0, 420, 340);
-  out.svgs.emplace_back("pareto.svg", svg::document(body, 840, 340));
+      svg::panel(paretoPlot("Normals: " + source, "mean error (deg)", normals, normalNames), 0, 0, 480, 340);
+  body += svg::panel(paretoPlot("Frames " + std::to_string(w) + "x" + std::to_string(h) + ": MSAA",
+                                "mean error at the silhouette (1/255)", frames, frameNames),
+                     480, 0, 480, 340);
+  out.svgs.emplace_back("pareto.svg", svg::document(body, 960, 340));
 
   svg::Plot msaa{"MSAA: error at the silhouette against time",
                  "frame with resolve and readback (ms)",
@@ -405,8 +413,8 @@ void costSection(Out& out) {
       << ": each choice's error and its cost, the costs the median of rounds that alternate between the "
          "choices "
          "after a warm-up, with their spread. Left, the normals (error in degrees against the exact normals, "
-         "cost of building them); right, the frames (pixel error against the exact picture, cost of a "
-         "frame). "
+         "cost of building them); right, the frames with each MSAA (pixel error at the silhouette against "
+         "the exact, area-averaged picture; cost of a frame with its resolve and readback). "
          "The grey line is the Pareto front: no choice off it is both cheaper and more accurate than one on "
          "it.\n\n![error against time](pareto.svg)\n\n"
       << header;

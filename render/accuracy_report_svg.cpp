@@ -105,7 +105,11 @@ const char* colorFor(std::size_t i) {
 // would need the same dozen coordinates handed to it.
 std::string panel(const Plot& p, int x0, int y0, int w, int h) {
   const Axis ax = axisFor(p, true), ay = axisFor(p, false);
-  const double left = x0 + 58.0, right = x0 + w - 12.0, top = y0 + 28.0, bottom = y0 + h - 40.0;
+  // The legend takes a column right of the plot, so it never hides a point.
+  const bool legend =
+      std::any_of(p.series.begin(), p.series.end(), [](const Series& ser) { return !ser.name.empty(); });
+  const double left = x0 + 58.0, right = x0 + w - 12.0 - (legend ? 140.0 : 0.0), top = y0 + 28.0,
+               bottom = y0 + h - 40.0;
   std::string s = "<g font-family=\"sans-serif\" font-size=\"11\">\n";
   s += "<text x=\"" + num(x0 + w / 2.0) + "\" y=\"" + num(y0 + 16.0) +
        "\" text-anchor=\"middle\" font-size=\"13\" font-weight=\"bold\">" + escape(p.title) + "</text>\n";
@@ -155,16 +159,17 @@ std::string panel(const Plot& p, int x0, int y0, int w, int h) {
                num(ay.map(pt.second, bottom, top)) + "\" r=\"2.6\" fill=\"" +
                (ser.dashed ? std::string("white") : ser.color) + "\" stroke=\"" + ser.color + "\"/>\n";
   }
-  double ly = top + 12.0;
+  double ly = top + 10.0;
+  const double lx = right + 8.0;
   for (const Series& ser : p.series) {
     if (ser.name.empty()) continue;
-    s += "<line x1=\"" + num(left + 8) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" + num(left + 26) + "\" y2=\"" +
+    s += "<line x1=\"" + num(lx) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" + num(lx + 18) + "\" y2=\"" +
          num(ly - 4) + "\" stroke=\"" + ser.color + "\" stroke-width=\"1.6\"" +
          (ser.dashed ? " stroke-dasharray=\"5,3\"" : "") + (ser.line ? "" : " stroke-opacity=\"0\"") + "/>";
-    if (!ser.line)
-      s += "<circle cx=\"" + num(left + 17) + "\" cy=\"" + num(ly - 4) + "\" r=\"2.6\" fill=\"" + ser.color +
-           "\"/>";
-    s += "<text x=\"" + num(left + 30) + "\" y=\"" + num(ly) + "\">" + escape(ser.name) + "</text>\n";
+    if (ser.markers)
+      s += "<circle cx=\"" + num(lx + 9) + "\" cy=\"" + num(ly - 4) + "\" r=\"2.6\" fill=\"" +
+           (ser.dashed ? std::string("white") : ser.color) + "\" stroke=\"" + ser.color + "\"/>";
+    s += "<text x=\"" + num(lx + 22) + "\" y=\"" + num(ly) + "\">" + escape(ser.name) + "</text>\n";
     ly += 13.0;
   }
   return s + "</g>\n";
