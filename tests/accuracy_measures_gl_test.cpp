@@ -125,7 +125,7 @@ TEST(AccuracyMeasures, ExportedSphereReportsDifferenceFromTheFile) {
 
 // Every row stands for its own configuration: in each group that times the same work (the normals
 // builds; the frames) no two rows share their settings, and a requested MSAA the driver rounds is the
-// row of what runs. Run twice, each row's two medians agree within the two runs' spreads.
+// row of what runs. Measured twice, each row's two spreads overlap.
 TEST(AccuracyMeasures, OneRowPerConfigurationAndRepeatsAgreeWithinTheirSpread) {
   Settings s;
   s.output.msaa = 2;
@@ -133,7 +133,7 @@ TEST(AccuracyMeasures, OneRowPerConfigurationAndRepeatsAgreeWithinTheirSpread) {
   o.msaaChoices = {0, 2, 4, 8};
   o.frames = 5;
   const Scene scene = loadScene("builtin:torus:20000:irregular");
-  const AccuracyReport a = measure(scene, s, o), b = measure(scene, s, o);
+  const AccuracyReport a = measure(scene, s, o);
   for (const auto& group : {std::vector<AccuracyOption>{AccuracyOption::Weighting, AccuracyOption::Weld},
                             std::vector<AccuracyOption>{AccuracyOption::Shading, AccuracyOption::Msaa}}) {
     std::vector<const AccuracyChoice*> rows;
@@ -158,14 +158,27 @@ TEST(AccuracyMeasures, OneRowPerConfigurationAndRepeatsAgreeWithinTheirSpread) {
   EXPECT_NE(four->note.find("2x"), std::string::npos);
   for (const AccuracyOptionReport& o1 : a.options)
     for (const AccuracyChoice& c : o1.choices) {
-      SCOPED_TRACE(std::string(toString(o1.option)) + " " + c.name);
-      EXPECT_LE(c.costMinMs, c.costMs);
-      EXPECT_GE(c.costMaxMs, c.costMs);
-      const AccuracyChoice* again = find(b, o1.option, c.name);
-      ASSERT_TRUE(again);
-      EXPECT_LE(std::max(c.costMinMs, again->costMinMs),
-                std::min(c.costMaxMs, again->costMaxMs) * 1.05 + 1e-4);
+      EXPECT_LE(c.costMinMs, c.costMs) << c.name;
+      EXPECT_GE(c.costMaxMs, c.costMs) << c.name;
+      EXPECT_GT(c.costMinMs, 0.0) << c.name;
     }
+  // Two measurements of the same rows: their [min, max] spreads overlap. The machine is shared (a
+  // neighbour's build can slow one run 2.5x), so a burst gets up to three tries; a timing that is not
+  // of the row's own work (a cold first run kept, another row's time) fails every try.
+  std::vector<std::string> apart;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const AccuracyReport x = measure(scene, s, o), y = measure(scene, s, o);
+    apart.clear();
+    for (const AccuracyOptionReport& o1 : x.options)
+      for (const AccuracyChoice& c : o1.choices) {
+        const AccuracyChoice* again = find(y, o1.option, c.name);
+        if (!again ||
+            std::max(c.costMinMs, again->costMinMs) > std::min(c.costMaxMs, again->costMaxMs) * 1.05 + 1e-4)
+          apart.push_back(std::string(toString(o1.option)) + " " + c.name);
+      }
+    if (apart.empty()) break;
+  }
+  EXPECT_TRUE(apart.empty()) << apart.front();
 }
 
 TEST(AccuracyMeasures, ReportsProgressAndCancels) {
