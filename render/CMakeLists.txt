@@ -54,17 +54,13 @@ target_link_libraries(lightlab_render
   PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG
           nlohmann_json::nlohmann_json PkgConfig::STB)
 
-# The accuracy report names the commit it measured: git describe when configured (ccache keeps rebuilds
-# cheap), or "unknown" outside a checkout.
-find_package(Git QUIET)
-set(lightlab_git_describe "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE lightlab_git_out
-                  RESULT_VARIABLE lightlab_git_rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(lightlab_git_rc EQUAL 0 AND lightlab_git_out)
-    set(lightlab_git_describe "${lightlab_git_out}")
-  endif()
-endif()
-set_source_files_properties(accuracy_report.cpp PROPERTIES
-                            COMPILE_DEFINITIONS "LIGHTLAB_GIT_DESCRIBE=\"${lightlab_git_describe}\"")
+# The accuracy report names the commit it measured: git describe at every build (the header changes, and
+# accuracy_report.cpp recompiles, only when the description does), or "unknown" outside a checkout.
+add_custom_target(lightlab_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/lightlab_git_describe.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitDescribe.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/lightlab_git_describe.hpp
+  COMMENT "git describe")
+add_dependencies(lightlab_render lightlab_git_describe)
+target_include_directories(lightlab_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -23,9 +23,7 @@
 #include "reference_surfaces.hpp"
 #include "renderer.hpp"
 
-#ifndef LIGHTLAB_GIT_DESCRIBE
-#define LIGHTLAB_GIT_DESCRIBE "unknown"
-#endif
+#include "lightlab_git_describe.hpp"
 
 namespace lightlab {
 namespace {
