@@ -74,7 +74,7 @@ void measureNormalMatrix(const Scene& scene, const Settings& settings, const Acc
                          "deg",
                          "the inverse transpose: largest angle between the two transformed normals over "
                          "every instance's vertex normals (current normal settings)",
-                         "computing the instances' normal matrices for one frame (timed over 1e5 calls, "
+                         "computing the instances' normal matrices for one frame (timed over 2e4 calls, "
                          "rounds alternating between the choices)",
                          true,
                          {}};
@@ -84,7 +84,7 @@ void measureNormalMatrix(const Scene& scene, const Settings& settings, const Acc
 
   const NormalMatrixMode modes[] = {NormalMatrixMode::InverseTranspose, NormalMatrixMode::World};
   // One call takes nanoseconds: time many and scale to the frame's instance count.
-  constexpr int kCalls = 100000;
+  constexpr int kCalls = 20000;
   const std::size_t count = std::max<std::size_t>(1, scene.instances.size());
   std::vector<glm::mat4> worlds;
   for (const MeshInstance& inst : scene.instances) worlds.push_back(inst.world);
@@ -98,7 +98,7 @@ void measureNormalMatrix(const Scene& scene, const Settings& settings, const Acc
           acc += normalMatrix(worlds[std::size_t(k) % worlds.size()], modes[i])[0][0];
         sink = acc;
       },
-      5, 200.0, progress);
+      7, 1000.0, progress);
   (void)sink;
 
   for (std::size_t i = 0; i < 2; ++i) {

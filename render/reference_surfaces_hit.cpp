@@ -100,7 +100,7 @@ std::optional<SurfaceHit> hitHeightField(const glm::dvec3& o, const glm::dvec3& 
     const glm::dvec3 p = o + t * d;
     return p.z - heightF(p.x, p.y);
   };
-  constexpr int kSteps = 400;
+  constexpr int kSteps = 128;  // the field is smooth: a crossing spans many steps away from grazing rays
   double prevT = t0, prev = above(t0);
   for (int i = 1; i <= kSteps; ++i) {
     const double t = t0 + (t1 - t0) * i / kSteps, h = above(t);

@@ -131,7 +131,8 @@ TEST(AccuracyMeasures, OneRowPerConfigurationAndRepeatsAgreeWithinTheirSpread) {
   s.output.msaa = 2;
   AccuracyOptions o = small();
   o.msaaChoices = {0, 2, 4, 8};
-  o.frames = 5;
+  o.frames = 9;  // enough rounds that a spread shows the machine's noise
+  o.runs = 9;
   const Scene scene = loadScene("builtin:torus:20000:irregular");
   const AccuracyReport a = measure(scene, s, o);
   for (const auto& group : {std::vector<AccuracyOption>{AccuracyOption::Weighting, AccuracyOption::Weld},
