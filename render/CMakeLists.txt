@@ -2,7 +2,11 @@
 # one (libOSMesa headless, libGL in the editor), which resolves the core-profile prototypes.
 add_library(lightlab_render STATIC
   accuracy.cpp
+  accuracy_exact.cpp
+  accuracy_normals.cpp
   accuracy_renders.cpp
+  accuracy_report.cpp
+  accuracy_report_svg.cpp
   atomic_file.cpp
   builtin_models.cpp
   camera.cpp
@@ -38,6 +42,8 @@ add_library(lightlab_render STATIC
   renderer_gpu.cpp
   scene.cpp
   quote.cpp
+  reference_surfaces.cpp
+  reference_surfaces_hit.cpp
   scene_source.cpp
   settings.cpp
   settings_schema.cpp
@@ -52,3 +58,14 @@ target_link_libraries(lightlab_render
   PUBLIC glm::glm Threads::Threads
   PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG
           nlohmann_json::nlohmann_json PkgConfig::STB)
+
+# The accuracy report names the commit it measured: git describe at every build (the header changes, and
+# accuracy_report.cpp recompiles, only when the description does), or "unknown" outside a checkout.
+add_custom_target(lightlab_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/lightlab_git_describe.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitDescribe.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/lightlab_git_describe.hpp
+  COMMENT "git describe")
+add_dependencies(lightlab_render lightlab_git_describe)
+target_include_directories(lightlab_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
