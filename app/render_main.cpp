@@ -31,6 +31,7 @@
 #include "scene_source.hpp"
 #include "settings.hpp"
 #include "settings_schema.hpp"
+#include "sweep.hpp"
 #include "tiled_output.hpp"
 
 namespace {
@@ -207,6 +208,8 @@ struct Job {
   LoadOptions loadOptions;
   bool stats = false, accuracy = false;
   std::size_t tilePixels = kDefaultTilePixels;
+  bool sweep = false;  ///< --sweep: frames named after output, and a contact sheet
+  SweepSpec sweepSpec;
 };
 
 // The last guard: whatever reaches here, the error stays one line.
@@ -244,7 +247,10 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
       std::cerr << "lightlab-render: warning: " << printable(job.model) << ": " << oneLine(w) << "\n";
     renderer.setScene(&scene);
     // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
-    const TiledStats ts = renderPngInTiles(renderer, settings, tiles, job.output);
+    SweepResult sweep;
+    if (job.sweep) sweep = renderSweep(renderer, settings, tiles, job.sweepSpec, job.output);
+    const TiledStats ts = job.sweep ? sweep.last : renderPngInTiles(renderer, settings, tiles, job.output);
+    if (job.sweep) ms["sweep"] = sweep.totalMs;
     ms["normals"] = ts.normalsMs;
     ms["upload"] = ts.uploadMs;
     ms["render"] = ts.renderMs;
@@ -259,6 +265,12 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
     ms["total"] = msSince(processStart);
     if (job.stats)
       std::cout << statsJson(ms, ts.triangles, ts.fallbackNormals, Renderer::glRendererName());
+    else if (job.sweep)
+      (job.accuracy ? std::cerr : std::cout)
+          << "lightlab-render: wrote " << sweep.files.size() - 1 << " frames "
+          << printable(sweep.files.front()) << " .. " << printable(sweep.files[sweep.files.size() - 2])
+          << " and " << printable(sweep.files.back()) << " (" << grid.width << "x" << grid.height << ", "
+          << ts.triangles << " triangles)\n";
     else
       // With --accuracy, stdout holds only JSON so a script can parse it.
       (job.accuracy ? std::cerr : std::cout)
@@ -338,6 +350,13 @@ int main(int argc, char** argv) {
                "after the PNG, measure each accuracy option's error and cost and print them as JSON on "
                "stdout (the 'wrote' line goes to stderr)");
 
+  std::string sweepText;
+  auto* sweepOpt =
+      app.add_option("--sweep", sweepText,
+                     "render N frames with the light's azimuth (where it comes from, degrees) going "
+                     "from FROM to TO at its elevation: OUT_000.png .. and OUT_sheet.png")
+          ->type_name("FROM:TO:N");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -351,6 +370,11 @@ int main(int argc, char** argv) {
   const std::string problem = usageProblem(model, output, outputOpt->count() > 0, exportPath,
                                            exportOpt->count() > 0, settingsFile, settingsOpt->count() > 0);
   if (!problem.empty()) return fail(problem, 2);
+  if (sweepOpt->count() > 0) {
+    std::string why;
+    if (!parseSweep(sweepText, job.sweepSpec, why)) return fail("--sweep: " + why, 2);
+    job.sweep = true;
+  }
 
   Settings settings;
   try {

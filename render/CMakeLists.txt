@@ -8,6 +8,7 @@ add_library(lightlab_render STATIC
   camera.cpp
   gltf_export.cpp
   gltf_loader.cpp
+  image_diff.cpp
   gltf/accessors.cpp
   gltf/budget.cpp
   gltf/common.cpp
@@ -37,6 +38,8 @@ add_library(lightlab_render STATIC
   settings.cpp
   settings_schema.cpp
   shader_program.cpp
+  sweep.cpp
+  sweep_render.cpp
   tiled_output.cpp
 )
 target_include_directories(lightlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -44,6 +44,10 @@ add_test(NAME cli.lightlab_render_corpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_corpus_test.sh $<TARGET_FILE:lightlab-render>
                  ${LIGHTLAB_CORPUS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_corpus_work)
 set_tests_properties(cli.lightlab_render_corpus PROPERTIES SKIP_RETURN_CODE 77)
+# --sweep FROM:TO:N: the frames, the sheet and the usage errors.
+add_test(NAME cli.lightlab_render_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_cli_test.sh $<TARGET_FILE:lightlab-render>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_work)
 
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 # The layout rules (include directions, no include cycle, file and function lengths) on the source tree.

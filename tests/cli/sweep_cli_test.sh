@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# lightlab-render --sweep FROM:TO:N as a user runs it: the numbered frames and the sheet, their sizes,
+# each frame's own light in its settings chunk, and one-line usage errors (exit 2, nothing written).
+# usage: sweep_cli_test.sh LIGHTLAB_RENDER WORK_DIR
+set -u
+render=$1 work=$2
+source "$(dirname "$0")/cli_lib.sh"
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+
+check "a 5-frame sweep renders" "$render" builtin:sphere:500 --sweep -90:90:5 --size 200x100 -o arc.png
+check "frames arc_000 .. arc_004 and the sheet, nothing else" bash -c \
+  '[ "$(ls | grep "^arc" | sort | tr "\n" " ")" = "arc_000.png arc_001.png arc_002.png arc_003.png arc_004.png arc_sheet.png " ]'
+check "frames are the output size, the sheet 3x2 cells of 200x100 thumbnails" python3 -c '
+import struct
+def size(p):
+    d = open(p, "rb").read(24)
+    return struct.unpack(">II", d[16:24])
+assert size("arc_003.png") == (200, 100), size("arc_003.png")
+gap = 4
+assert size("arc_sheet.png") == (gap + 3 * (200 + gap), gap + 2 * (100 + 14 + gap)), size("arc_sheet.png")'
+check "the first frame reproduces from its own settings" bash -c \
+  "'$render' builtin:sphere:500 --settings arc_000.png -o again.png && cmp arc_000.png again.png"
+check "the last frame reproduces from its own settings" bash -c \
+  "'$render' builtin:sphere:500 --settings arc_004.png -o again4.png && cmp arc_004.png again4.png"
+check "the middle and the ends differ" bash -c '! cmp -s arc_000.png arc_002.png && ! cmp -s arc_000.png arc_004.png'
+check "N = 1 gives one frame" "$render" builtin:cube --sweep 30:60:1 --size 64x64 -o one.png
+check "one.png itself is not written" bash -c '[ -f one_000.png ] && [ -f one_sheet.png ] && [ ! -e one_001.png ] && [ ! -e one.png ]'
+
+for bad in "1:2" "a:2:3" "1:2:0" "1:2:-1" "1:2:2.5" "1:nan:3" "1:2:3:4" "1:2:100000" ""; do
+  expect_error 2 "--sweep" builtin:cube --sweep "$bad" -o bad.png
+done
+check "no file from the refused sweeps" bash -c '! ls bad* 2>/dev/null | grep -q .'
+finish
