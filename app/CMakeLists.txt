@@ -4,6 +4,6 @@ add_executable(lightlab-render render_main.cpp)
 target_link_libraries(lightlab-render PRIVATE lightlab_render lightlab_headless CLI11::CLI11 lightlab_warnings)
 
 if(LIGHTLAB_BUILD_EDITOR)
-  add_executable(lightlab editor_main.cpp editor_window.cpp editor_app.cpp editor_actions.cpp)
+  add_executable(lightlab editor_main.cpp editor_window.cpp editor_app.cpp editor_actions.cpp editor_lessons.cpp split_renderer.cpp)
   target_link_libraries(lightlab PRIVATE lightlab_ui lightlab_render glfw OpenGL::GL CLI11::CLI11 lightlab_warnings)
 endif()

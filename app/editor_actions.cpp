@@ -173,17 +173,22 @@ void Editor::takeScreenshot() {
     } else {
       path = m_shot.path;
     }
-    OffscreenTarget target(s.output.width, s.output.height, s.output.msaa);
-    target.bind();
-    m_renderer->draw(s, target.width(), target.height());
-    std::vector<std::uint8_t> pixels = target.readRgba();
+    std::vector<std::uint8_t> pixels;
+    if (m_split.active()) {
+      pixels = splitScreenshot(s);  // the split view as shown
+    } else {
+      OffscreenTarget target(s.output.width, s.output.height, s.output.msaa);
+      target.bind();
+      m_renderer->draw(s, target.width(), target.height());
+      pixels = target.readRgba();
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (s.output.background.a < 1.0f) unpremultiplyAlpha(pixels);
-    writePng(path.string(), target.width(), target.height(), pixels, settingsToJson(s),
+    writePng(path.string(), s.output.width, s.output.height, pixels, settingsToJson(s),
              s.output.pngCompression);
     std::cout << "lightlab: wrote " << path.string() << "\n" << std::flush;
-    setMessage("Saved " + path.string() + " (" + std::to_string(target.width()) + "x" +
-                   std::to_string(target.height()) + ")",
+    setMessage("Saved " + path.string() + " (" + std::to_string(s.output.width) + "x" +
+                   std::to_string(s.output.height) + ")",
                false);
   } catch (const std::exception& e) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -56,6 +56,7 @@ void Editor::frame() {
   handleDrops();
   const Settings before = m_settings;
   processInput();
+  advanceSweep();
   buildUi();
   updateFollowCamera();
   m_settings.camera = m_orbit.toSettings();
@@ -80,7 +81,8 @@ void Editor::afterPresent() {
   }
   // One undo step per finished edit: commit only once no widget or gizmo drag is in progress.
   if (m_edits.endFrame(m_settings, m_lightUi.followCamera,
-                       ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive))
+                       ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive ||
+                           m_sweep.playing() || m_split.drag.dragging()))
     autosave();
   UiMap::endFrame();
   m_frameMs =
@@ -111,7 +113,7 @@ void Editor::processInput() {
   }
   for (const InputEvent& e : events) {
     if (e.kind != InputEvent::Key) {
-      m_input.handle(e, viewport);
+      if (!splitTakesEvent(e)) m_input.handle(e, viewport);
     } else if (!io.WantCaptureKeyboard && dispatchKey(commands, e)) {
       // Each key press is its own undo step, even when several arrive within one frame.
       if (!m_input.dragging() && !ImGui::IsAnyItemActive()) commitEdit();
@@ -179,9 +181,14 @@ void Editor::drawViewport() {
       setMessage("MSAA " + std::to_string(samples) + "x: " + e.what() + "; drawing without it", true);
     }
   }
+  if (!m_split.active()) m_splitRenderer.reset();
   try {
     Settings s = m_settings;
     s.output.background.a = 1.0f;
+    if (drawSplitViewport(s, size)) {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      return;
+    }
     if (m_msaa) m_msaa->bind();
     m_renderer->draw(s, size.x, size.y);
     if (m_msaa) m_msaa->blitTo(0);
@@ -205,6 +212,7 @@ void Editor::buildUi() {
   m_viewportH = std::max(1.0f, float(winH) - m_menuHeight);
 
   viewportOverlay();
+  lessonOverlay();
   dialogs();
   helpWindow(&m_windows.help);
   accuracyWindow();
@@ -221,7 +229,8 @@ void Editor::buildUi() {
 
 // The gizmo over the scene (and the probe's ring), under every window.
 void Editor::viewportOverlay() {
-  if (!m_scene) return;
+  // Side by side, the halves have cameras of their own: the gizmo would point at neither.
+  if (!m_scene || m_split.mode == SplitMode::SideBySide) return;
   const CameraMatrices cam = camera();
   const ViewportRect rect = viewportRect();
   const GizmoLayout layout =
@@ -314,6 +323,7 @@ void Editor::sidebar() {
     lightPanel(m_settings, m_lightUi, viewRot);
   if (ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) normalsPanel(m_settings);
   if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen)) shadingPanel(m_settings);
+  if (ImGui::CollapsingHeader("Lessons, split view, sweep", ImGuiTreeNodeFlags_DefaultOpen)) lessonsPanel();
   if (ImGui::CollapsingHeader("Pixel probe")) {
     ImGui::Checkbox("Probe the pixel under the mouse (P)", &m_windows.probe);
   }

@@ -11,12 +11,15 @@
 #include "dialogs.hpp"
 #include "edit_state.hpp"
 #include "editor_files.hpp"
+#include "light_sweep.hpp"
 #include "offscreen.hpp"
 #include "orbit_camera.hpp"
 #include "panels.hpp"
 #include "probe.hpp"
 #include "renderer.hpp"
 #include "session_recovery.hpp"
+#include "split_renderer.hpp"
+#include "split_view.hpp"
 #include "viewport_input.hpp"
 
 namespace lightlab {
@@ -97,6 +100,17 @@ class Editor : public CommandHost {
   void offerRestore();
   void restoreDialogFrame();
 
+  // Lessons (editor_lessons.cpp): presets, the split view with its legend, the light sweep.
+  void applyPreset(int index);
+  void lessonsPanel();
+  void lessonOverlay();
+  void advanceSweep();
+  void exportSweep();
+  bool splitTakesEvent(const InputEvent& e);
+  /// Draws the split view instead of the single picture; false when it is off.
+  bool drawSplitViewport(const Settings& s, glm::ivec2 size);
+  std::vector<std::uint8_t> splitScreenshot(const Settings& s);
+
   void frameScene();
   void setMessage(const std::string& text, bool error);
   ViewportRect viewportRect() const { return {{0.0f, m_menuHeight}, {m_viewportW, m_viewportH}}; }
@@ -145,6 +159,12 @@ class Editor : public CommandHost {
   int m_accuracyWaitFrames = 0;
   Settings m_accuracySettings;
   std::string m_accuracySource;
+
+  SplitState m_split;
+  std::unique_ptr<SplitRenderer> m_splitRenderer;  ///< only while the split view shows
+  SweepPlayer m_sweep;
+  std::chrono::steady_clock::time_point m_sweepLast;
+  int m_preset = -1;  ///< the lesson last loaded, whose explanation the panel shows
 
   std::unique_ptr<OffscreenTarget> m_msaa;  ///< only while the settings ask for MSAA
   int m_maxSamples = 0;

@@ -10,14 +10,18 @@ add_library(lightlab_ui STATIC
   editor_files.cpp
   gizmo.cpp
   input_trickle.cpp
+  legends.cpp
+  light_sweep.cpp
   orbit_camera.cpp
   panels.cpp
+  presets.cpp
   probe.cpp
   session_recovery.cpp
+  split_view.cpp
   ui_map.cpp
   viewport_input.cpp
 )
 target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_ui
   PUBLIC lightlab_render PkgConfig::IMGUI glfw
-  PRIVATE lightlab_warnings nlohmann_json::nlohmann_json)
+  PRIVATE lightlab_warnings nlohmann_json::nlohmann_json lightlab_assets)

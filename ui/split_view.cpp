@@ -1,0 +1,153 @@
+#include "split_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lightlab {
+
+const char* splitModeLabel(SplitMode mode) {
+  switch (mode) {
+    case SplitMode::Off:
+      return "off";
+    case SplitMode::SideBySide:
+      return "side by side";
+    case SplitMode::Wipe:
+      return "A/B wipe";
+    case SplitMode::Difference:
+      return "difference |A - B|";
+  }
+  return "?";
+}
+
+const char* splitDifferenceLabel(SplitDifference difference) {
+  switch (difference) {
+    case SplitDifference::FaceVertex:
+      return "face vs vertex normals";
+    case SplitDifference::UniformAngle:
+      return "uniform vs angle weighting";
+    case SplitDifference::VertexFragment:
+      return "per-vertex vs per-fragment";
+    case SplitDifference::NormalMatrix:
+      return "world vs inverse-transpose";
+    case SplitDifference::Msaa:
+      return "MSAA off vs 4x";
+  }
+  return "?";
+}
+
+SplitPair splitPair(const Settings& current, SplitDifference difference) {
+  SplitPair p;
+  p.a = current;
+  switch (difference) {
+    case SplitDifference::FaceVertex:
+      if (p.a.normals.mode == NormalMode::File) p.a.normals.mode = NormalMode::Vertex;
+      p.b = p.a;
+      p.b.normals.mode = p.a.normals.mode == NormalMode::Face ? NormalMode::Vertex : NormalMode::Face;
+      break;
+    case SplitDifference::UniformAngle:
+      // Weights only matter to computed vertex normals.
+      p.a.normals.mode = NormalMode::Vertex;
+      if (p.a.normals.weighting != Weighting::Angle) p.a.normals.weighting = Weighting::Uniform;
+      p.b = p.a;
+      p.b.normals.weighting =
+          p.a.normals.weighting == Weighting::Angle ? Weighting::Uniform : Weighting::Angle;
+      break;
+    case SplitDifference::VertexFragment:
+      p.b = p.a;
+      p.b.shading = p.a.shading == Shading::Fragment ? Shading::Vertex : Shading::Fragment;
+      break;
+    case SplitDifference::NormalMatrix:
+      p.b = p.a;
+      p.b.normalMatrix = p.a.normalMatrix == NormalMatrixMode::World ? NormalMatrixMode::InverseTranspose
+                                                                     : NormalMatrixMode::World;
+      break;
+    case SplitDifference::Msaa:
+      p.b = p.a;
+      p.b.output.msaa = p.a.output.msaa > 1 ? 0 : 4;
+      break;
+  }
+  auto describe = [difference](const Settings& s) -> std::string {
+    switch (difference) {
+      case SplitDifference::FaceVertex:
+        return toString(s.normals.mode);
+      case SplitDifference::UniformAngle:
+        return toString(s.normals.weighting);
+      case SplitDifference::VertexFragment:
+        return toString(s.shading);
+      case SplitDifference::NormalMatrix:
+        return toString(s.normalMatrix);
+      case SplitDifference::Msaa:
+        return s.output.msaa > 1 ? std::to_string(s.output.msaa) + "x MSAA" : "no MSAA";
+    }
+    return "";
+  };
+  p.labelA = "A: " + describe(p.a);
+  p.labelB = "B: " + describe(p.b);
+  return p;
+}
+
+SplitLayout splitLayout(SplitMode mode, float wipe, int width) {
+  SplitLayout l;
+  width = std::max(width, 1);
+  if (mode == SplitMode::SideBySide) {
+    l.aRenderWidth = std::max(1, width / 2);
+    l.bRenderWidth = std::max(1, width - width / 2);
+    l.aShownWidth = l.aRenderWidth;
+    l.bX = l.aRenderWidth;
+    l.bShownWidth = l.bRenderWidth;
+    l.dividerX = l.aRenderWidth;
+    return l;
+  }
+  l.aRenderWidth = l.bRenderWidth = width;
+  if (mode == SplitMode::Off || mode == SplitMode::Difference) {
+    l.aShownWidth = width;
+    l.dividerX = width;
+    return l;
+  }
+  const int split = int(std::lround(double(std::clamp(wipe, 0.0f, 1.0f)) * width));
+  l.aShownWidth = split;
+  l.bX = l.bSourceX = split;
+  l.bShownWidth = width - split;
+  l.dividerX = split;
+  return l;
+}
+
+float sideBySideDistanceScale(float fovDeg, float fullAspect, float halfAspect) {
+  const double v = double(fovDeg) * 3.14159265358979 / 180.0;
+  auto limiting = [v](double aspect) {
+    const double h = 2.0 * std::atan(std::max(aspect, 1e-6) * std::tan(v / 2.0));
+    return std::min(v, h);
+  };
+  const double scale = std::sin(limiting(fullAspect) / 2.0) / std::sin(limiting(halfAspect) / 2.0);
+  return float(std::max(scale, 1.0));
+}
+
+float wipeFromMouse(float mouseX, float left, float width) {
+  if (!(width > 0.0f)) return 0.5f;
+  return std::clamp((mouseX - left) / width, 0.0f, 1.0f);
+}
+
+bool WipeDrag::handle(const InputEvent& e, float left, float width, float& wipe) {
+  if (e.kind == InputEvent::Button && e.button == kMouseLeft) {
+    if (e.action == InputAction::Press) {
+      const float divider = left + wipe * width;
+      if (std::fabs(float(e.x) - divider) <= kWipeGrab && float(e.x) >= left && float(e.x) <= left + width) {
+        m_dragging = true;
+        return true;
+      }
+      return false;
+    }
+    if (e.action == InputAction::Release && m_dragging) {
+      m_dragging = false;
+      wipe = wipeFromMouse(float(e.x), left, width);
+      return true;
+    }
+  }
+  if (e.kind == InputEvent::Move && m_dragging) {
+    wipe = wipeFromMouse(float(e.x), left, width);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace lightlab
