@@ -8,8 +8,10 @@ add_executable(ui_logic_test
   input_trickle_test.cpp
   editor_files_test.cpp
   orbit_camera_test.cpp
+  presets_test.cpp
   probe_test.cpp
   session_recovery_test.cpp
+  split_view_test.cpp
   undo_history_test.cpp
   viewport_input_test.cpp
   widget_ids_test.cpp
