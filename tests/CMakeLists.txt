@@ -35,6 +35,15 @@ foreach(src IN LISTS unit_tests)
   endif()
 endforeach()
 
+# The lessons headless: presets (ui/presets.cpp, pure) and the split view's composition
+# (app/split_renderer.cpp, GL only), built here without ImGui or a window.
+if(LIGHTLAB_BUILD_EDITOR)
+  lightlab_test(lessons_gl_test GL lessons/lessons_gl_test.cpp ${PROJECT_SOURCE_DIR}/ui/presets.cpp
+                ${PROJECT_SOURCE_DIR}/ui/split_view.cpp ${PROJECT_SOURCE_DIR}/app/split_renderer.cpp)
+  target_include_directories(lessons_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app)
+  target_link_libraries(lessons_gl_test PRIVATE lightlab_assets nlohmann_json::nlohmann_json)
+endif()
+
 # lightlab-render as a user runs it (exit codes, error lines, reproducing a shot from its PNG), then on
 # the corpus's invalid files; that part exits 77 (skipped) where the corpus is missing.
 add_test(NAME cli.lightlab_render
