@@ -189,6 +189,13 @@ std::vector<std::uint8_t> Editor::splitScreenshot(const Settings& s) {
 
 // Labels, the wipe's divider and the heat legend over the viewport.
 void Editor::lessonOverlay() {
+  if (UiMap::enabled()) {
+    const ViewportRect r = viewportRect();
+    char rect[96];
+    std::snprintf(rect, sizeof rect, "%.0f %.0f %.0f %.0f", double(r.origin.x), double(r.origin.y),
+                  double(r.size.x), double(r.size.y));
+    UiMap::value("viewportRect", rect);
+  }
   if (!m_split.active() || !m_splitRenderer) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const ViewportRect rect = viewportRect();

@@ -10,7 +10,7 @@ if(Python3_Interpreter_FOUND AND XVFB_EXECUTABLE AND XDOTOOL_EXECUTABLE AND IMPO
   set_tests_properties(editor_gui_test PROPERTIES TIMEOUT 180 LABELS gui)
   # Machine-speed input, every combo, a seeded 60 s monkey, crash recovery (gui_harness.py is shared).
   # Timeouts leave room for the sanitizer build, several times slower; the two long ones take turns.
-  foreach(test typing combo monkey recovery)
+  foreach(test typing combo monkey recovery lessons)
     add_test(NAME editor_${test}_test
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/editor_${test}_test.py $<TARGET_FILE:lightlab>
                      ${CMAKE_CURRENT_BINARY_DIR}/output_${test})
@@ -21,7 +21,7 @@ else()
   # Missing tools fail the test rather than skip it: a GUI test that did not run has not passed.
   message(WARNING "editor_gui_test cannot run: it needs python3, Xvfb, xdotool and ImageMagick's import "
                   "(scripts/lightlab.sh installs them)")
-  foreach(test gui typing combo monkey recovery)
+  foreach(test gui typing combo monkey recovery lessons)
     add_test(NAME editor_${test}_test COMMAND ${CMAKE_COMMAND} -E false)
   endforeach()
 endif()
