@@ -86,7 +86,7 @@ std::vector<float> bandEdges() {
 }
 
 glm::vec2 bandsLegend(ImDrawList* dl, glm::vec2 topLeft, const std::function<glm::vec3(int band)>& bandColor,
-                      const glm::vec3& terminatorColor) {
+                      const glm::vec3& unlitColor, const glm::vec3& terminatorColor) {
   const std::vector<float> edges = bandEdges();
   const float lineH = ImGui::GetTextLineHeight();
   const float pad = 6.0f, swatch = 14.0f;
@@ -95,7 +95,7 @@ glm::vec2 bandsLegend(ImDrawList* dl, glm::vec2 topLeft, const std::function<glm
   const float width = std::max(ImGui::CalcTextSize(title).x, swatch + 6.0f + labelW + 40.0f) + 2.0f * pad;
   const int bands = int(edges.size()) - 1;
   const float rowH = std::max(swatch, lineH) + 2.0f;
-  const float height = pad + lineH + 4.0f + rowH * float(bands + 1) + pad;
+  const float height = pad + lineH + 4.0f + rowH * float(bands + 2) + pad;
   const ImVec2 o(topLeft.x, topLeft.y);
   dl->AddRectFilled(o, ImVec2(o.x + width, o.y + height), kPanel, 4.0f);
   dl->AddText(ImVec2(o.x + pad, o.y + pad), kText, title);
@@ -108,6 +108,10 @@ glm::vec2 bandsLegend(ImDrawList* dl, glm::vec2 topLeft, const std::function<glm
                   double(edges[std::size_t(k) + 1]));
     dl->AddText(ImVec2(o.x + pad + swatch + 6.0f, y + (swatch - lineH) * 0.5f), kText, label);
   }
+  dl->AddRectFilled(ImVec2(o.x + pad, y), ImVec2(o.x + pad + swatch, y + swatch), toColor(unlitColor));
+  dl->AddRect(ImVec2(o.x + pad, y), ImVec2(o.x + pad + swatch, y + swatch), IM_COL32(120, 120, 120, 255));
+  dl->AddText(ImVec2(o.x + pad + swatch + 6.0f, y + (swatch - lineH) * 0.5f), kText, "unlit, N.L <= 0");
+  y += rowH;
   const float ly = y + swatch * 0.5f;
   dl->AddLine(ImVec2(o.x + pad, ly), ImVec2(o.x + pad + swatch, ly), toColor(terminatorColor), 2.0f);
   dl->AddText(ImVec2(o.x + pad + swatch + 6.0f, y + (swatch - lineH) * 0.5f), kText, "terminator, N.L = 0");

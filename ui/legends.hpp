@@ -25,8 +25,9 @@ glm::vec2 heatLegend(ImDrawList* dl, glm::vec2 topLeft, const DiffStats& stats);
 std::vector<float> bandEdges();
 
 /// The cosine bands' legend: ten swatches of bandColor(band index 0..9) labelled with their N.L range,
-/// and the terminator line (N.L = 0) in `terminatorColor`. Returns its size.
+/// the unlit side (N.L <= 0) in `unlitColor` and the terminator line (N.L = 0) in `terminatorColor`.
+/// Returns its size.
 glm::vec2 bandsLegend(ImDrawList* dl, glm::vec2 topLeft, const std::function<glm::vec3(int band)>& bandColor,
-                      const glm::vec3& terminatorColor);
+                      const glm::vec3& unlitColor, const glm::vec3& terminatorColor);
 
 }  // namespace lightlab
