@@ -101,9 +101,20 @@ def session(lightlab, out, size, check):
               white_column(side, mid, int(vy + 40), int(vy + vh - 60)) or
               white_column(side, mid - 1, int(vy + 40), int(vy + vh - 60)))
 
-        # F12 takes the split view as shown: the divider is in the PNG too.
+        # Loading the lesson was one undoable edit: one undo takes all of its settings back, redo brings
+        # back exactly the lesson's picture.
         editor.xdo("mousemove", int(vx + vw / 4), int(vy + vh / 2))
         time.sleep(0.2)
+        editor.xdo("key", "ctrl+z")
+        time.sleep(0.6)
+        undone = editor.grab("undone_%s.png" % size)
+        check("%s: one undo takes the lesson's settings back" % size, differing(side, undone, box) > 500)
+        editor.xdo("key", "ctrl+shift+z")
+        time.sleep(0.6)
+        redone = editor.grab("redone_%s.png" % size)
+        check("%s: redo gives the lesson's picture again" % size, differing(side, redone, box) == 0)
+
+        # F12 takes the split view as shown: the divider is in the PNG too.
         editor.xdo("key", "F12")
         shot = editor.wait_for(lambda: glob.glob(os.path.join(shots, "pyramid_0*.png")), "the screenshot")[0]
         time.sleep(0.5)
