@@ -66,6 +66,23 @@ class Editor(gui_harness.Editor):
         time.sleep(0.3)  # the click's frame, so the next map read sees the layout it left
         return where
 
+    def pick_lesson(self, lesson, loaded):
+        """Opens the lesson combo and picks `lesson` until `loaded()` holds: on a loaded machine a click can
+        land in the frame before the popup is laid out, and the combo closes without a choice."""
+        for _ in range(4):
+            self.click("lesson")
+            try:
+                self.wait_for(lambda: self.item("lesson:" + lesson), "the lesson menu", timeout=5)
+                self.click("lesson:" + lesson)
+                self.wait_for(loaded, "the lesson " + lesson, timeout=10)
+                return
+            except RuntimeError:
+                if not self.alive():
+                    raise
+                self.xdo("key", "Escape")
+                time.sleep(0.5)
+        raise RuntimeError("the lesson " + lesson + " did not load")
+
     def viewport(self):
         return [float(v) for v in self.wait_for(lambda: self.value("viewportRect"), "the viewport").split()]
 
@@ -89,9 +106,7 @@ def session(lightlab, out, size, check):
         box = (int(vx) + 4, int(vy) + 40, int(vx + vw) - 4, int(vy + vh) - 60)  # under the labels, over the message
 
         # A lesson: its model, settings, split view and one-line explanation.
-        editor.click("lesson")
-        editor.click("lesson:face_vs_vertex")
-        editor.wait_for(lambda: editor.value("splitMode") == "side by side", "the lesson's split view")
+        editor.pick_lesson("face_vs_vertex", lambda: editor.value("splitMode") == "side by side")
         check("%s: the lesson's explanation is shown" % size,
               "face normals" in (editor.value("lessonExplanation") or ""))
         time.sleep(0.5)
@@ -138,17 +153,23 @@ def session(lightlab, out, size, check):
 
         # The wipe, dragged from the middle to a quarter.
         editor.click("split:Wipe")
-        time.sleep(0.4)
+        editor.wait_for(lambda: editor.value("splitMode") == "A/B wipe", "the wipe again")
+        time.sleep(1.0)  # the frame that draws both sides whole is on screen before the drag
         y = int(vy + vh / 2)
-        editor.xdo("mousemove", mid, y)
-        time.sleep(0.2)
-        editor.xdo("mousedown", 1)
-        for k in range(1, 11):
-            editor.xdo("mousemove", int(mid - k * vw / 40), y)
-            time.sleep(0.03)
-        editor.xdo("mouseup", 1)
-        time.sleep(0.8)  # every move and the release taken
-        wipe = float(editor.value("splitWipe"))
+        for attempt in range(2):
+            editor.xdo("mousemove", mid, y)
+            time.sleep(0.4)
+            editor.xdo("mousedown", 1)
+            time.sleep(0.2)
+            for k in range(1, 11):
+                editor.xdo("mousemove", int(mid - k * vw / 40), y)
+                time.sleep(0.03)
+            editor.xdo("mouseup", 1)
+            time.sleep(0.8)  # every move and the release taken
+            wipe = float(editor.value("splitWipe"))
+            if wipe != 0.5:
+                break
+            print("note  %s: the first press on the divider did not grab it; once more" % size, flush=True)
         check("%s: the wipe follows the drag (%.3f)" % (size, wipe), abs(wipe - 0.25) < 0.03)
         time.sleep(0.4)
         wiped = editor.grab("wipe_%s.png" % size)
