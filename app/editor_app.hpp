@@ -6,21 +6,25 @@
 #include <vector>
 
 #include "accuracy_panel.hpp"
+#include "background_load.hpp"
 #include "camera.hpp"
 #include "commands.hpp"
 #include "dialogs.hpp"
 #include "edit_state.hpp"
 #include "editor_files.hpp"
+#include "frame_stats.hpp"
 #include "light_sweep.hpp"
 #include "offscreen.hpp"
 #include "orbit_camera.hpp"
 #include "panels.hpp"
 #include "probe.hpp"
+#include "probe_locator.hpp"
 #include "renderer.hpp"
 #include "session_recovery.hpp"
 #include "split_renderer.hpp"
 #include "split_view.hpp"
 #include "viewport_input.hpp"
+#include "viewport_view.hpp"
 
 namespace lightlab {
 
@@ -67,6 +71,9 @@ class Editor : public CommandHost {
   void updateFollowCamera();
   void updateProbe();
   void drawViewport();
+  /// The surface under window point `mouse` from the viewport's last image, ray-cast on the CPU only
+  /// where the image cannot tell (no cached targets, or the camera moved since it was drawn).
+  SurfaceHit pickAt(glm::vec2 mouse, bool needTriangle);
 
   // CommandHost: what the command table asks of the editor.
   void undo() override;
@@ -87,7 +94,20 @@ class Editor : public CommandHost {
   void quit() override { m_quit = true; }
 
   // File actions (editor_actions.cpp); failures become a message and leave the editor as it was.
+  /// Starts loading `source` on a worker thread (cancelling a load in flight); the current scene stays
+  /// until the new one is ready. False if it failed at once.
   bool loadModel(const std::string& source);
+  /// Loads on this thread (the built-in fallback at startup).
+  bool loadModelNow(const std::string& source);
+  /// The worker's news: progress, or the scene to upload and show, or why it failed.
+  void pollLoad();
+  void cancelLoad();
+  void prepareNextRenderer();
+  /// The renderers' counters since the editor started (replaced renderers included).
+  RenderCounters renderCounters() const;
+  void loadProgressWindow();
+  /// Shows a loaded scene: hands it to the renderer (which uploads at the next draw), frames it.
+  void adoptScene(std::unique_ptr<Scene> scene, const std::string& source);
   bool loadSettings(const std::string& path);
   bool saveSettings(const std::string& path);
   void exportModel(const std::string& path);
@@ -128,6 +148,9 @@ class Editor : public CommandHost {
 
   std::unique_ptr<Scene> m_scene;
   std::unique_ptr<Renderer> m_renderer;
+  /// The loading scene's renderer, its shaders built while the file loads; replaces m_renderer with it.
+  std::unique_ptr<Renderer> m_nextRenderer;
+  RenderCounters m_retiredCounters;  ///< what replaced renderers counted, so the stats line keeps adding
   Settings m_settings;
   OrbitCamera m_orbit;
   EditSession m_edits;
@@ -153,6 +176,7 @@ class Editor : public CommandHost {
   CameraSettings m_probeCamera;
   NormalSettings m_probeNormals;
   const Scene* m_probeScene = nullptr;
+  ProbeLocator m_locator;  ///< the probed triangle from the image's point, not a cast over every triangle
 
   // Accuracy & cost: measured on request, after the frame that shows "measuring..." is on screen.
   AccuracyPanelState m_accuracy;
@@ -166,8 +190,20 @@ class Editor : public CommandHost {
   std::chrono::steady_clock::time_point m_sweepLast;
   int m_preset = -1;  ///< the lesson last loaded, whose explanation the panel shows
 
-  std::unique_ptr<OffscreenTarget> m_msaa;  ///< only while the settings ask for MSAA
+  ViewportView m_view;
   int m_maxSamples = 0;
+  std::string m_msaaReported;  ///< the MSAA failure last said, so it is said once
+  EditorFrameCounters m_counters;
+  bool m_sceneDrawn = false;  ///< this frame drew the scene (else it was UI-only)
+
+  // The load in flight, and cancelled ones still finishing.
+  std::unique_ptr<BackgroundLoad> m_load;
+  LoadReaper m_reaper;
+  bool m_keepCameraOnLoad = false;  ///< the start-up setup names a camera: do not frame over it
+  std::chrono::steady_clock::time_point m_loadStart;
+  bool m_timeFirstPicture = false;  ///< report the time to the first picture after the next scene draw
+  double m_loadSeconds = 0.0;
+  double m_firstPictureMs = -1.0;  ///< of the last load, for the GUI tests
 
   std::chrono::steady_clock::time_point m_frameStart;
   double m_frameMs = 0.0, m_normalsMs = 0.0;

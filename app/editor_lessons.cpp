@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "band_colors.hpp"
 #include "editor_app.hpp"
 #include "editor_window.hpp"
 #include "gl.hpp"
@@ -199,9 +200,15 @@ void Editor::lessonOverlay() {
                   double(r.size.x), double(r.size.y));
     UiMap::value("viewportRect", rect);
   }
-  if (!m_split.active() || !m_splitRenderer) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const ViewportRect rect = viewportRect();
+  if (m_settings.view == ViewMode::Bands) {
+    // Top right, under the split view's labels.
+    bandsLegend(dl, {rect.origin.x + rect.size.x - 210.0f, rect.origin.y + 34.0f}, bandColor, kUnlitBandColor,
+                kTerminatorColor);
+    UiMap::value("bandsLegend", "shown");
+  }
+  if (!m_split.active() || !m_splitRenderer) return;
   const SplitPair& pair = m_splitRenderer->pair();
   const SplitLayout l = splitLayout(m_split.mode, m_split.wipe, int(rect.size.x));
   const float top = rect.origin.y + 8.0f, x0 = rect.origin.x;

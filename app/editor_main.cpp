@@ -1,8 +1,13 @@
 // lightlab: the interactive editor (GLFW + Dear ImGui) for the seed's ambient + diffuse light.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 
+#include "background_load.hpp"
 #include "editor_app.hpp"
 #include "editor_files.hpp"
 #include "editor_window.hpp"
@@ -34,6 +39,11 @@ int runEditor(const lightlab::EditorOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // One malloc arena, as lightlab-render has: the load worker's freed file buffers are then reusable by
+  // the GL thread's vertex streams instead of faulting in fresh pages (see render_main.cpp).
+  mallopt(M_ARENA_MAX, 1);
+#endif
   lightlab::EditorOptions options;
   CLI::App app{"LightLab editor: tune the seed's directional light (ambient + diffuse) on a model."};
   app.set_version_flag("--version", std::string("lightlab ") + LIGHTLAB_VERSION);
@@ -52,5 +62,12 @@ int main(int argc, char** argv) {
     std::cerr << "lightlab: error: --size: expected WxH, e.g. 1280x800 (got '" << size << "')\n";
     return 2;
   }
-  return runEditor(options);
+  const int rc = runEditor(options);
+  if (lightlab::BackgroundLoad::detachedWorkers() > 0) {
+    // A load that could not be cancelled is still running: end without static destructors under it
+    // (the settings, layout and recent files are written by now).
+    std::fflush(nullptr);
+    std::_Exit(rc);
+  }
+  return rc;
 }

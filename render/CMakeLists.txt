@@ -21,6 +21,9 @@ add_library(lightlab_render STATIC
   gltf/raw_json.cpp
   gltf/validation.cpp
   gltf/validation_data.cpp
+  gltf/validation_values.cpp
+  gltf/load_context.cpp
+  gltf/two_threads.cpp
   gltf/validation_structure.cpp
   normals.cpp
   normals/accumulate.cpp
@@ -31,7 +34,9 @@ add_library(lightlab_render STATIC
   normals/weld.cpp
   offscreen.cpp
   png_io.cpp
+  relight.cpp
   renderer.cpp
+  renderer_gpu.cpp
   scene.cpp
   quote.cpp
   scene_source.cpp

@@ -99,8 +99,8 @@ TEST_F(SweepGl, OneFrameSweepIsFrom) {
   EXPECT_EQ(readPng(r.files[1]).width, sheetLayout(1, 160, 90).width);
 }
 
-// A sweep changes only the light, so after the first frame every frame is a relight: one
-// rasterisation for the whole sweep and N - 1 relight passes.
+// A sweep changes only the light, so only the first frame passes over the geometry (into the renderer's
+// cached targets); every frame, the first included, is shaded by one full-screen relight pass.
 TEST_F(SweepGl, OnlyTheFirstFrameRasterises) {
   const Scene scene = loadScene("builtin:sphere:2000");
   Renderer renderer;
@@ -113,7 +113,7 @@ TEST_F(SweepGl, OnlyTheFirstFrameRasterises) {
     GTEST_SKIP() << "the renderer does not count its passes yet (RenderCounters)";
   EXPECT_EQ(after.frames - before.frames, 6u);
   EXPECT_EQ(after.rasterizations - before.rasterizations, 1u);
-  EXPECT_EQ(after.relightPasses - before.relightPasses, 5u);
+  EXPECT_EQ(after.relightPasses - before.relightPasses, 6u);
   EXPECT_LE(after.normalRecomputes - before.normalRecomputes, 1u);
 }
 

@@ -8,6 +8,8 @@ add_library(lightlab_ui STATIC
   dialogs.cpp
   edit_state.cpp
   editor_files.cpp
+  frame_stats.cpp
+  probe_locator.cpp
   gizmo.cpp
   input_trickle.cpp
   legends.cpp

@@ -1,0 +1,169 @@
+#include "background_load.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace lightlab {
+
+namespace {
+std::atomic<int> g_detached{0};
+constexpr auto kJoinWait = std::chrono::seconds(1);
+}  // namespace
+
+struct BackgroundLoad::Shared {
+  std::string source;
+  std::atomic<State> state{State::Running};
+  std::atomic<bool> cancel{false}, finished{false}, parsed{false}, detached{false};
+  std::atomic<float> fraction{0.0f};
+  std::mutex mutex;  // guards the strings, the scene, the needs and the time
+  std::string stage = "reading", error;
+  std::unique_ptr<Scene> scene;
+  std::vector<ShadingNeeds> needs;
+  double seconds = 0.0;
+  std::mutex wakeMutex;  // guards wake, which the owner clears when it lets the worker go
+  std::function<void()> wake;
+
+  void notify() {
+    std::lock_guard<std::mutex> lock(wakeMutex);
+    if (wake) wake();
+  }
+};
+
+BackgroundLoad::BackgroundLoad(std::string source, LoadOptions options, std::function<void()> wake)
+    : m_source(source), m_shared(std::make_shared<Shared>()) {
+  m_shared->source = std::move(source);
+  m_shared->wake = std::move(wake);
+  m_thread = std::thread(
+      [shared = m_shared, options = std::move(options)]() mutable { run(shared, std::move(options)); });
+}
+
+BackgroundLoad::~BackgroundLoad() {
+  cancel();
+  const auto deadline = std::chrono::steady_clock::now() + kJoinWait;
+  while (!m_shared->finished && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  if (!m_thread.joinable()) return;
+  if (m_shared->finished) {
+    m_thread.join();
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(m_shared->wakeMutex);
+    m_shared->wake = nullptr;  // the window it woke is going away
+  }
+  ++g_detached;
+  m_shared->detached = true;
+  m_thread.detach();
+}
+
+int BackgroundLoad::detachedWorkers() {
+  return g_detached.load();
+}
+
+void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions options) {
+  Shared& s = *shared;
+  const auto start = std::chrono::steady_clock::now();
+  options.cancel = &s.cancel;
+  // Progress wakes the UI only when the bar would move a visible step, not on every report.
+  float lastWoken = -1.0f;
+  options.onProgress = [&s, &lastWoken](float fraction, const char* stage) {
+    {
+      std::lock_guard<std::mutex> lock(s.mutex);
+      s.stage = stage ? stage : "";
+    }
+    s.fraction = std::clamp(fraction, 0.0f, 1.0f);
+    if (fraction - lastWoken >= 0.01f) {
+      lastWoken = fraction;
+      s.notify();
+    }
+  };
+  options.onParsed = [&s](const std::vector<ShadingNeeds>& needs) {
+    {
+      std::lock_guard<std::mutex> lock(s.mutex);
+      s.needs = needs;
+    }
+    s.parsed = true;
+    s.notify();
+  };
+  State result = State::Done;
+  try {
+    auto scene = std::make_unique<Scene>(loadScene(s.source, options));
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.scene = std::move(scene);
+  } catch (const LoadCancelled&) {
+    result = State::Cancelled;
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.error = e.what();
+    result = State::Failed;
+  }
+  {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  // A cancel that came too late for the loader to notice still wins.
+  State running = State::Running;
+  s.state.compare_exchange_strong(running, result);
+  s.notify();
+  if (s.detached) --g_detached;
+  s.finished = true;  // last: the owner may join or drop its share from here on
+}
+
+BackgroundLoad::State BackgroundLoad::state() const {
+  return m_shared->state.load();
+}
+
+float BackgroundLoad::fraction() const {
+  return m_shared->fraction.load();
+}
+
+bool BackgroundLoad::finished() const {
+  return m_shared->finished.load();
+}
+
+std::string BackgroundLoad::stage() const {
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return m_shared->stage;
+}
+
+void BackgroundLoad::cancel() {
+  m_shared->cancel = true;
+  State running = State::Running;
+  m_shared->state.compare_exchange_strong(running, State::Cancelled);
+}
+
+std::unique_ptr<Scene> BackgroundLoad::takeScene() {
+  if (m_shared->state.load() != State::Done) return nullptr;
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return std::move(m_shared->scene);
+}
+
+std::string BackgroundLoad::error() const {
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return m_shared->error;
+}
+
+double BackgroundLoad::seconds() const {
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return m_shared->seconds;
+}
+
+bool BackgroundLoad::takeShadingNeeds(std::vector<ShadingNeeds>& needs) {
+  if (!m_shared->parsed.exchange(false)) return false;
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  needs = std::move(m_shared->needs);
+  return true;
+}
+
+void LoadReaper::add(std::unique_ptr<BackgroundLoad> load) {
+  if (load) m_loads.push_back(std::move(load));
+  reap();
+}
+
+void LoadReaper::reap() {
+  m_loads.erase(std::remove_if(m_loads.begin(), m_loads.end(),
+                               [](const std::unique_ptr<BackgroundLoad>& l) { return l->finished(); }),
+                m_loads.end());
+}
+
+}  // namespace lightlab
