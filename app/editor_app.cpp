@@ -65,6 +65,7 @@ void Editor::frame() {
   updateUiScale();
   const Settings before = m_settings;
   processInput();
+  advanceSweep();
   buildUi();
   updateFollowCamera();
   m_settings.camera = m_orbit.toSettings();
@@ -95,7 +96,8 @@ void Editor::afterPresent() {
   pollAccuracy();
   // One undo step per finished edit: commit only once no widget or gizmo drag is in progress.
   if (m_edits.endFrame(m_settings, m_lightUi.followCamera,
-                       ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive))
+                       ImGui::IsAnyItemActive() || m_input.gizmo().dragging() || m_lightUi.xyzWasActive ||
+                           m_sweep.playing() || m_split.drag.dragging()))
     autosave();
   UiMap::endFrame();
   m_frameMs =
@@ -133,7 +135,7 @@ void Editor::processInput() {
   for (const InputEvent& e : events) {
     if (pinClick(e)) continue;
     if (e.kind != InputEvent::Key) {
-      m_input.handle(e, viewport);
+      if (!splitTakesEvent(e)) m_input.handle(e, viewport);
     } else if (!io.WantCaptureKeyboard && dispatchKey(commands, e)) {
       // Each key press is its own undo step, even when several arrive within one frame.
       if (!m_input.dragging() && !ImGui::IsAnyItemActive()) commitEdit();
@@ -185,9 +187,26 @@ void Editor::drawViewport() {
   const glm::ivec2 size = viewportPixels();
   const int samples = m_settings.output.msaa <= 1 ? 0 : std::min(m_settings.output.msaa, m_maxSamples);
   m_sceneDrawn = false;
+  if (!m_split.active()) m_splitRenderer.reset();
   try {
     Settings s = m_settings;
     s.output.background.a = 1.0f;
+    if (m_split.active() && m_scene) {
+      // Both sides draw through the renderers into the split view's own targets, replacing the cached
+      // targets the single view's image was drawn with.
+      m_view.invalidate();
+      const glm::ivec2 window = m_window.framebufferSize();
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, window.x, window.y);
+      glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      const int before =
+          m_splitRenderer ? m_splitRenderer->counts().aRenders + m_splitRenderer->counts().bRenders : 0;
+      drawSplitViewport(s, size);
+      m_sceneDrawn = m_splitRenderer->counts().aRenders + m_splitRenderer->counts().bRenders != before;
+      if (m_sceneDrawn) ++m_counters.sceneDraws;
+      return;
+    }
     m_sceneDrawn = m_view.update(*m_renderer, s, size, samples);
     if (m_sceneDrawn) {
       ++m_counters.sceneDraws;
@@ -249,6 +268,7 @@ void Editor::buildUi() {
 
   errorMapOverlay();
   viewportOverlay();
+  lessonOverlay();
   dialogs();
   helpWindow(&m_windows.help);
   accuracyWindow();
@@ -260,7 +280,8 @@ void Editor::buildUi() {
 
 // The gizmo over the scene (and the probe's ring), under every window.
 void Editor::viewportOverlay() {
-  if (!m_scene) return;
+  // Side by side, the halves have cameras of their own: the gizmo would point at neither.
+  if (!m_scene || m_split.mode == SplitMode::SideBySide) return;
   const CameraMatrices cam = camera();
   const ViewportRect rect = viewportRect();
   const GizmoLayout layout =
@@ -331,6 +352,7 @@ void Editor::sidebar() {
     lightPanel(m_settings, m_lightUi, viewRot);
   if (ImGui::CollapsingHeader("Normals", ImGuiTreeNodeFlags_DefaultOpen)) normalsPanel(m_settings);
   if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen)) shadingPanel(m_settings);
+  if (ImGui::CollapsingHeader("Lessons, split view, sweep", ImGuiTreeNodeFlags_DefaultOpen)) lessonsPanel();
   if (ImGui::CollapsingHeader("Pixel probe")) {
     ImGui::Checkbox("Probe the pixel under the mouse (P)", &m_windows.probe);
   }

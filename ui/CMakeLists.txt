@@ -17,12 +17,16 @@ add_library(lightlab_ui STATIC
   error_map.cpp
   gizmo.cpp
   input_trickle.cpp
+  legends.cpp
+  light_sweep.cpp
   orbit_camera.cpp
   panels.cpp
+  presets.cpp
   probe.cpp
   probe_panel.cpp
   probe_pins.cpp
   session_recovery.cpp
+  split_view.cpp
   ui_map.cpp
   ui_scale.cpp
   viewport_input.cpp
@@ -30,4 +34,4 @@ add_library(lightlab_ui STATIC
 target_include_directories(lightlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightlab_ui
   PUBLIC lightlab_render PkgConfig::IMGUI glfw
-  PRIVATE lightlab_warnings nlohmann_json::nlohmann_json)
+  PRIVATE lightlab_warnings nlohmann_json::nlohmann_json lightlab_assets)

@@ -335,6 +335,8 @@ bool shadingPanel(Settings& settings) {
       "What the pixels show: the seed's sum, one of its two terms, the raw cosine as grey, or the "
       "normal as a colour, or the cosine in bands of 0.1 with the terminator (N.L = 0) as a red line. "
       "Keys 1-5, V cycles.");
+  changed |= ImGui::Checkbox("Wireframe overlay", &settings.wireframe);
+  UiMap::item("Wireframe overlay");
   // 16 is only reachable from a settings file; it is listed when in use so the combo shows it.
   static const int samples[] = {0, 2, 4, 8, 16};
   const int msaa = settings.output.msaa <= 1 ? 0 : settings.output.msaa;

@@ -14,11 +14,13 @@ add_executable(ui_logic_test
   gizmo_ring_test.cpp
   file_listing_test.cpp
   orbit_camera_test.cpp
+  presets_test.cpp
   probe_locator_test.cpp
   probe_test.cpp
   probe_pins_test.cpp
   session_recovery_test.cpp
   ui_scale_test.cpp
+  split_view_test.cpp
   undo_history_test.cpp
   viewport_input_test.cpp
   widget_ids_test.cpp
