@@ -35,9 +35,10 @@ namespace {
 
 // SIGINT/SIGTERM end the loop normally, so imgui.ini and the recent files are still written.
 volatile std::sig_atomic_t g_stopRequested = 0;
+volatile std::sig_atomic_t g_glfwUp = 0;  // glfwPostEmptyEvent needs an initialised GLFW
 extern "C" void requestStop(int) {
   g_stopRequested = 1;
-  glfwPostEmptyEvent();
+  if (g_glfwUp) glfwPostEmptyEvent();
 }
 
 }  // namespace
@@ -45,6 +46,10 @@ extern "C" void requestStop(int) {
 // ---- set-up and teardown ------------------------------------------------------------------------
 
 bool EditorWindow::open(int width, int height, const std::string& iniPath) {
+  // First: a SIGTERM while the window and GL come up (seconds on a loaded machine) ends the loop at its
+  // first turn instead of killing the process.
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
   glfwSetErrorCallback(
       [](int code, const char* text) { std::cerr << "lightlab: GLFW " << code << ": " << text << "\n"; });
   if (!glfwInit()) {
@@ -53,6 +58,7 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
     return false;
   }
   m_glfwReady = true;
+  g_glfwUp = 1;
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -96,8 +102,6 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
   glfwSetWindowRefreshCallback(m_window, onRefresh);
   glfwSetFramebufferSizeCallback(m_window, onFramebufferSize);
   glfwSetMonitorCallback(ImGui_ImplGlfw_MonitorCallback);
-  std::signal(SIGINT, requestStop);
-  std::signal(SIGTERM, requestStop);
   return true;
 }
 
@@ -109,7 +113,10 @@ EditorWindow::~EditorWindow() {
     ImGui::DestroyContext();
   }
   if (m_window) glfwDestroyWindow(m_window);
-  if (m_glfwReady) glfwTerminate();
+  if (m_glfwReady) {
+    g_glfwUp = 0;
+    glfwTerminate();
+  }
 }
 
 // ---- the frame ----------------------------------------------------------------------------------
