@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "atomic_file.hpp"
+#include "default_light.hpp"
 #include "editor_app.hpp"
 #include "editor_window.hpp"
 #include "error.hpp"
@@ -89,6 +90,8 @@ bool Editor::loadModel(const std::string& source) {
     addRecent(source);
     m_window.setTitle("LightLab - " + source);
     std::string note = "Opened " + source + " (" + std::to_string(m_scene->triangleCount()) + " triangles)";
+    if (const std::string light = applyInitialLight(*m_scene, m_settings.light); !light.empty())
+      note += "; " + light;
     for (const std::string& w : m_scene->warnings) {
       std::cerr << "lightlab: warning: " << w << "\n";
       note += "\nwarning: " + w;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <iostream>
 #include <memory>
@@ -21,6 +22,7 @@
 
 #include "accuracy.hpp"
 #include "atomic_file.hpp"
+#include "default_light.hpp"
 #include "error.hpp"
 #include "gltf_export.hpp"
 #include "headless_context.hpp"
@@ -207,6 +209,9 @@ struct Job {
   LoadOptions loadOptions;
   bool stats = false, accuracy = false;
   std::size_t tilePixels = kDefaultTilePixels;
+  // Set when neither --light-dir nor --settings gave a light: re-applies the light flags that were given
+  // over the light the scene starts with (default_light.hpp).
+  std::function<void(Settings&)> lightFlags;
 };
 
 // The last guard: whatever reaches here, the error stays one line.
@@ -216,7 +221,7 @@ int fail(const std::string& message, int code) {
 }
 
 // Loads, renders (in tiles) and writes the job's outputs; the exit code.
-int renderJob(const Job& job, const Settings& settings, Clock::time_point processStart) {
+int renderJob(const Job& job, Settings settings, Clock::time_point processStart) {
   std::map<std::string, double> ms;
   try {
     // The model loads on the other core while this one creates the context, the target and the shaders.
@@ -242,6 +247,11 @@ int renderJob(const Job& job, const Settings& settings, Clock::time_point proces
     ms["load_wait"] = msSince(start);
     for (const std::string& w : scene.warnings)
       std::cerr << "lightlab-render: warning: " << printable(job.model) << ": " << oneLine(w) << "\n";
+    if (job.lightFlags) {
+      const std::string note = applyInitialLight(scene, settings.light);
+      job.lightFlags(settings);
+      if (!note.empty()) std::cerr << "lightlab-render: " << oneLine(note) << "\n";
+    }
     renderer.setScene(&scene);
     // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
     const TiledStats ts = renderPngInTiles(renderer, settings, tiles, job.output);
@@ -368,6 +378,16 @@ int main(int argc, char** argv) {
     if (!given(option)) continue;
     copyField(*field, cli, settings);
     if (field->alsoOnFlag) field->alsoOnFlag(settings);
+  }
+  const bool lightGiven = std::any_of(settingOptions.begin(), settingOptions.end(), [&](const auto& f) {
+    return std::string(f.first->path) == "light.direction" && given(f.second);
+  });
+  if (settingsFile.empty() && !lightGiven) {
+    job.lightFlags = [&settingOptions, &cli](Settings& s) {
+      for (const auto& [field, option] : settingOptions)
+        if (option->count() > 0 && std::string(field->path).rfind("light.", 0) == 0)
+          copyField(*field, cli, s);
+    };
   }
   try {
     validateSettings(settings, "command line");

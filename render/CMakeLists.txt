@@ -6,6 +6,7 @@ add_library(lightlab_render STATIC
   atomic_file.cpp
   builtin_models.cpp
   camera.cpp
+  default_light.cpp
   gltf_export.cpp
   gltf_loader.cpp
   gltf/accessors.cpp
@@ -16,6 +17,7 @@ add_library(lightlab_render STATIC
   gltf/file_access.cpp
   gltf/image_codecs.cpp
   gltf/image_decoding.cpp
+  gltf/lights.cpp
   gltf/primitive_conversion.cpp
   gltf/raw_json.cpp
   gltf/validation.cpp

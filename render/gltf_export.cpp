@@ -231,9 +231,17 @@ int addLight(tinygltf::Model& m, const Settings& settings, const glm::dvec3& dir
   light.name = "LightLab directional light";
   light.type = "directional";
   light.color = color3(settings.light.color);
-  light.intensity = shortest(settings.light.diffuseIntensity);
+  light.intensity = diffuseToLux(settings.light.diffuseIntensity);
+  // LightLab's own values, each float's shortest decimal form, so reading them back is exact.
+  const DirectionalLight& l = settings.light;
+  tinygltf::Value::Object exact;
+  exact["direction"] = toValue(nlohmann::json(color3(l.direction)));  // as set, not normalized
+  exact["color"] = toValue(nlohmann::json(color3(l.color)));
+  exact["ambientIntensity"] = tinygltf::Value(shortest(l.ambientIntensity));
+  exact["diffuseIntensity"] = tinygltf::Value(shortest(l.diffuseIntensity));
   tinygltf::Value::Object extras;
   extras["ambientIntensity"] = tinygltf::Value(shortest(settings.light.ambientIntensity));
+  extras["lightlabLight"] = tinygltf::Value(std::move(exact));
   extras["lightlab"] = toValue(nlohmann::json::parse(settingsToJson(settings)));
   light.extras = tinygltf::Value(std::move(extras));
   m.lights.push_back(std::move(light));

@@ -20,6 +20,7 @@
 #include "gltf/conversion.hpp"
 #include "gltf/file_access.hpp"
 #include "gltf/image_decoding.hpp"
+#include "gltf/lights.hpp"
 #include "gltf/validation.hpp"
 
 namespace lightlab {
@@ -109,6 +110,7 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   needBytes += cost.bytes();
   gltf::checkBudget(path, cost, options.budget);
   gltf::convertModel(path, std::move(validated), std::move(images.images), scene);
+  gltf::importLights(model, scene);
   scene.bounds = computeWorldBounds(scene);
   if (scene.triangleCount() == 0) scene.warnings.push_back("the scene has no triangles to draw");
   return scene;

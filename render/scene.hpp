@@ -4,8 +4,11 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "settings.hpp"
 
 namespace lightlab {
 
@@ -83,6 +86,13 @@ struct Bounds {
   }
 };
 
+/// A directional light the file carries (KHR_lights_punctual), in LightLab's terms.
+struct FileLight {
+  std::string name;        ///< the light's name, or "light N" when it has none
+  DirectionalLight light;  ///< direction from its node's world -Z; intensity mapped back from lux
+  bool exact = false;      ///< LightLab's own values came from the light's extras
+};
+
 /// What a model file (or a built-in) becomes: everything the renderer needs, nothing of glTF's.
 struct Scene {
   std::string source;  ///< the path or builtin:NAME it came from
@@ -90,8 +100,9 @@ struct Scene {
   std::vector<MeshInstance> instances;
   std::vector<Material> materials;
   std::vector<Image> images;
-  std::vector<std::string> warnings;  ///< things skipped or repaired while loading
-  Bounds bounds;                      ///< world-space bounds of all instances
+  std::vector<std::string> warnings;   ///< things skipped or repaired while loading
+  Bounds bounds;                       ///< world-space bounds of all instances
+  std::optional<FileLight> fileLight;  ///< the default scene's first directional light, if any
   std::size_t triangleCount() const;
 };
 

@@ -171,7 +171,7 @@ void expectLight(const tinygltf::Model& m) {
   ASSERT_EQ(m.lights.size(), 1u);
   const tinygltf::Light& l = m.lights[0];
   EXPECT_EQ(l.type, "directional");
-  EXPECT_EQ(float(l.intensity), 0.7f);
+  EXPECT_NEAR(l.intensity, 0.7 * 683.0 * 3.14159265358979, 1e-3);  // diffuse x pi W/m^2 x 683 lm/W
   ASSERT_EQ(l.color.size(), 3u);
   EXPECT_NEAR(l.color[1], 0.9, 1e-6);
   ASSERT_TRUE(l.extras.Has("ambientIntensity"));
