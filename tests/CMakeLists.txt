@@ -45,6 +45,13 @@ add_test(NAME cli.lightlab_render_corpus
                  ${LIGHTLAB_CORPUS_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_corpus_work)
 set_tests_properties(cli.lightlab_render_corpus PROPERTIES SKIP_RETURN_CODE 77)
 
+# The glTF export read back by real clients (three.js's GLTFLoader in Node, the Khronos glTF-Validator),
+# npm-installed once into the build tree; skipped (77) where npm cannot reach its registry.
+add_test(NAME export.gltf_clients
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/export_client_test.sh $<TARGET_FILE:lightlab-render>
+                 ${CMAKE_CURRENT_BINARY_DIR}/export_work ${CMAKE_CURRENT_BINARY_DIR}/npm_cache)
+set_tests_properties(export.gltf_clients PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 # The layout rules (include directions, no include cycle, file and function lengths) on the source tree.
 add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py
