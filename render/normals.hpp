@@ -66,10 +66,54 @@ std::vector<std::uint32_t> weldMap(const std::vector<glm::vec3>& positions);
 /// (welded and creased as asked). Vertex order is kept for File and Vertex without crease.
 ShadedMesh buildShadedMesh(const Mesh& mesh, const NormalSettings& settings);
 
-/// World-space line segments (pairs of points) showing the normals of `shaded` placed by `world`: one
-/// per vertex, or one per triangle from its centroid when shaded.mode is Face. Each arrow is `length`
-/// long in world units, its direction the normal taken through `normalMatrix`.
+/// One normal arrow in world space, from its foot on the surface to its tip.
+struct NormalArrow {
+  glm::vec3 base;
+  glm::vec3 tip;
+};
+
+/// The arrows' default length, in mean edge lengths between the drawn arrows' feet.
+inline constexpr double kArrowEdgeLengths = 1.5;
+/// The share of an arrow's length its head takes, and how many shaft widths wide the head is.
+inline constexpr float kArrowHeadLength = 0.3f;
+inline constexpr float kArrowHeadWidths = 3.0f;
+
+/// The mean length of the triangles' edges of `mesh` placed by `world` (each triangle's three edges,
+/// so an edge shared by two triangles counts twice); 0 for a mesh without triangles.
+double meanEdgeLength(const Mesh& mesh, const glm::mat4& world);
+
+/// The world-space area of the triangles of `mesh` placed by `world`.
+double surfaceArea(const Mesh& mesh, const glm::mat4& world);
+
+/// The density limit as a stride: every k-th vertex (or face) so that at most maxArrows of `candidates`
+/// remain; 1 when maxArrows is 0 (no limit) or not reached.
+std::size_t arrowStride(std::size_t candidates, int maxArrows);
+
+/// The density limit spread over the surface: keeps one arrow per cell of a world-space grid whose
+/// cells (first sqrt(area / maxArrows) wide, widened until few enough cells hold a foot) are about the
+/// spacing maxArrows feet would have on `area`, then every k-th if more than maxArrows remain. A plain
+/// stride along the vertex order would pick rows and spirals of a regular mesh. No limit when 0.
+std::vector<NormalArrow> spreadArrows(const std::vector<NormalArrow>& arrows, int maxArrows, double area);
+
+/// The automatic arrow length: kArrowEdgeLengths mean edge lengths between the drawn arrows' feet,
+/// which stand about sqrt(thinning) edges apart when one in `thinning` candidates gets an arrow.
+double autoArrowLength(double meanEdge, double thinning);
+
+/// The arrows showing the normals of `shaded` placed by `world`: every stride-th vertex, or every stride-th
+/// triangle from its centroid when shaded.mode is Face. Each is `length` long in world units along the normal
+/// taken through `normalMatrix`.
+std::vector<NormalArrow> normalArrows(const ShadedMesh& shaded, const glm::mat4& world,
+                                      const glm::mat3& normalMatrix, float length, std::size_t stride = 1);
+
+/// World-space line segments (pairs of points) of normalArrows with stride 1: the 1-pixel lines.
 std::vector<glm::vec3> normalArrowLines(const ShadedMesh& shaded, const glm::mat4& world,
                                         const glm::mat3& normalMatrix, float length);
+
+/// The arrows as screen-facing triangles, positions in normalized device coordinates for a viewport of
+/// viewportPx pixels under viewProj: a shaft widthPx wide and, when `heads`, a head kArrowHeadWidths
+/// wider over the last kArrowHeadLength of the arrow. An arrow seen end-on is a square head-wide dot;
+/// an arrow with an end behind the eye is left out.
+std::vector<glm::vec3> arrowTriangles(const std::vector<NormalArrow>& arrows, const glm::mat4& viewProj,
+                                      const glm::vec2& viewportPx, float widthPx, bool heads);
 
 }  // namespace lightlab

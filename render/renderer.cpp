@@ -113,10 +113,24 @@ struct LightingProgram {
 
 struct ArrowKey {
   bool valid = false;
-  float length = 0.0f;
+  float length = 0.0f;  // the setting: 0 is automatic
+  int maxArrows = 0;
   NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
   bool operator==(const ArrowKey& o) const {
-    return valid == o.valid && length == o.length && normalMatrix == o.normalMatrix;
+    return valid == o.valid && length == o.length && maxArrows == o.maxArrows &&
+           normalMatrix == o.normalMatrix;
+  }
+};
+
+// What the arrows' screen-facing triangles were last built for.
+struct ArrowView {
+  glm::mat4 viewProj{0.0f};
+  glm::vec4 viewport{0.0f};
+  float widthPx = 0.0f;
+  bool heads = false, lines = false;
+  bool operator==(const ArrowView& o) const {
+    return viewProj == o.viewProj && viewport == o.viewport && widthPx == o.widthPx && heads == o.heads &&
+           lines == o.lines;
   }
 };
 
@@ -160,6 +174,8 @@ struct Renderer::Impl {
   gl::Buffer arrowBuffer;
   GLsizei arrowVertices = 0;
   ArrowKey arrowKey;
+  std::vector<NormalArrow> arrows;  // world space, rebuilt when arrowKey changes
+  ArrowView arrowView;              // the uploaded triangles (or lines) are for this view
 
   LightingProgram& program(const Variant& v, RenderStats& stats) {
     LightingProgram& slot = programs[v.key()];
@@ -425,35 +441,75 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   m_stats.drawMs = msSince(drawStart) - m_stats.uploadMs - m_stats.normalsMs;
 }
 
+// Over 80 lines: the arrows' two caches (world-space arrows per mesh and settings, screen-facing
+// triangles per view) and their one draw read best together.
 void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
   Impl& impl = *m_impl;
-  const ArrowKey key{true, settings.arrows.length * m_scene->bounds.radius(), settings.normalMatrix};
+  const ArrowSettings& as = settings.arrows;
+  const ArrowKey key{true, as.length, as.maxArrows, settings.normalMatrix};
   if (!(impl.arrowKey == key)) {
     const auto start = Clock::now();
-    std::vector<glm::vec3> lines;
+    // Every arrow first, then the limit over the whole scene, spread over its surface.
+    std::vector<NormalArrow> all;
+    double edgeSum = 0.0, triangles = 0.0, area = 0.0;
     for (const MeshInstance& instance : m_scene->instances) {
       const ShadedMesh& s = shadedMesh(instance.mesh, settings.normals);
-      const std::vector<glm::vec3> part = normalArrowLines(
-          s, instance.world, normalMatrix(instance.world, settings.normalMatrix), key.length);
-      lines.insert(lines.end(), part.begin(), part.end());
+      const std::vector<NormalArrow> part =
+          normalArrows(s, instance.world, normalMatrix(instance.world, settings.normalMatrix), 1.0f);
+      all.insert(all.end(), part.begin(), part.end());
+      const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
+      area += surfaceArea(mesh, instance.world);
+      if (as.length > 0.0f) continue;
+      edgeSum += meanEdgeLength(mesh, instance.world) * double(mesh.triangleCount());
+      triangles += double(mesh.triangleCount());
+    }
+    impl.arrows = spreadArrows(all, as.maxArrows, area);
+    const double thinning = impl.arrows.empty() ? 1.0 : double(all.size()) / double(impl.arrows.size());
+    const float length = as.length > 0.0f  ? as.length * m_scene->bounds.radius()
+                         : triangles > 0.0 ? float(autoArrowLength(edgeSum / triangles, thinning))
+                                           : 0.1f * m_scene->bounds.radius();
+    for (NormalArrow& a : impl.arrows) a.tip = a.base + (a.tip - a.base) * length;  // unit until now
+    impl.arrowKey = key;
+    impl.arrowView = {};
+    m_stats.uploadMs += msSince(start);
+  }
+  // Width 1 without heads keeps the plain GL lines (world space, uploaded once); anything else is
+  // triangles facing the screen, rebuilt when the view changes.
+  GLint vp[4] = {0, 0, 1, 1};
+  glGetIntegerv(GL_VIEWPORT, vp);
+  const bool lines = as.widthPx <= 1.0f && !as.heads;
+  const ArrowView view{lines ? glm::mat4(0.0f) : viewProj,
+                       lines ? glm::vec4(0.0f) : glm::vec4(vp[0], vp[1], vp[2], vp[3]), as.widthPx, as.heads,
+                       lines};
+  if (!(impl.arrowView == view)) {
+    std::vector<glm::vec3> points;
+    if (lines) {
+      points.reserve(2 * impl.arrows.size());
+      for (const NormalArrow& a : impl.arrows) points.insert(points.end(), {a.base, a.tip});
+    } else {
+      points =
+          arrowTriangles(impl.arrows, viewProj, glm::vec2(float(vp[2]), float(vp[3])), as.widthPx, as.heads);
     }
     glBindVertexArray(impl.arrowVao.id());
     glBindBuffer(GL_ARRAY_BUFFER, impl.arrowBuffer.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(glm::vec3)), lines.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size() * sizeof(glm::vec3)), points.data(),
+                 GL_STREAM_DRAW);
     glEnableVertexAttribArray(kPosition);
     glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    impl.arrowVertices = GLsizei(lines.size());
-    impl.arrowKey = key;
-    m_stats.uploadMs += msSince(start);
+    impl.arrowVertices = GLsizei(points.size());
+    impl.arrowView = view;
   }
   ShaderProgram& p = impl.linesProgram();
   p.use();
-  glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
-  glUniform4f(p.uniform("gColor"), settings.arrows.color.r, settings.arrows.color.g, settings.arrows.color.b,
-              1.0f);
+  const glm::mat4 toClip = lines ? viewProj : glm::mat4(1.0f);  // the triangles are in NDC already
+  glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(toClip));
+  glUniform4f(p.uniform("gColor"), as.color.r, as.color.g, as.color.b, 1.0f);
+  const GLboolean culled = glIsEnabled(GL_CULL_FACE);
+  glDisable(GL_CULL_FACE);  // a quad's winding follows the arrow's screen direction
   glBindVertexArray(impl.arrowVao.id());
-  glDrawArrays(GL_LINES, 0, impl.arrowVertices);
+  glDrawArrays(lines ? GL_LINES : GL_TRIANGLES, 0, impl.arrowVertices);
   glBindVertexArray(0);
+  if (culled) glEnable(GL_CULL_FACE);
 }
 
 SurfaceSample Renderer::sampleSurface(int, int) const {

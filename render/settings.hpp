@@ -4,8 +4,6 @@
 #include <glm/glm.hpp>
 #include <string>
 
-#include <glm/glm.hpp>
-
 #include "load_budget.hpp"
 #include "normal_settings.hpp"
 
@@ -28,12 +26,19 @@ enum class NormalMatrixMode { InverseTranspose, World };
 /// What the fragment colour shows: the seed's sum, one of its terms, the cosine, or the normal.
 enum class ViewMode { Combined, Ambient, Diffuse, Cosine, Normals };
 
+/// The normal arrows: how long, how many, how wide.
 struct ArrowSettings {
   bool show = false;
-  float length = 0.1f;  ///< fraction of the scene's bounding radius
+  /// A fraction of the scene's bounding radius; 0 = automatic: kArrowEdgeLengths (1.5) mean edge lengths
+  /// between the drawn arrows' feet (the mesh's mean edge x sqrt of the density stride).
+  float length = 0.0f;
+  int maxArrows = 1000;  ///< density limit: every k-th vertex or face so at most this many; 0 = all
+  float widthPx = 2.0f;  ///< the shaft's width in pixels; 1 without heads is the plain 1-pixel line
+  bool heads = true;
   glm::vec3 color{1.0f, 0.85f, 0.1f};
   bool operator==(const ArrowSettings& o) const {
-    return show == o.show && length == o.length && color == o.color;
+    return show == o.show && length == o.length && maxArrows == o.maxArrows && widthPx == o.widthPx &&
+           heads == o.heads && color == o.color;
   }
 };
 

@@ -110,10 +110,25 @@ std::vector<SettingField> makeSchema() {
       // No option: --show-normals turns the arrows on.
       F("arrows.show", at(&S::arrows, &ArrowSettings::show)),
       F("arrows.length", at(&S::arrows, &ArrowSettings::length))
-          .checked(Check::Positive)
-          .cli("--show-normals", "draw normal arrows this long, as a fraction of the scene's bounding radius")
+          .between(0.0, 100.0)
+          .cli("--show-normals",
+               "draw normal arrows this long, as a fraction of the scene's bounding radius (0: 1.5 mean edge "
+               "lengths between the drawn arrows)")
           .shownDefault("")
           .alsoSets([](Settings& s) { s.arrows.show = true; }),
+      // Omitted at their defaults, so setups and PNG chunks written before these rows read back unchanged.
+      F("arrows.maxArrows", at(&S::arrows, &ArrowSettings::maxArrows))
+          .between(0.0, 100000000.0)
+          .cli("--normals-max", "at most this many normal arrows, every k-th vertex or face (0: all)")
+          .omittedWhenDefault(),
+      F("arrows.widthPx", at(&S::arrows, &ArrowSettings::widthPx))
+          .between(1.0, 32.0)
+          .cli("--normals-width", "normal arrow width in pixels")
+          .omittedWhenDefault(),
+      F("arrows.heads", at(&S::arrows, &ArrowSettings::heads))
+          .cli("--normals-no-heads", "normal arrows without heads (with width 1: plain lines)")
+          .alsoSets([](Settings& s) { s.arrows.heads = false; })
+          .omittedWhenDefault(),
       F("arrows.color", at(&S::arrows, &ArrowSettings::color))
           .checked(Check::Colour)
           .cli("--normals-color", "normal arrow colour", "R,G,B"),

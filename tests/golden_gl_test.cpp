@@ -60,6 +60,10 @@ Settings sphereAngleArrows() {
   s.normals.weighting = Weighting::Angle;
   s.arrows.show = true;
   s.arrows.length = 0.15f;
+  // The golden's 1-pixel lines at every vertex (the arrows' own look is tested in arrow_lines_test).
+  s.arrows.maxArrows = 0;
+  s.arrows.widthPx = 1.0f;
+  s.arrows.heads = false;
   s.light.direction = {1, -1, -1};
   return s;
 }

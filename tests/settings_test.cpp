@@ -44,6 +44,9 @@ Settings nonDefault() {
   s.view = ViewMode::Cosine;
   s.arrows.show = true;
   s.arrows.length = 0.037f;
+  s.arrows.maxArrows = 777;
+  s.arrows.widthPx = 3.3f;
+  s.arrows.heads = false;
   s.arrows.color = {0.1f, 0.2f, 0.3f};
   s.camera.automatic = false;
   s.camera.eye = {1.5f, 2.25f, -3.1f};
@@ -158,7 +161,9 @@ TEST(Settings, OutOfRangeValues) {
   expectError(R"({"output": {"pngCompression": 10}})", "output.pngCompression");
   expectError(R"({"output": {"background": [0, 0, 0, 2]}})", "output.background");
   expectError(R"({"normals": {"creaseDeg": 181}})", "normals.creaseDeg");
-  expectError(R"({"arrows": {"length": 0}})", "arrows.length");
+  expectError(R"({"arrows": {"length": -1}})", "arrows.length");
+  expectError(R"({"arrows": {"widthPx": 0.5}})", "arrows.widthPx");
+  expectError(R"({"arrows": {"maxArrows": -1}})", "arrows.maxArrows");
   expectError(R"({"camera": {"fovDeg": 179}})", "camera.fovDeg");
   expectError(R"({"camera": {"fovDeg": 1}})", "camera.fovDeg");
   expectError(R"({"output": {"width": 99999999999}})", "output.width: integer out of range");
@@ -194,7 +199,7 @@ TEST(Settings, DefaultJsonTextIsUnchanged) {
   "view": "combined",
   "arrows": {
     "show": false,
-    "length": 0.1,
+    "length": 0.0,
     "color": [1.0, 0.85, 0.1]
   },
   "camera": {
@@ -283,8 +288,7 @@ TEST(Settings, ValidationMessagesAreUnchanged) {
             "m: light direction must be a non-zero finite vector");
   EXPECT_EQ(message(R"({"normals": {"creaseDeg": 181}})"),
             "m: normals.creaseDeg must be between 0 and 180 (got 181)");
-  EXPECT_EQ(message(R"({"arrows": {"length": 0}})"),
-            "m: arrows.length must be a positive finite number (got 0)");
+  EXPECT_EQ(message(R"({"arrows": {"length": -1}})"), "m: arrows.length must be between 0 and 100 (got -1)");
   EXPECT_EQ(message(R"({"camera": {"fovDeg": 179}})"),
             "m: camera.fovDeg must be between 1 and 179 degrees (got 179)");
   EXPECT_EQ(message(R"({"output": {"width": 0}})"), "m: output size must be 1..16384 per side (got 0x720)");
