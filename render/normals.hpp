@@ -2,6 +2,7 @@
 // Face and vertex normals (uniform, area, angle and Max weights; welding; crease angle) and the
 // GPU-ready vertex streams built from them.
 #include <cstdint>
+#include <functional>
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct NormalArrow {
 
 /// The arrows' default length, in mean edge lengths between the drawn arrows' feet.
 inline constexpr double kArrowEdgeLengths = 1.5;
+/// The automatic length's ceiling, as a share of the bounding radius: a coarse mesh's edges (a cube's
+/// are longer than the cube) would otherwise give arrows longer than the model.
+inline constexpr double kArrowMaxRadiusShare = 0.25;
 /// The share of an arrow's length its head takes, and how many shaft widths wide the head is.
 inline constexpr float kArrowHeadLength = 0.3f;
 inline constexpr float kArrowHeadWidths = 3.0f;
@@ -104,6 +108,16 @@ double autoArrowLength(double meanEdge, double thinning);
 /// taken through `normalMatrix`.
 std::vector<NormalArrow> normalArrows(const ShadedMesh& shaded, const glm::mat4& world,
                                       const glm::mat3& normalMatrix, float length, std::size_t stride = 1);
+
+/// The scene's arrows under `settings`: every instance's (its streams from `shaded`, its normals through
+/// normalMatrix(world, mode)), spread to settings.maxArrows over the scene's surface, then made
+/// settings.length x the bounding radius long, or when that is 0 autoArrowLength up to
+/// kArrowMaxRadiusShare of the radius.
+std::vector<NormalArrow> sceneArrows(const Scene& scene, const ArrowSettings& settings, NormalMatrixMode mode,
+                                     const std::function<const ShadedMesh&(int mesh)>& shaded);
+
+/// The arrows as GL_LINES end points, base then tip.
+std::vector<glm::vec3> arrowLinePoints(const std::vector<NormalArrow>& arrows);
 
 /// World-space line segments (pairs of points) of normalArrows with stride 1: the 1-pixel lines.
 std::vector<glm::vec3> normalArrowLines(const ShadedMesh& shaded, const glm::mat4& world,

@@ -441,34 +441,17 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   m_stats.drawMs = msSince(drawStart) - m_stats.uploadMs - m_stats.normalsMs;
 }
 
-// Over 80 lines: the arrows' two caches (world-space arrows per mesh and settings, screen-facing
-// triangles per view) and their one draw read best together.
+// Two caches: the world-space arrows (per mesh and arrow settings) and their screen-facing triangles
+// (per view).
 void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
   Impl& impl = *m_impl;
   const ArrowSettings& as = settings.arrows;
   const ArrowKey key{true, as.length, as.maxArrows, settings.normalMatrix};
   if (!(impl.arrowKey == key)) {
     const auto start = Clock::now();
-    // Every arrow first, then the limit over the whole scene, spread over its surface.
-    std::vector<NormalArrow> all;
-    double edgeSum = 0.0, triangles = 0.0, area = 0.0;
-    for (const MeshInstance& instance : m_scene->instances) {
-      const ShadedMesh& s = shadedMesh(instance.mesh, settings.normals);
-      const std::vector<NormalArrow> part =
-          normalArrows(s, instance.world, normalMatrix(instance.world, settings.normalMatrix), 1.0f);
-      all.insert(all.end(), part.begin(), part.end());
-      const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
-      area += surfaceArea(mesh, instance.world);
-      if (as.length > 0.0f) continue;
-      edgeSum += meanEdgeLength(mesh, instance.world) * double(mesh.triangleCount());
-      triangles += double(mesh.triangleCount());
-    }
-    impl.arrows = spreadArrows(all, as.maxArrows, area);
-    const double thinning = impl.arrows.empty() ? 1.0 : double(all.size()) / double(impl.arrows.size());
-    const float length = as.length > 0.0f  ? as.length * m_scene->bounds.radius()
-                         : triangles > 0.0 ? float(autoArrowLength(edgeSum / triangles, thinning))
-                                           : 0.1f * m_scene->bounds.radius();
-    for (NormalArrow& a : impl.arrows) a.tip = a.base + (a.tip - a.base) * length;  // unit until now
+    impl.arrows = sceneArrows(*m_scene, as, settings.normalMatrix, [&](int mesh) -> const ShadedMesh& {
+      return shadedMesh(mesh, settings.normals);
+    });
     impl.arrowKey = key;
     impl.arrowView = {};
     m_stats.uploadMs += msSince(start);
@@ -482,14 +465,10 @@ void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
                        lines ? glm::vec4(0.0f) : glm::vec4(vp[0], vp[1], vp[2], vp[3]), as.widthPx, as.heads,
                        lines};
   if (!(impl.arrowView == view)) {
-    std::vector<glm::vec3> points;
-    if (lines) {
-      points.reserve(2 * impl.arrows.size());
-      for (const NormalArrow& a : impl.arrows) points.insert(points.end(), {a.base, a.tip});
-    } else {
-      points =
-          arrowTriangles(impl.arrows, viewProj, glm::vec2(float(vp[2]), float(vp[3])), as.widthPx, as.heads);
-    }
+    const std::vector<glm::vec3> points =
+        lines ? arrowLinePoints(impl.arrows)
+              : arrowTriangles(impl.arrows, viewProj, glm::vec2(float(vp[2]), float(vp[3])), as.widthPx,
+                               as.heads);
     glBindVertexArray(impl.arrowVao.id());
     glBindBuffer(GL_ARRAY_BUFFER, impl.arrowBuffer.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size() * sizeof(glm::vec3)), points.data(),

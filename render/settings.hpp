@@ -30,7 +30,8 @@ enum class ViewMode { Combined, Ambient, Diffuse, Cosine, Normals };
 struct ArrowSettings {
   bool show = false;
   /// A fraction of the scene's bounding radius; 0 = automatic: kArrowEdgeLengths (1.5) mean edge lengths
-  /// between the drawn arrows' feet (the mesh's mean edge x sqrt of the density stride).
+  /// between the drawn arrows' feet (the mesh's mean edge x sqrt of the thinning), at most a quarter of
+  /// the bounding radius.
   float length = 0.0f;
   int maxArrows = 1000;  ///< density limit: every k-th vertex or face so at most this many; 0 = all
   float widthPx = 2.0f;  ///< the shaft's width in pixels; 1 without heads is the plain 1-pixel line

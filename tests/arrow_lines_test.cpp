@@ -117,6 +117,31 @@ TEST(ArrowLines, FaceArrowsStartAtCentroids) {
   }
 }
 
+TEST(ArrowLines, SceneArrowLengths) {
+  ArrowSettings automatic;
+  automatic.maxArrows = 0;  // every vertex: 1.5 mean edges
+  NormalSettings ns;
+  ns.mode = NormalMode::Vertex;
+  const Scene sphere = makeBuiltin("sphere:20000");
+  const ShadedMesh shaded = buildShadedMesh(sphere.meshes[0], ns);
+  auto streams = [&](int) -> const ShadedMesh& { return shaded; };
+  const double edge = meanEdgeLength(sphere.meshes[0], sphere.instances[0].world);
+  for (const NormalArrow& a : sceneArrows(sphere, automatic, NormalMatrixMode::InverseTranspose, streams))
+    ASSERT_NEAR(glm::length(a.tip - a.base), 1.5 * edge, 1e-5 * edge);
+  // A fraction of the bounding radius when set.
+  ArrowSettings fixed = automatic;
+  fixed.length = 0.2f;
+  for (const NormalArrow& a : sceneArrows(sphere, fixed, NormalMatrixMode::InverseTranspose, streams))
+    ASSERT_NEAR(glm::length(a.tip - a.base), 0.2 * sphere.bounds.radius(), 1e-5);
+  // The cube's edges are longer than a quarter of its radius: the ceiling holds.
+  const Scene cube = makeBuiltin("cube");
+  const ShadedMesh cubeStreams = buildShadedMesh(cube.meshes[0], ns);
+  ASSERT_GT(1.5 * meanEdgeLength(cube.meshes[0], cube.instances[0].world), 0.25 * cube.bounds.radius());
+  for (const NormalArrow& a : sceneArrows(cube, automatic, NormalMatrixMode::InverseTranspose,
+                                          [&](int) -> const ShadedMesh& { return cubeStreams; }))
+    ASSERT_NEAR(glm::length(a.tip - a.base), 0.25 * cube.bounds.radius(), 1e-5);
+}
+
 // One arrow straight up the screen, from the centre, under an identity view: NDC = world.
 std::vector<glm::vec3> upArrow(float widthPx, bool heads) {
   return arrowTriangles({{{0, 0, 0}, {0, 0.5f, 0}}}, glm::mat4(1.0f), {200.0f, 100.0f}, widthPx, heads);

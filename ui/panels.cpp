@@ -277,20 +277,23 @@ bool normalsPanel(Settings& settings) {
   ImGui::Separator();
   ArrowSettings& a = settings.arrows;
   changed |= ImGui::Checkbox("Normal arrows", &a.show);
-  helpMarker("Show the normals as lines (per vertex, or per triangle for face normals). Key: W");
+  helpMarker(
+      "Show the normals as arrows (per vertex, or per triangle for face normals). Max arrows: at most "
+      "this many, spread over the surface (0 = all). Key: W");
   ImGui::BeginDisabled(!a.show);
   bool autoLength = a.length <= 0.0f;
   if (ImGui::Checkbox("Auto length", &autoLength)) {
     a.length = autoLength ? 0.0f : 0.1f;
     changed = true;
   }
-  helpMarker("1.5 mean edge lengths between the drawn arrows; off: a fraction of the bounding radius.");
+  helpMarker(
+      "1.5 mean edge lengths between the drawn arrows (at most a quarter of the bounding radius); "
+      "off: a fraction of the bounding radius.");
   if (!autoLength)
     changed |= ImGui::SliderFloat("Length", &a.length, 0.005f, 1.0f, "%.3f",
                                   ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::SliderInt("Max arrows", &a.maxArrows, 0, 20000, a.maxArrows == 0 ? "all" : "%d",
                               ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-  helpMarker("Density limit: every k-th vertex or face so at most this many arrows. 0 = all.");
   changed |=
       ImGui::SliderFloat("Arrow width", &a.widthPx, 1.0f, 8.0f, "%.1f px", ImGuiSliderFlags_AlwaysClamp);
   changed |= ImGui::Checkbox("Arrow heads", &a.heads);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "normal_matrix.hpp"
 #include "normals.hpp"
 #include "triangle_weights.hpp"
 
@@ -133,9 +134,33 @@ std::vector<NormalArrow> normalArrows(const ShadedMesh& shaded, const glm::mat4&
   return arrows;
 }
 
-std::vector<glm::vec3> normalArrowLines(const ShadedMesh& shaded, const glm::mat4& world,
-                                        const glm::mat3& normalMatrix, float length) {
-  const std::vector<NormalArrow> arrows = normalArrows(shaded, world, normalMatrix, length);
+std::vector<NormalArrow> sceneArrows(const Scene& scene, const ArrowSettings& settings, NormalMatrixMode mode,
+                                     const std::function<const ShadedMesh&(int mesh)>& shaded) {
+  // Every arrow at unit length first, then the limit over the whole scene, spread over its surface.
+  std::vector<NormalArrow> all;
+  double edgeSum = 0.0, triangles = 0.0, area = 0.0;
+  for (const MeshInstance& instance : scene.instances) {
+    const std::vector<NormalArrow> part =
+        normalArrows(shaded(instance.mesh), instance.world, normalMatrix(instance.world, mode), 1.0f);
+    all.insert(all.end(), part.begin(), part.end());
+    const Mesh& mesh = scene.meshes[std::size_t(instance.mesh)];
+    area += surfaceArea(mesh, instance.world);
+    if (settings.length > 0.0f) continue;
+    edgeSum += meanEdgeLength(mesh, instance.world) * double(mesh.triangleCount());
+    triangles += double(mesh.triangleCount());
+  }
+  std::vector<NormalArrow> arrows = spreadArrows(all, settings.maxArrows, area);
+  const double thinning = arrows.empty() ? 1.0 : double(all.size()) / double(arrows.size());
+  const float length = settings.length > 0.0f ? settings.length * scene.bounds.radius()
+                       : triangles > 0.0
+                           ? float(std::min(autoArrowLength(edgeSum / triangles, thinning),
+                                            kArrowMaxRadiusShare * double(scene.bounds.radius())))
+                           : 0.1f * scene.bounds.radius();
+  for (NormalArrow& a : arrows) a.tip = a.base + (a.tip - a.base) * length;
+  return arrows;
+}
+
+std::vector<glm::vec3> arrowLinePoints(const std::vector<NormalArrow>& arrows) {
   std::vector<glm::vec3> lines;
   lines.reserve(2 * arrows.size());
   for (const NormalArrow& a : arrows) {
@@ -143,6 +168,11 @@ std::vector<glm::vec3> normalArrowLines(const ShadedMesh& shaded, const glm::mat
     lines.push_back(a.tip);
   }
   return lines;
+}
+
+std::vector<glm::vec3> normalArrowLines(const ShadedMesh& shaded, const glm::mat4& world,
+                                        const glm::mat3& normalMatrix, float length) {
+  return arrowLinePoints(normalArrows(shaded, world, normalMatrix, length));
 }
 
 namespace {
