@@ -289,14 +289,17 @@ bool normalsPanel(Settings& settings) {
   helpMarker(
       "1.5 mean edge lengths between the drawn arrows (at most a quarter of the bounding radius); "
       "off: a fraction of the bounding radius.");
-  if (!autoLength)
+  // The rest only while arrows are shown, so the panel below keeps its place (and fits) otherwise.
+  if (a.show && !autoLength)
     changed |= ImGui::SliderFloat("Length", &a.length, 0.005f, 1.0f, "%.3f",
                                   ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-  changed |= ImGui::SliderInt("Max arrows", &a.maxArrows, 0, 20000, a.maxArrows == 0 ? "all" : "%d",
-                              ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-  changed |=
-      ImGui::SliderFloat("Arrow width", &a.widthPx, 1.0f, 8.0f, "%.1f px", ImGuiSliderFlags_AlwaysClamp);
-  changed |= ImGui::Checkbox("Arrow heads", &a.heads);
+  if (a.show) {
+    changed |= ImGui::SliderInt("Max arrows", &a.maxArrows, 0, 20000, a.maxArrows == 0 ? "all" : "%d",
+                                ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+    changed |=
+        ImGui::SliderFloat("Arrow width", &a.widthPx, 1.0f, 8.0f, "%.1f px", ImGuiSliderFlags_AlwaysClamp);
+    changed |= ImGui::Checkbox("Arrow heads", &a.heads);
+  }
   changed |= ImGui::ColorEdit3("Arrow colour", &a.color.x);
   ImGui::EndDisabled();
   ImGui::PopItemWidth();
