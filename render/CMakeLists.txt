@@ -10,6 +10,7 @@ add_library(lightlab_render STATIC
   atomic_file.cpp
   builtin_models.cpp
   camera.cpp
+  default_light.cpp
   gltf_export.cpp
   gltf_loader.cpp
   image_diff.cpp
@@ -21,6 +22,7 @@ add_library(lightlab_render STATIC
   gltf/file_access.cpp
   gltf/image_codecs.cpp
   gltf/image_decoding.cpp
+  gltf/lights.cpp
   gltf/primitive_conversion.cpp
   gltf/raw_json.cpp
   gltf/validation.cpp
