@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 #include <csignal>
 #include <iostream>
 
@@ -20,6 +21,10 @@ namespace lightlab {
 
 // The queue passes GLFW's codes through as ui/input_event.hpp's.
 static_assert(kKeyA == GLFW_KEY_A && kKeyZ == GLFW_KEY_Z && kKey1 == GLFW_KEY_1 && kKey5 == GLFW_KEY_5);
+static_assert(kKey0 == GLFW_KEY_0 && kKeyEqual == GLFW_KEY_EQUAL && kKeyMinus == GLFW_KEY_MINUS &&
+              kKeyKp0 == GLFW_KEY_KP_0 && kKeyKp1 == GLFW_KEY_KP_1 && kKeyKp3 == GLFW_KEY_KP_3 &&
+              kKeyKp7 == GLFW_KEY_KP_7 && kKeyKpAdd == GLFW_KEY_KP_ADD &&
+              kKeyKpSubtract == GLFW_KEY_KP_SUBTRACT);
 static_assert(kKeyEscape == GLFW_KEY_ESCAPE && kKeyRight == GLFW_KEY_RIGHT && kKeyLeft == GLFW_KEY_LEFT &&
               kKeyDown == GLFW_KEY_DOWN && kKeyUp == GLFW_KEY_UP && kKeyF1 == GLFW_KEY_F1 &&
               kKeyF12 == GLFW_KEY_F12);
@@ -82,11 +87,7 @@ bool EditorWindow::open(int width, int height, const std::string& iniPath) {
   m_iniPath = iniPath;
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::LoadIniSettingsFromDisk(m_iniPath.c_str());
-  ImGui::StyleColorsDark();
-  ImGuiStyle& style = ImGui::GetStyle();
-  style.WindowRounding = 4.0f;
-  style.FrameRounding = 3.0f;
-  style.GrabRounding = 3.0f;
+  m_fontPixels = 13.0f;  // the atlas is built by the first newFrame, as ImGui's backend would
   // We install our callbacks and forward to the backend ourselves, so the order is ours.
   ImGui_ImplGlfw_InitForOpenGL(m_window, false);
   ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -135,8 +136,14 @@ bool EditorWindow::waitForFrame() {
     // A text field is being edited: wake twice a second for its cursor blink, nothing more.
     glfwWaitEventsTimeout(0.5);
     m_framesToDraw = std::max(m_framesToDraw, 1);
+  } else if (m_wakeAt > 0.0) {
+    glfwWaitEventsTimeout(std::max(0.0, m_wakeAt - glfwGetTime()));  // idle until input or the timed frame
   } else {
     glfwWaitEvents();  // idle: sleep until input
+  }
+  if (m_wakeAt > 0.0 && glfwGetTime() >= m_wakeAt) {
+    m_wakeAt = 0.0;
+    requestFrames(1);
   }
   if (m_queue.pending()) requestFrames(1);  // events still wait for their frame
   if (m_woken.exchange(false)) requestFrames(1);
@@ -146,7 +153,43 @@ bool EditorWindow::waitForFrame() {
   return true;
 }
 
+// The font is rasterized at the size asked for (a scaled-up 13-pixel atlas would blur), and the
+// style's sizes scaled from their defaults, so repeated changes do not compound rounding.
+void EditorWindow::applyUiScale() {
+  m_builtFontPixels = m_fontPixels;
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  ImFontConfig font;
+  font.SizePixels = m_fontPixels;
+  io.Fonts->AddFontDefault(&font);
+  io.Fonts->Build();
+  if (m_imguiReady) {
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = ImGuiStyle();
+  ImGui::StyleColorsDark(&style);
+  style.WindowRounding = 4.0f;
+  style.FrameRounding = 3.0f;
+  style.GrabRounding = 3.0f;
+  style.ScaleAllSizes(m_uiScale);
+}
+
+void EditorWindow::setUiScale(float fontPixels, float scale) {
+  m_fontPixels = fontPixels;
+  m_uiScale = scale;
+  requestFrames(3);
+}
+
+float EditorWindow::contentScale() const {
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(m_window, &x, &y);
+  return std::isfinite(y) && y > 0.0f ? y : 1.0f;
+}
+
 void EditorWindow::newFrame() {
+  if (m_fontPixels != m_builtFontPixels) applyUiScale();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();  // display size, time, cursor shape; the input is ours, below
   feedImGui();
@@ -219,6 +262,11 @@ void EditorWindow::frameWithin(double seconds) {
 void EditorWindow::wake() {
   m_woken = true;
   glfwPostEmptyEvent();
+}
+
+void EditorWindow::requestFrameIn(double seconds) {
+  const double at = glfwGetTime() + std::max(0.0, seconds);
+  m_wakeAt = m_wakeAt > 0.0 ? std::min(m_wakeAt, at) : at;
 }
 
 glm::ivec2 EditorWindow::windowSize() const {
