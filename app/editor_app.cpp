@@ -346,7 +346,7 @@ void Editor::sidebar() {
   const float text = ImGui::GetTextLineHeightWithSpacing(), frame = ImGui::GetFrameHeightWithSpacing();
   // Two rows of Accuracy & cost and its line, then the stats: frame time, the counters (wrapping to
   // two or three lines) and the GL renderer.
-  const float bottom = 2.0f * frame + 7.0f * text + 4.0f * ImGui::GetStyle().ItemSpacing.y;
+  const float bottom = 2.0f * frame + 6.0f * text + 4.0f * ImGui::GetStyle().ItemSpacing.y;
   ImGui::BeginChild("##sections", ImVec2(0.0f, -bottom));
   if (ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen))
     lightPanel(m_settings, m_lightUi, viewRot);
