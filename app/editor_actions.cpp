@@ -200,8 +200,11 @@ void Editor::adoptScene(std::unique_ptr<Scene> scene, const std::string& source)
   addRecent(source);
   m_window.setTitle("LightLab - " + source);
   std::string note = "Opened " + source + " (" + std::to_string(m_scene->triangleCount()) + " triangles)";
-  if (const std::string light = applyInitialLight(*m_scene, m_settings.light); !light.empty())
+  if (m_keepLightOnLoad) {
+    m_keepLightOnLoad = false;  // the start-up setup's own light
+  } else if (const std::string light = applyInitialLight(*m_scene, m_settings.light); !light.empty()) {
     note += "; " + light;
+  }
   for (const std::string& w : m_scene->warnings) {
     std::cerr << "lightlab: warning: " << w << "\n";
     note += "\nwarning: " + w;

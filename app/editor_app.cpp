@@ -46,6 +46,7 @@ Editor::Editor(const EditorOptions& options, EditorWindow& window) : m_options(o
     if (loadSettings(m_options.settingsFile)) {
       m_settingsPath = m_options.settingsFile;
       m_keepCameraOnLoad = !m_settings.camera.automatic;
+      m_keepLightOnLoad = true;  // the setup's light, not the one the model would start with
     }
   }
   m_edits.reset(m_settings, m_lightUi.followCamera);

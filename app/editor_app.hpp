@@ -229,6 +229,7 @@ class Editor : public CommandHost {
   std::unique_ptr<BackgroundLoad> m_load;
   LoadReaper m_reaper;
   bool m_keepCameraOnLoad = false;  ///< the start-up setup names a camera: do not frame over it
+  bool m_keepLightOnLoad = false;  ///< the start-up setup gave the light: the first load keeps it
   std::chrono::steady_clock::time_point m_loadStart;
   bool m_timeFirstPicture = false;  ///< report the time to the first picture after the next scene draw
   double m_loadSeconds = 0.0;
