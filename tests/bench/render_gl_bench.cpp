@@ -3,7 +3,8 @@
 //   renderer's own per-frame overhead;
 // - BM_RawDraw against BM_MinimalShaderDraw (a bare lit shader): what the seed's shader itself costs;
 // - what each accuracy option adds per frame: MSAA, per-vertex against per-pixel shading, arrows;
-// - BM_RelightVsFullRedraw: a light-only frame (the relight pass) against a full redraw, alternated;
+// - BM_RelightVsFullRedraw: a light-only frame (the relight pass) against a full redraw, alternated,
+//   and against BM_FullScreenFloor (a constant-colour full-screen triangle), the least any pass costs;
 // - BM_VariantVsBranchingShader: the renderer's #define variants against one shader that branches on
 //   uniforms (written here only), alternated, per view.
 #include <benchmark/benchmark.h>
@@ -18,6 +19,7 @@
 #include <memory>
 
 #include "builtin_models.hpp"
+#include "gl_objects.hpp"
 #include "headless_context.hpp"
 #include "lightlab/lightlab_shaders.hpp"
 #include "offscreen.hpp"
@@ -196,6 +198,39 @@ double timedMs(const std::function<void()>& f) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+constexpr const char* kFloorFrag = R"(
+out vec4 FragColor;
+void main() { FragColor = vec4(0.2, 0.4, 0.6, 1.0); })";
+
+// The floor any full-screen pass stands on: one triangle over the viewport, a constant colour, no
+// depth, no textures.
+class FloorPass {
+ public:
+  FloorPass() : m_program({embedded::k_relight_vert}, {std::string_view(kFloorFrag)}, "") {}
+  void draw() {
+    glViewport(0, 0, kWidth, kHeight);
+    glDisable(GL_DEPTH_TEST);
+    m_program.use();
+    glBindVertexArray(m_vao.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+  }
+
+ private:
+  ShaderProgram m_program;
+  gl::VertexArray m_vao;
+};
+
+void BM_FullScreenFloor(benchmark::State& state) {
+  ensureContext();
+  OffscreenTarget target(kWidth, kHeight, 0);
+  FloorPass floor;
+  for (auto _ : state) {
+    floor.draw();
+    glFinish();
+  }
+}
+
 // The light moves every frame: one renderer relights, the other (relighting off) redraws in full;
 // timed back to back each iteration, so the machine's drift hits both.
 void BM_RelightVsFullRedraw(benchmark::State& state) {
@@ -209,7 +244,8 @@ void BM_RelightVsFullRedraw(benchmark::State& state) {
   relit.draw(s, kWidth, kHeight);
   full.draw(s, kWidth, kHeight);
   glFinish();
-  std::vector<double> relightMs, fullMs, ratios;
+  FloorPass floor;
+  std::vector<double> relightMs, fullMs, ratios, floorRatios;
   int frame = 0;
   for (auto _ : state) {
     const float a = 0.05f * float(++frame);
@@ -219,11 +255,13 @@ void BM_RelightVsFullRedraw(benchmark::State& state) {
     relightMs.push_back(r);
     fullMs.push_back(f);
     ratios.push_back(r / f);
+    floorRatios.push_back(r / timedMs([&] { floor.draw(); }));
   }
   if (relit.stats().counters.rasterizations != 1) state.SkipWithError("the light drag rasterised");
   state.counters["relight_ms"] = median(relightMs);
   state.counters["full_ms"] = median(fullMs);
   state.counters["relight_over_full"] = median(ratios);
+  state.counters["relight_over_floor"] = median(floorRatios);
 }
 
 // Face <-> vertex every iteration, against a steady full redraw, alternated: the switch is one
@@ -355,6 +393,7 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
   state.counters["variant_over_branching"] = median(ratios);
 }
 
+BENCHMARK(BM_FullScreenFloor)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_RelightVsFullRedraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_FaceVertexSwitch)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_VariantVsBranchingShader)
