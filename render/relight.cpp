@@ -75,13 +75,18 @@ RelightPass::~RelightPass() = default;
 bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
                        bool noNormals) {
   const bool srgb = settings.output.srgb;
-  const unsigned key = unsigned(settings.view) | unsigned(srgb) << 4 | unsigned(noNormals) << 5;
+  // Only the arrows and the wireframe test against depth: without them the pass neither reads the
+  // depth target nor writes gl_FragDepth, which on llvmpipe costs about a quarter of the pass.
+  const bool withDepth = settings.arrows.show || settings.wireframe;
+  const unsigned key =
+      unsigned(settings.view) | unsigned(srgb) << 4 | unsigned(noNormals) << 5 | unsigned(withDepth) << 6;
   std::unique_ptr<ShaderProgram>& slot = m_programs[key];
   const bool compiled = !slot;
   if (!slot) {
     std::string defines = "#define VIEW_MODE " + std::to_string(int(settings.view)) + "\n";
     if (srgb) defines += "#define SRGB_OUTPUT 1\n";
     if (noNormals) defines += "#define NO_NORMALS 1\n";
+    if (withDepth) defines += "#define WRITE_DEPTH 1\n";
     slot = std::make_unique<ShaderProgram>(
         std::vector<std::string_view>{embedded::k_relight_vert},
         std::vector<std::string_view>{embedded::k_lighting_common_glsl, embedded::k_relight_frag}, defines);
@@ -98,21 +103,27 @@ bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, 
   glUniform1f(p.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
   glUniform3fv(p.uniform("gDirectionalLight.Direction"), 1, &direction[0]);
   const GLuint textures[3] = {targets.normals(), targets.surface(), targets.depth()};
-  for (int i = 0; i < 3; ++i) {
+  const int textureCount = withDepth ? 3 : 2;
+  for (int i = 0; i < textureCount; ++i) {
     glActiveTexture(GLenum(GL_TEXTURE0 + i));
     glBindTexture(GL_TEXTURE_2D, textures[i]);
   }
   glActiveTexture(GL_TEXTURE0);
   // Depth written as stored, whatever was in the target: the cached depth is the one the arrows and
   // the wireframe are tested against.
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_ALWAYS);
+  if (withDepth) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
   glDisable(GL_CULL_FACE);
   glBindVertexArray(m_emptyVao.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  for (int i = 2; i >= 0; --i) {
+  for (int i = textureCount - 1; i >= 0; --i) {
     glActiveTexture(GLenum(GL_TEXTURE0 + i));
     glBindTexture(GL_TEXTURE_2D, 0);
   }

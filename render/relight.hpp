@@ -48,7 +48,8 @@ class RelightPass {
   RelightPass();
   ~RelightPass();
   /// Shades every covered pixel of `targets` into the bound framebuffer at viewport (0, 0, w, h),
-  /// writing colour and depth; background pixels are left as they are. Returns true if it compiled a
+  /// writing colour, and depth only when the arrows or the wireframe will test against it; background
+  /// pixels are left as they are. Returns true if it compiled a
   /// program on the way.
   bool draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
             bool noNormals);

@@ -1,6 +1,7 @@
 // The relight pass: the seed's equation per pixel from what the last rasterisation left (the world
 // normal, the surface colour with coverage in alpha, the depth), for the view this program was built
-// for. Depth is copied through, so lines drawn afterwards are hidden as they would be in a full draw.
+// for. Under WRITE_DEPTH (arrows or wireframe on) depth is copied through, so lines drawn afterwards
+// are hidden as they would be in a full draw.
 uniform sampler2D gNormals;
 uniform sampler2D gSurface;
 uniform sampler2D gDepth;
@@ -34,7 +35,9 @@ void main()
     ivec2 p = ivec2(gl_FragCoord.xy);
     vec4 surface = texelFetch(gSurface, p, 0);
     if (surface.a < 0.5) discard;  // background: the clear colour stays
+#ifdef WRITE_DEPTH
     gl_FragDepth = texelFetch(gDepth, p, 0).r;
+#endif
 #ifdef NO_NORMALS
     vec3 light = LightFactorWithoutNormal();
 #else
