@@ -46,35 +46,6 @@ struct ArrowView {
   }
 };
 
-// True if GL can place the whole picture's viewport over the window: the viewport is then the full
-// picture's, offset so the window falls on the framebuffer, and every vertex lands where it lands in
-// the untiled frame up to an integer shift (the off-axis frustum below rounds differently, and a
-// normal arrow's line can gain or lose a pixel).
-bool viewportReaches(const FrameWindow& window, int height) {
-  GLint dims[2] = {0, 0};
-  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
-  GLfloat bounds[2] = {0.0f, 0.0f};
-  glGetFloatv(GL_VIEWPORT_BOUNDS_RANGE, bounds);
-  return !window.forceFrustum && window.fullWidth <= dims[0] && window.fullHeight <= dims[1] &&
-         -float(window.x) >= bounds[0] && -float(window.fullHeight - window.y - height) >= bounds[0];
-}
-
-// Maps the window's part of the full picture's clip space onto the whole viewport: a scale and an
-// offset in NDC, applied in clip space (times w) so it is the off-axis frustum of that window.
-glm::mat4 windowToClip(const FrameWindow* window, int width, int height) {
-  glm::mat4 m(1.0f);
-  if (!window || (window->fullWidth == width && window->fullHeight == height) ||
-      viewportReaches(*window, height))
-    return m;
-  const double fw = window->fullWidth, fh = window->fullHeight, w = width, h = height;
-  const double bottom = fh - window->y - h;  // GL's rows run bottom to top
-  m[0][0] = float(fw / w);
-  m[1][1] = float(fh / h);
-  m[3][0] = float((fw - 2.0 * window->x - w) / w);
-  m[3][1] = float((fh - 2.0 * bottom - h) / h);
-  return m;
-}
-
 // Everything a rasterisation's per-pixel targets depend on; a light-only change alters none of it.
 struct TargetsKey {
   glm::mat4 view{1.0f}, proj{1.0f}, toWindow{1.0f};

@@ -13,6 +13,7 @@
 namespace lightlab {
 
 class ShaderProgram;
+struct FrameWindow;
 
 namespace detail {
 
@@ -88,6 +89,12 @@ int uploadShaded(GpuMesh& g);
 int uploadPositions(GpuMesh& g, const Mesh& mesh);
 /// Uploads an image with its mip chain (made on the CPU).
 void uploadTexture(GpuTexture& t, const Image& image, bool srgb);
+
+/// True if GL's viewport can place the whole picture over `window` (then no off-axis frustum is needed).
+bool viewportReaches(const FrameWindow& window, int height);
+/// The clip-space scale and offset that make the viewport show `window` of the full picture (identity
+/// when no window is given or the viewport reaches it).
+glm::mat4 windowToClip(const FrameWindow* window, int width, int height);
 
 }  // namespace detail
 }  // namespace lightlab
