@@ -185,6 +185,7 @@ AccuracyPanelAction accuracyContents(AccuracyPanelState& state, const Settings& 
     state.axis = PlotAxis::Degrees;
     state.axisChosen = true;
   }
+  UiMap::item("accuracy axis degrees");
   const std::vector<PlotPoint> points = plotPoints(state.report, state.axis, settings);
   const int clicked = paretoPlot(state.report, points, state.axis, 230.0f);
   ImGui::TextDisabled(

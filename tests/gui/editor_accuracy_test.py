@@ -70,11 +70,17 @@ def main():
             ed.xdo("mouseup", 1)
         check(ed.item("accuracy cancel") is not None, "while measuring, the window shows Cancel beside its progress")
         seen = set()
-        t_end = time.time() + 1.0
+        # Over up to 3 s: the worker's renders share the two cores with the UI thread. A measurement that
+        # blocked the UI would leave one text on show for as long as it ran (the UI map is written by
+        # frames); one that ends within a second proves nothing either way.
+        t_start = time.time()
+        t_end = t_start + 3.0
         while time.time() < t_end and state() == "measuring":
             seen.add(ed.value("accuracy elapsed"))
             time.sleep(0.05)
-        check(len(seen) >= 3, "frames keep coming while it measures (%d progress texts in 1 s)" % len(seen))
+        watched = time.time() - t_start
+        check(len(seen) >= 3 or watched < 1.0,
+              "frames keep coming while it measures (%d progress texts in %.1f s)" % (len(seen), watched))
         if sun is not None:
             after = ed.grab("dragged.png").find(SUN_RGB, view_box)
             dragged = after is not None and after[1] < sun[1] - 40
@@ -92,7 +98,9 @@ def main():
         check(ed.value("accuracy stale") == "0", "measured again, undisturbed, the report is current")
         ed.grab("plot.png")
 
-        # ---- click a point, then undo
+        # ---- click a point, then undo. The picture's error axis (the default once shading and MSAA have
+        # pixel errors) has no point for the weightings, which differ in degrees only.
+        ed.click("accuracy axis degrees")
         point = ed.wait_for(lambda: ed.value("plot.weighting.angle"), "the angle weighting's point")
         x, y = (int(v) for v in point.split())
         ed.xdo("mousemove", x, y)

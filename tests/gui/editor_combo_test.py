@@ -53,10 +53,22 @@ def main():
             ed.wait_for(lambda: os.path.getmtime(setup) != before, "Ctrl+S")
             return json.load(open(setup))["normals"]["mode"]
 
+        def wheel(notches, button):
+            # Over the panel's scrolling sections (the Accuracy block below them stays put).
+            rect = ed.item("Normals##mode")["rect"]
+            ed.xdo("mousemove", int(rect[0]) + 20, 200)
+            for _ in range(notches):
+                ed.xdo("click", button)
+                time.sleep(0.05)
+            time.sleep(0.3)
+
         for i, name in enumerate(["Normals##mode", "Weighting", "Normal matrix", "View", "MSAA"]):
+            if name == "MSAA":
+                wheel(6, 5)  # the sections scroll: bring the lowest combo into view first
             open_combo(ed, name, "combo%d" % i)
             ed.click(name)  # a second click shuts it (Escape needs ImGui's keyboard navigation)
             ed.wait_for(lambda: not ed.item(name)["open"], name + " shut")
+        wheel(12, 4)  # and back to the top for the Normals combo
 
         # Normals: leave "file" for "face", then choose "file" again (rows: file, face, vertex).
         for row, mode in ((1, "face"), (0, "file"), (2, "vertex"), (0, "file")):
