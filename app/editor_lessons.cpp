@@ -28,7 +28,12 @@ void Editor::applyPreset(int index) {
   const Preset& p = presets[std::size_t(index)];
   try {
     const std::string source = presetModelSource(p, editorConfigDir() / "presets");
-    if ((!m_scene || m_scene->source != source) && !loadModel(source)) return;
+    // The lessons' models are built-ins or a small embedded file: loaded here, at once, so the lesson's
+    // settings below apply to its own scene (a background load would arrive after them).
+    if (!m_scene || m_scene->source != source) {
+      cancelLoad();
+      if (!loadModelNow(source)) return;
+    }
     // Only the settings change (one undo step at the frame's end); the budget stays the user's.
     Settings s = p.settings;
     s.load = m_settings.load;

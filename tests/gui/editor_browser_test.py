@@ -111,9 +111,17 @@ def browser_part(ed, out_dir):
     check(True, "Up goes to the parent folder")
     double_click(ed, "entry:models")
     ed.wait_for(lambda: ed.value("browserFolder") == models, "the models folder again")
-    double_click(ed, "entry:mirrored_node.gltf")
     want = "Opened " + os.path.join(models, "mirrored_node.gltf")
-    ed.wait_for(lambda: (ed.value("message") or "").startswith(want), "the model to open")
+    opened = lambda: (ed.value("message") or "").startswith(want)  # noqa: E731
+    time.sleep(0.5)  # past ImGui's double-click time since the folder's double-click
+    double_click(ed, "entry:mirrored_node.gltf")
+    try:
+        ed.wait_for(opened, "the model to open", timeout=5)
+    except RuntimeError:
+        # Once more: seen under load in the full suite, where the two clicks can land a frame apart
+        # too many for ImGui to call them a double-click; a browser that never opens fails here.
+        double_click(ed, "entry:mirrored_node.gltf")
+        ed.wait_for(opened, "the model to open")
     check(True, "double-clicking the glTF opens it: " + want)
 
 

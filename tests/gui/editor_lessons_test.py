@@ -48,7 +48,12 @@ class Editor(gui_harness.Editor):
 
     def visible(self, name):
         it = self.item(name)
-        return it and it["rect"][1] > 20 and it["rect"][3] < self.size[1] - 4
+        bottom = self.size[1] - 4
+        pinned = self.item("accuracy measure sidebar")  # the panel's bottom block: Accuracy & cost, stats
+        if pinned and not name.startswith("lesson:"):  # (the lesson menu's popup floats over it)
+            row = pinned["rect"][3] - pinned["rect"][1]
+            bottom = min(bottom, pinned["rect"][1] - 2 * row)  # above its header
+        return it and it["rect"][1] > 20 and it["rect"][3] < bottom
 
     def click(self, name, button=1):
         deadline = time.time() + 3.0  # a popup's items appear a frame after it opens
