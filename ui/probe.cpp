@@ -52,6 +52,51 @@ bool rayBox(const Ray& r, const Bounds& b, float maxT) {
 
 }  // namespace
 
+InstanceSides instanceSides(const Scene& scene, const MeshInstance& inst) {
+  const Mesh& mesh = scene.meshes[std::size_t(inst.mesh)];
+  InstanceSides sides;
+  sides.doubleSided = mesh.material >= 0 &&
+                      static_cast<std::size_t>(mesh.material) < scene.materials.size() &&
+                      scene.materials[std::size_t(mesh.material)].doubleSided;
+  sides.mirror = glm::determinant(glm::mat3(inst.world)) < 0.0f ? -1.0f : 1.0f;
+  return sides;
+}
+
+bool hitTriangle(const ShadedMesh& sm, std::uint32_t t, const Ray& local, const Ray& world,
+                 const InstanceSides& sides, int instance, float& bestT, SurfaceHit& best) {
+  const std::uint32_t i0 = sm.indices[3 * t], i1 = sm.indices[3 * t + 1], i2 = sm.indices[3 * t + 2];
+  const glm::vec3 p0 = sm.vertices[i0].m_pos, e1 = sm.vertices[i1].m_pos - p0,
+                  e2 = sm.vertices[i2].m_pos - p0;
+  const glm::vec3& o = local.origin;
+  const glm::vec3& d = local.direction;
+  // Möller–Trumbore.
+  const glm::vec3 pv = glm::cross(d, e2);
+  const float det = glm::dot(e1, pv);
+  if (det == 0.0f || !std::isfinite(det)) return false;
+  const float invDet = 1.0f / det;
+  const glm::vec3 tv = o - p0;
+  const float u = glm::dot(tv, pv) * invDet;
+  if (u < 0.0f || u > 1.0f) return false;
+  const glm::vec3 qv = glm::cross(tv, e1);
+  const float v = glm::dot(d, qv) * invDet;
+  if (v < 0.0f || u + v > 1.0f) return false;
+  const float dist = glm::dot(e2, qv) * invDet;
+  // The nearest hit wins and a tie keeps the first.
+  if (!(dist > 0.0f) || dist >= bestT) return false;
+  // det > 0: the ray meets the counter-clockwise (front) side in object space.
+  const bool back = (det * sides.mirror) < 0.0f;
+  if (back && !sides.doubleSided) return false;
+  bestT = dist;
+  best.hit = true;
+  best.distance = dist;
+  best.instance = instance;
+  best.triangle = static_cast<int>(t);
+  best.barycentric = {1.0f - u - v, u, v};
+  best.position = world.origin + dist * world.direction;
+  best.backFace = back;
+  return true;
+}
+
 SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSource& shaded) {
   SurfaceHit best;
   float bestT = std::numeric_limits<float>::max();
@@ -68,41 +113,12 @@ SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSourc
     // Parameter t is shared by the object- and world-space rays (affine map, unnormalized d).
     if (!rayBox(Ray{o, d}, box, bestT)) continue;
     const ShadedMesh& sm = shaded(inst.mesh);
-    const bool doubleSided =
-        scene.meshes[inst.mesh].material >= 0 &&
-        static_cast<std::size_t>(scene.meshes[inst.mesh].material) < scene.materials.size() &&
-        scene.materials[scene.meshes[inst.mesh].material].doubleSided;
-    const float mirror = glm::determinant(glm::mat3(inst.world)) < 0.0f ? -1.0f : 1.0f;
+    const InstanceSides sides = instanceSides(scene, inst);
     const std::size_t tris = sm.indices.size() / 3;
     for (std::size_t t = 0; t < tris; ++t) {
       const std::uint32_t i0 = sm.indices[3 * t], i1 = sm.indices[3 * t + 1], i2 = sm.indices[3 * t + 2];
       if (i0 >= sm.vertices.size() || i1 >= sm.vertices.size() || i2 >= sm.vertices.size()) continue;
-      const glm::vec3 p0 = sm.vertices[i0].m_pos, e1 = sm.vertices[i1].m_pos - p0,
-                      e2 = sm.vertices[i2].m_pos - p0;
-      // Möller–Trumbore.
-      const glm::vec3 pv = glm::cross(d, e2);
-      const float det = glm::dot(e1, pv);
-      if (det == 0.0f || !std::isfinite(det)) continue;
-      const float invDet = 1.0f / det;
-      const glm::vec3 tv = o - p0;
-      const float u = glm::dot(tv, pv) * invDet;
-      if (u < 0.0f || u > 1.0f) continue;
-      const glm::vec3 qv = glm::cross(tv, e1);
-      const float v = glm::dot(d, qv) * invDet;
-      if (v < 0.0f || u + v > 1.0f) continue;
-      const float dist = glm::dot(e2, qv) * invDet;
-      if (!(dist > 0.0f) || dist >= bestT) continue;
-      // det > 0: the ray meets the counter-clockwise (front) side in object space.
-      const bool back = (det * mirror) < 0.0f;
-      if (back && !doubleSided) continue;
-      bestT = dist;
-      best.hit = true;
-      best.distance = dist;
-      best.instance = static_cast<int>(i);
-      best.triangle = static_cast<int>(t);
-      best.barycentric = {1.0f - u - v, u, v};
-      best.position = ray.origin + dist * ray.direction;
-      best.backFace = back;
+      hitTriangle(sm, std::uint32_t(t), Ray{o, d}, ray, sides, int(i), bestT, best);
     }
   }
   return best;

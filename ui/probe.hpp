@@ -42,6 +42,20 @@ using ShadedMeshSource = std::function<const ShadedMesh&(int mesh)>;
 /// renderer culls them.
 SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSource& shaded);
 
+/// Which sides of an instance's triangles a ray can hit: its material's double-sidedness, and -1 when its
+/// transform mirrors (which turns the winding).
+struct InstanceSides {
+  bool doubleSided = false;
+  float mirror = 1.0f;
+};
+InstanceSides instanceSides(const Scene& scene, const MeshInstance& inst);
+/// The probe's ray test (Möller–Trumbore) of triangle `t` of `sm` with the ray in object space `local`:
+/// if it is hit nearer than `bestT` on a side the instance shows, records the hit in `best` (its position
+/// on the world ray `world`, which shares the ray parameter) and lowers `bestT`. Shared by pickSurface and
+/// ProbeLocator so both give the same numbers.
+bool hitTriangle(const ShadedMesh& sm, std::uint32_t t, const Ray& local, const Ray& world,
+                 const InstanceSides& sides, int instance, float& bestT, SurfaceHit& best);
+
 /// What the probe shows for one pixel: the quantities of the seed's equation there.
 struct ProbeSample {
   bool valid = false;

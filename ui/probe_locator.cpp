@@ -112,39 +112,9 @@ SurfaceHit ProbeLocator::locate(const Ray& ray, const glm::vec3& point, const Sc
     const ShadedMesh& sm = shaded(inst.mesh);
     grid(inst.mesh, sm).candidates(p, m_scratch);
     if (m_scratch.empty()) continue;
-    const Mesh& mesh = scene.meshes[inst.mesh];
-    const bool doubleSided = mesh.material >= 0 &&
-                             static_cast<std::size_t>(mesh.material) < scene.materials.size() &&
-                             scene.materials[mesh.material].doubleSided;
-    const float mirror = glm::determinant(glm::mat3(inst.world)) < 0.0f ? -1.0f : 1.0f;
-    for (const std::uint32_t t : m_scratch) {
-      const std::uint32_t i0 = sm.indices[3 * t], i1 = sm.indices[3 * t + 1], i2 = sm.indices[3 * t + 2];
-      const glm::vec3 p0 = sm.vertices[i0].m_pos, e1 = sm.vertices[i1].m_pos - p0,
-                      e2 = sm.vertices[i2].m_pos - p0;
-      const glm::vec3 pv = glm::cross(d, e2);
-      const float det = glm::dot(e1, pv);
-      if (det == 0.0f || !std::isfinite(det)) continue;
-      const float invDet = 1.0f / det;
-      const glm::vec3 tv = o - p0;
-      const float u = glm::dot(tv, pv) * invDet;
-      if (u < 0.0f || u > 1.0f) continue;
-      const glm::vec3 qv = glm::cross(tv, e1);
-      const float v = glm::dot(d, qv) * invDet;
-      if (v < 0.0f || u + v > 1.0f) continue;
-      const float dist = glm::dot(e2, qv) * invDet;
-      // The nearest hit wins and a tie keeps the first, as in pickSurface (candidates come in index order).
-      if (!(dist > 0.0f) || dist >= bestT) continue;
-      const bool back = (det * mirror) < 0.0f;
-      if (back && !doubleSided) continue;
-      bestT = dist;
-      best.hit = true;
-      best.distance = dist;
-      best.instance = static_cast<int>(i);
-      best.triangle = static_cast<int>(t);
-      best.barycentric = {1.0f - u - v, u, v};
-      best.position = ray.origin + dist * ray.direction;
-      best.backFace = back;
-    }
+    const InstanceSides sides = instanceSides(scene, inst);
+    // Candidates come in index order, so a tie keeps the triangle a full cast keeps.
+    for (const std::uint32_t t : m_scratch) hitTriangle(sm, t, Ray{o, d}, ray, sides, int(i), bestT, best);
   }
   return best;
 }
