@@ -243,8 +243,9 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     ms["context"] = msSince(start);
     RendererOptions options;
     options.keepCpuStreams = settings.arrows.show;  // arrows are built from the CPU streams in this frame
-    // One frame per tile: drawn in full it skips the targets' writes and the relight pass's reads.
-    options.relight = false;
+    // One frame per tile: drawn in full it skips the targets' writes and the relight pass's reads. A
+    // sweep changes only the light from frame to frame: its frames after the first relight.
+    options.relight = job.sweep;
     Renderer renderer(options);
     const std::vector<ShadingNeeds> needs = loading.needs.get();
     start = Clock::now();
