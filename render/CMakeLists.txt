@@ -64,6 +64,11 @@ target_link_libraries(lightlab_render
   PRIVATE lightlab_warnings lightlab_shaders lightlab_assets TinyGLTF::TinyGLTF PNG::PNG JPEG::JPEG
           nlohmann_json::nlohmann_json PkgConfig::STB)
 
+# Big allocations on huge pages (huge_pages.cpp): an object library, so that each executable that links
+# it really gets its replacement operator new.
+add_library(lightlab_huge_pages OBJECT huge_pages.cpp)
+target_link_libraries(lightlab_huge_pages PRIVATE lightlab_warnings)
+
 # The accuracy report names the commit it measured: git describe at every build (the header changes, and
 # accuracy_report.cpp recompiles, only when the description does), or "unknown" outside a checkout.
 add_custom_target(lightlab_git_describe

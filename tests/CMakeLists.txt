@@ -12,7 +12,7 @@ set(LIGHTLAB_CORPUS_DIR ${lightlab_default_corpus} CACHE PATH "The shared glTF c
 function(lightlab_test name)
   cmake_parse_arguments(T "GL" "" "" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE lightlab_render GTest::gtest_main lightlab_warnings)
+  target_link_libraries(${name} PRIVATE lightlab_render lightlab_huge_pages GTest::gtest_main lightlab_warnings)
   if(T_GL)
     target_link_libraries(${name} PRIVATE lightlab_headless)
   endif()

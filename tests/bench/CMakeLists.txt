@@ -3,7 +3,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE lightlab_render benchmark::benchmark lightlab_warnings)
+  target_link_libraries(${name} PRIVATE lightlab_render lightlab_huge_pages benchmark::benchmark lightlab_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   if(name STREQUAL "render_gl_bench")
     target_link_libraries(${name} PRIVATE lightlab_shaders)  # the raw draw uses the same shader sources
