@@ -31,6 +31,7 @@ bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
   // slope there is 12.92): half floats keep the relit picture within 1/255 of the full draw.
   allocateTexture(m_surface, preciseSurface ? GL_RGBA16F : GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width,
                   height);
+  allocateTexture(m_faceNormals, GL_RGBA16F, GL_RGBA, GL_FLOAT, width, height);
   allocateTexture(m_depth, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, width, height);
   glBindTexture(GL_TEXTURE_2D, 0);
   m_fbo = gl::Framebuffer();
@@ -39,9 +40,10 @@ bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_fbo.id());
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_normals.id(), 0);
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, m_surface.id(), 0);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, m_faceNormals.id(), 0);
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_depth.id(), 0);
-  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, buffers);
+  const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  glDrawBuffers(3, buffers);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous));
   return true;
 }
@@ -50,7 +52,7 @@ void RelightTargets::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, m_fbo.id());
 }
 
-RelightTargets::Texel RelightTargets::read(int x, int y) const {
+RelightTargets::Texel RelightTargets::read(int x, int y, bool faceNormal) const {
   Texel t;
   if (m_fbo.id() == 0 || x < 0 || y < 0 || x >= m_width || y >= m_height) return t;
   GLint previous = 0;
@@ -60,7 +62,7 @@ RelightTargets::Texel RelightTargets::read(int x, int y) const {
   float surface[4] = {0, 0, 0, 0}, normal[4] = {0, 0, 0, 0};
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, surface);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadBuffer(faceNormal ? GL_COLOR_ATTACHMENT2 : GL_COLOR_ATTACHMENT0);
   glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, normal);
   glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &t.depth);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
@@ -69,11 +71,36 @@ RelightTargets::Texel RelightTargets::read(int x, int y) const {
   return t;
 }
 
+bool TargetsKey::operator==(const TargetsKey& o) const {
+  return view == o.view && proj == o.proj && toWindow == o.toWindow && viewProj == o.viewProj &&
+         viewport == o.viewport && width == o.width && height == o.height && normalMatrix == o.normalMatrix &&
+         srgb == o.srgb && background == o.background;
+}
+
+bool TargetsContent::serves(const TargetsKey& k, const NormalSettings& normals, bool faces,
+                            bool noNormals) const {
+  if (!valid || !(key == k)) return false;
+  if (noNormals) return true;
+  // Face normals come from the positions alone; smooth ones from these exact settings.
+  return anyNormals && (faces || (smoothNormals && smooth == normals));
+}
+
+TargetsContent TargetsContent::after(const TargetsKey& k, const NormalSettings& normals, bool faces,
+                                     bool noNormals) {
+  TargetsContent c;
+  c.valid = true;
+  c.key = k;
+  c.anyNormals = !noNormals;
+  c.smoothNormals = !noNormals && !faces;
+  c.smooth = normals;
+  return c;
+}
+
 RelightPass::RelightPass() = default;
 RelightPass::~RelightPass() = default;
 
 bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
-                       bool noNormals) {
+                       bool noNormals, bool faces, const glm::ivec4& rect) {
   const bool srgb = settings.output.srgb;
   // Only the arrows and the wireframe test against depth: without them the pass neither reads the
   // depth target nor writes gl_FragDepth, which on llvmpipe costs about a quarter of the pass.
@@ -102,7 +129,8 @@ bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, 
   glUniform1f(p.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
   glUniform1f(p.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
   glUniform3fv(p.uniform("gDirectionalLight.Direction"), 1, &direction[0]);
-  const GLuint textures[3] = {targets.normals(), targets.surface(), targets.depth()};
+  const GLuint textures[3] = {faces ? targets.faceNormals() : targets.normals(), targets.surface(),
+                              targets.depth()};
   const int textureCount = withDepth ? 3 : 2;
   for (int i = 0; i < textureCount; ++i) {
     glActiveTexture(GLenum(GL_TEXTURE0 + i));
@@ -118,9 +146,17 @@ bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, 
     glDisable(GL_DEPTH_TEST);
   }
   glDisable(GL_CULL_FACE);
+  // Outside the scene's projected box every pixel is background, which the frame's clear already is.
+  GLint scissor[4] = {0, 0, 0, 0};
+  glGetIntegerv(GL_SCISSOR_BOX, scissor);
+  const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x, rect.y, rect.z, rect.w);
   glBindVertexArray(m_emptyVao.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
+  glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
+  if (!scissored) glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   for (int i = textureCount - 1; i >= 0; --i) {

@@ -12,8 +12,9 @@ namespace lightlab {
 
 class ShaderProgram;
 
-/// The renderer's own framebuffer: normal RGBA16F (attachment 0), surface RGBA8 or RGBA16F under
-/// sRGB (attachment 1, alpha = coverage), depth 24-bit, all textures so the relight pass reads them.
+/// The renderer's own framebuffer: the current mode's normal RGBA16F (attachment 0), surface RGBA8 or
+/// RGBA16F under sRGB (attachment 1, alpha = coverage), the face normal RGBA16F (attachment 2), depth
+/// 24-bit, all textures so the relight pass reads them.
 class RelightTargets {
  public:
   /// (Re)allocates when the size or the surface precision changes; false if nothing was reallocated.
@@ -23,6 +24,7 @@ class RelightTargets {
   int width() const { return m_width; }
   int height() const { return m_height; }
   GLuint normals() const { return m_normals.id(); }
+  GLuint faceNormals() const { return m_faceNormals.id(); }
   GLuint surface() const { return m_surface.id(); }
   GLuint depth() const { return m_depth.id(); }
 
@@ -32,14 +34,44 @@ class RelightTargets {
     glm::vec3 normal{0.0f};
     bool covered = false;
   };
-  /// Pixel (x, y), rows bottom-up; leaves the read framebuffer binding as it found it.
-  Texel read(int x, int y) const;
+  /// Pixel (x, y), rows bottom-up, with the face normal or the other; leaves the read framebuffer
+  /// binding as it found it.
+  Texel read(int x, int y, bool faceNormal) const;
 
  private:
   int m_width = 0, m_height = 0;
   bool m_preciseSurface = false;
   gl::Framebuffer m_fbo{gl::NoCreate};
-  gl::Texture m_normals{gl::NoCreate}, m_surface{gl::NoCreate}, m_depth{gl::NoCreate};
+  gl::Texture m_normals{gl::NoCreate}, m_surface{gl::NoCreate}, m_faceNormals{gl::NoCreate},
+      m_depth{gl::NoCreate};
+};
+
+/// Everything a rasterisation's per-pixel targets depend on apart from the normals; a light-only
+/// change alters none of it.
+struct TargetsKey {
+  glm::mat4 view{1.0f}, proj{1.0f}, toWindow{1.0f};
+  glm::dmat4 viewProj{1.0};
+  glm::ivec4 viewport{0};
+  int width = 0, height = 0;
+  NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
+  bool srgb = false;
+  glm::vec4 background{0.0f};
+  bool operator==(const TargetsKey& o) const;
+};
+
+/// What the targets hold now: valid for `key`, with no normals (the views that read none), with face
+/// normals only (rasterised flat), or with face normals and the smooth normals of `smooth`.
+struct TargetsContent {
+  bool valid = false;
+  TargetsKey key;
+  bool anyNormals = false;
+  bool smoothNormals = false;
+  NormalSettings smooth;
+  /// True if a frame for `k` with these normal settings (flat from derivatives if `faces`; no normal
+  /// read if `noNormals`) shades from the targets as they are.
+  bool serves(const TargetsKey& k, const NormalSettings& normals, bool faces, bool noNormals) const;
+  /// The content after a rasterisation for `k` with these settings.
+  static TargetsContent after(const TargetsKey& k, const NormalSettings& normals, bool faces, bool noNormals);
 };
 
 /// The full-screen relight pass, one program per view / output encoding / normal use.
@@ -51,8 +83,10 @@ class RelightPass {
   /// writing colour, and depth only when the arrows or the wireframe will test against it; background
   /// pixels are left as they are. Returns true if it compiled a
   /// program on the way.
+  /// `faces` shades with the face normals (flat shading from derivatives), otherwise the smooth ones;
+  /// only the pixels in `rect` (x, y, width, height), where the scene can be, are shaded.
   bool draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
-            bool noNormals);
+            bool noNormals, bool faces, const glm::ivec4& rect);
 
  private:
   std::unordered_map<unsigned, std::unique_ptr<ShaderProgram>> m_programs;

@@ -46,23 +46,6 @@ struct ArrowView {
   }
 };
 
-// Everything a rasterisation's per-pixel targets depend on; a light-only change alters none of it.
-struct TargetsKey {
-  glm::mat4 view{1.0f}, proj{1.0f}, toWindow{1.0f};
-  glm::dmat4 viewProj{1.0};
-  glm::ivec4 viewport{0};
-  int width = 0, height = 0;
-  NormalSettings normals;
-  NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
-  bool srgb = false;
-  glm::vec4 background{0.0f};
-  bool operator==(const TargetsKey& o) const {
-    return view == o.view && proj == o.proj && toWindow == o.toWindow && viewProj == o.viewProj &&
-           viewport == o.viewport && width == o.width && height == o.height && normals == o.normals &&
-           normalMatrix == o.normalMatrix && srgb == o.srgb && background == o.background;
-  }
-};
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -77,9 +60,8 @@ struct Renderer::Impl {
   RenderCounters counters;
   RelightTargets targets;
   std::unique_ptr<RelightPass> relight;
-  bool targetsValid = false;
-  bool targetsHaveNormals = false;
-  TargetsKey targetsKey;
+  TargetsContent cached;   // what the targets hold
+  bool relitFaces = false;  // the last relight shaded with the face normals
   // The scene pass's viewport and clip map of the last draw, for the overlays and sampleSurface.
   glm::ivec4 viewport{0};
   glm::mat4 toWindow{1.0f};
@@ -114,7 +96,7 @@ void Renderer::setScene(const Scene* scene) {
   m_impl->meshes.clear();
   m_impl->textures.clear();
   m_impl->arrowKey = {};
-  m_impl->targetsValid = false;
+  m_impl->cached = {};
   if (scene == nullptr) return;
   m_impl->meshes.resize(scene->meshes.size());
   m_impl->textures.resize(scene->images.size());
@@ -272,7 +254,7 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   glGetIntegerv(GL_SAMPLES, &samples);
   const bool relit = m_options.relight && settings.shading == Shading::Fragment && samples <= 1;
   if (!relit) {
-    impl.targetsValid = false;
+    impl.cached = {};
     rasterize(settings, direction, false);
   } else {
     relight(settings, width, height, direction);
@@ -302,12 +284,12 @@ void Renderer::relight(const Settings& settings, int width, int height, const gl
                  impl.viewport,
                  width,
                  height,
-                 settings.normals,
                  settings.normalMatrix,
                  settings.output.srgb,
                  settings.output.background};
   const bool noNormals = readsNoNormals(settings);
-  if (!impl.targetsValid || !(impl.targetsKey == key) || (!noNormals && !impl.targetsHaveNormals)) {
+  const bool faces = derivativeFaces(settings);
+  if (!impl.cached.serves(key, settings.normals, faces, noNormals)) {
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
     impl.targets.ensure(width, height, settings.output.srgb);
@@ -317,13 +299,14 @@ void Renderer::relight(const Settings& settings, int width, int height, const gl
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     rasterize(settings, direction, true);
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
-    impl.targetsKey = key;
-    impl.targetsValid = true;
-    impl.targetsHaveNormals = !noNormals;
+    impl.cached = TargetsContent::after(key, settings.normals, faces, noNormals);
   }
   glViewport(0, 0, width, height);
   if (!impl.relight) impl.relight = std::make_unique<RelightPass>();
-  if (impl.relight->draw(impl.targets, settings, direction, noNormals)) {
+  impl.relitFaces = faces;
+  const glm::ivec4 rect =
+      coveredRect(m_scene->bounds, glm::dmat4(impl.toWindow) * m_camera.viewProj, impl.viewport, width, height);
+  if (impl.relight->draw(impl.targets, settings, direction, noNormals, faces, rect)) {
     ++impl.counters.shaderCompiles;
     ++m_stats.programsBuilt;
   }
@@ -480,8 +463,8 @@ void Renderer::drawWireframe(const Settings& settings) {
 SurfaceSample Renderer::sampleSurface(int x, int y) const {
   const Impl& impl = *m_impl;
   SurfaceSample sample;
-  if (!impl.targetsValid) return sample;  // the last draw drew in full and kept no targets
-  const RelightTargets::Texel t = impl.targets.read(x, y);
+  if (!impl.cached.valid) return sample;  // the last draw drew in full and kept no targets
+  const RelightTargets::Texel t = impl.targets.read(x, y, impl.relitFaces);
   if (!t.covered) return sample;
   // The pixel's centre and depth through the inverse of the scene pass's viewport and clip map.
   const glm::ivec4 vp = impl.viewport;

@@ -3,6 +3,8 @@
 #include <stb/stb_image_resize.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "lightlab/lightlab_shaders.hpp"
@@ -61,6 +63,8 @@ std::string Variant::defines() const {
   if (faceDerivative) d += "#define FACE_DERIVATIVE 1\n";
   if (noNormals) d += "#define NO_NORMALS 1\n";
   if (targets) d += "#define OUTPUT_TARGETS 1\n";
+  // Smooth targets keep the face normal beside the smooth one: a face/vertex switch only relights.
+  if (targets && !noNormals && !faceDerivative) d += "#define FACE_NORMAL_OUT 1\n";
   return d;
 }
 
@@ -227,6 +231,30 @@ glm::mat4 windowToClip(const FrameWindow* window, int width, int height) {
   m[3][0] = float((fw - 2.0 * window->x - w) / w);
   m[3][1] = float((fh - 2.0 * bottom - h) / h);
   return m;
+}
+
+glm::ivec4 coveredRect(const Bounds& worldBounds, const glm::dmat4& clipFromWorld, const glm::ivec4& viewport,
+                       int width, int height) {
+  const glm::ivec4 whole(0, 0, width, height);
+  if (worldBounds.empty()) return glm::ivec4(0);
+  glm::dvec2 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec3 p(corner & 1 ? worldBounds.max.x : worldBounds.min.x,
+                       corner & 2 ? worldBounds.max.y : worldBounds.min.y,
+                       corner & 4 ? worldBounds.max.z : worldBounds.min.z);
+    const glm::dvec4 clip = clipFromWorld * glm::dvec4(p, 1.0);
+    // A corner at or behind the eye projects nowhere useful: the box may cover anything.
+    if (!(clip.w > 0.0)) return whole;
+    const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
+    const glm::dvec2 pixel = glm::dvec2(viewport.x, viewport.y) + (ndc * 0.5 + 0.5) * glm::dvec2(viewport.z, viewport.w);
+    lo = glm::min(lo, pixel);
+    hi = glm::max(hi, pixel);
+  }
+  const double x0 = std::clamp(std::floor(lo.x) - 1.0, 0.0, double(width));
+  const double y0 = std::clamp(std::floor(lo.y) - 1.0, 0.0, double(height));
+  const double x1 = std::clamp(std::ceil(hi.x) + 1.0, 0.0, double(width));
+  const double y1 = std::clamp(std::ceil(hi.y) + 1.0, 0.0, double(height));
+  return glm::ivec4(int(x0), int(y0), int(x1 - x0), int(y1 - y0));
 }
 
 }  // namespace lightlab::detail

@@ -96,5 +96,11 @@ bool viewportReaches(const FrameWindow& window, int height);
 /// when no window is given or the viewport reaches it).
 glm::mat4 windowToClip(const FrameWindow* window, int width, int height);
 
+/// The pixels (x, y, width, height) of a `width` x `height` target that the box `worldBounds` can cover
+/// through `clipFromWorld` and `viewport`, a pixel wider on each side; the whole target if the box
+/// reaches behind the eye. The relight pass shades only these: the rest is background.
+glm::ivec4 coveredRect(const Bounds& worldBounds, const glm::dmat4& clipFromWorld, const glm::ivec4& viewport,
+                       int width, int height);
+
 }  // namespace detail
 }  // namespace lightlab

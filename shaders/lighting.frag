@@ -5,10 +5,12 @@ uniform sampler2D gSampler;
 #ifdef HAS_COLOR
 in vec4 Color0;
 #endif
-#ifdef FACE_DERIVATIVE
+#if defined(FACE_DERIVATIVE) || defined(FACE_NORMAL_OUT)
 in vec3 ObjectPos0;
 uniform mat3 gNormalMatrix;
 uniform float gMirror;  // the sign of the world matrix's determinant
+#endif
+#ifdef FACE_DERIVATIVE
 #elif defined(NO_NORMALS)
 #elif defined(SHADING_VERTEX)
 in vec3 Light0;
@@ -22,9 +24,11 @@ in vec3 Normal0;
 uniform vec4 gBaseColorFactor;
 
 #ifdef OUTPUT_TARGETS
-// The relight pass's inputs: the world normal and the surface colour, alpha the coverage.
+// The relight pass's inputs: the world normal of the current mode, the surface colour (alpha the
+// coverage) and, under FACE_NORMAL_OUT, the face normal as well, so a switch to flat shading relights.
 layout (location = 0) out vec4 NormalOut;
 layout (location = 1) out vec4 SurfaceOut;
+layout (location = 2) out vec4 FaceNormalOut;
 #else
 out vec4 FragColor;
 #endif
@@ -34,6 +38,19 @@ vec3 ScaledByLargest(vec3 v)
 {
     return v * (1.0 / max(max(abs(v.x), abs(v.y)), max(abs(v.z), 1e-37)));
 }
+
+#if defined(FACE_DERIVATIVE) || defined(FACE_NORMAL_OUT)
+// The plane of the triangle, facing the viewer: dFdx x dFdy points at the viewer in screen space,
+// so the back face of a double-sided triangle gets what the CPU face normal gets after its
+// back-face flip. In object space that cross product is the world one through the cofactor
+// matrix, which a mirroring instance negates: gMirror turns it back.
+vec3 FaceNormal()
+{
+    vec3 c = gMirror * ScaledByLargest(cross(ScaledByLargest(dFdx(ObjectPos0)), ScaledByLargest(dFdy(ObjectPos0))));
+    vec3 m = gNormalMatrix * c;
+    return m * inversesqrt(max(dot(m, m), 1e-30));
+}
+#endif
 
 void main()
 {
@@ -46,13 +63,7 @@ void main()
 #endif
 
 #ifdef FACE_DERIVATIVE
-    // The plane of the triangle, facing the viewer: dFdx x dFdy points at the viewer in screen space,
-    // so the back face of a double-sided triangle gets what the CPU face normal gets after its
-    // back-face flip. In object space that cross product is the world one through the cofactor
-    // matrix, which a mirroring instance negates: gMirror turns it back.
-    vec3 c = gMirror * ScaledByLargest(cross(ScaledByLargest(dFdx(ObjectPos0)), ScaledByLargest(dFdy(ObjectPos0))));
-    vec3 m = gNormalMatrix * c;
-    vec3 n = m * inversesqrt(max(dot(m, m), 1e-30));
+    vec3 n = FaceNormal();
 #elif defined(NO_NORMALS)
     vec3 n = vec3(0.0);
 #elif defined(SHADING_VERTEX)
@@ -73,6 +84,13 @@ void main()
 #ifdef OUTPUT_TARGETS
     NormalOut = vec4(n, 1.0);
     SurfaceOut = vec4(surface.rgb, 1.0);
+#if defined(FACE_DERIVATIVE)
+    FaceNormalOut = NormalOut;
+#elif defined(FACE_NORMAL_OUT)
+    FaceNormalOut = vec4(FaceNormal(), 1.0);
+#else
+    FaceNormalOut = vec4(0.0);
+#endif
 #else
 #if defined(NO_NORMALS)
     vec3 light = LightFactorWithoutNormal();

@@ -14,8 +14,10 @@ uniform mat3 gNormalMatrix;  // inverse transpose of the world matrix (or the wo
 #ifdef HAS_TEXTURE
 out vec2 TexCoord0;
 #endif
-#ifdef FACE_DERIVATIVE
+#if defined(FACE_DERIVATIVE) || defined(FACE_NORMAL_OUT)
 out vec3 ObjectPos0;  // flat shading: the face's normal from this position's screen-space derivatives
+#endif
+#ifdef FACE_DERIVATIVE
 #elif defined(NO_NORMALS)
 #elif defined(SHADING_VERTEX)
 out vec3 Light0;  // Gouraud: the light factor computed here and interpolated
@@ -35,8 +37,10 @@ void main()
 #ifdef HAS_COLOR
     Color0 = Color;
 #endif
-#ifdef FACE_DERIVATIVE
+#if defined(FACE_DERIVATIVE) || defined(FACE_NORMAL_OUT)
     ObjectPos0 = Position;
+#endif
+#ifdef FACE_DERIVATIVE
 #elif defined(NO_NORMALS)
 #elif defined(SHADING_VERTEX)
     vec3 worldNormal = gNormalMatrix * Normal;
