@@ -18,6 +18,7 @@ struct BackgroundLoad::Shared {
   std::mutex mutex;  // guards the strings, the scene, the needs and the time
   std::string stage = "reading", error;
   std::unique_ptr<Scene> scene;
+  PreparedStreams streams;
   std::vector<ShadingNeeds> needs;
   double seconds = 0.0;
   std::mutex wakeMutex;  // guards wake, which the owner clears when it lets the worker go
@@ -29,12 +30,14 @@ struct BackgroundLoad::Shared {
   }
 };
 
-BackgroundLoad::BackgroundLoad(std::string source, LoadOptions options, std::function<void()> wake)
+BackgroundLoad::BackgroundLoad(std::string source, LoadOptions options, Settings settings,
+                               std::function<void()> wake)
     : m_source(source), m_shared(std::make_shared<Shared>()) {
   m_shared->source = std::move(source);
   m_shared->wake = std::move(wake);
-  m_thread = std::thread(
-      [shared = m_shared, options = std::move(options)]() mutable { run(shared, std::move(options)); });
+  m_thread = std::thread([shared = m_shared, options = std::move(options), settings]() mutable {
+    run(shared, std::move(options), settings);
+  });
 }
 
 BackgroundLoad::~BackgroundLoad() {
@@ -60,7 +63,7 @@ int BackgroundLoad::detachedWorkers() {
   return g_detached.load();
 }
 
-void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions options) {
+void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions options, const Settings& settings) {
   Shared& s = *shared;
   const auto start = std::chrono::steady_clock::now();
   options.cancel = &s.cancel;
@@ -88,8 +91,13 @@ void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions opti
   State result = State::Done;
   try {
     auto scene = std::make_unique<Scene>(loadScene(s.source, options));
+    // What the GL thread's first draw would compute there, computed here (the bar shows it as a stage).
+    options.onProgress(1.0f, "computing normals");
+    PreparedStreams streams;
+    if (!s.cancel) streams = prepareStreams(*scene, settings);
     std::lock_guard<std::mutex> lock(s.mutex);
     s.scene = std::move(scene);
+    s.streams = std::move(streams);
   } catch (const LoadCancelled&) {
     result = State::Cancelled;
   } catch (const std::exception& e) {
@@ -136,6 +144,11 @@ std::unique_ptr<Scene> BackgroundLoad::takeScene() {
   if (m_shared->state.load() != State::Done) return nullptr;
   std::lock_guard<std::mutex> lock(m_shared->mutex);
   return std::move(m_shared->scene);
+}
+
+PreparedStreams BackgroundLoad::takeStreams() {
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return std::move(m_shared->streams);
 }
 
 std::string BackgroundLoad::error() const {

@@ -1,6 +1,7 @@
 #pragma once
-// A model load on a worker thread (read, parse, validate, convert: loadScene), polled by the editor's
-// frame, which uploads the result on the GL thread. Cancelling never blocks the UI: the worker is told
+// A model load on a worker thread (read, parse, validate, convert: loadScene, then the first draw's
+// vertex streams: prepareStreams), polled by the editor's frame, which uploads the result on the GL
+// thread. Cancelling never blocks the UI: the worker is told
 // to stop (LoadOptions::cancel) and its result, whenever it comes, is thrown away.
 #include <atomic>
 #include <functional>
@@ -10,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "prepared_streams.hpp"
 #include "scene.hpp"
 #include "scene_source.hpp"
 
@@ -20,9 +22,10 @@ class BackgroundLoad {
  public:
   enum class State { Running, Done, Failed, Cancelled };
 
-  /// Starts loading `source` on a new thread. `wake` is called from that thread when there is news
-  /// (progress, the end), so a sleeping frame loop can look; it must be thread-safe.
-  BackgroundLoad(std::string source, LoadOptions options, std::function<void()> wake);
+  /// Starts loading `source` on a new thread, and building its streams for a draw with `settings`.
+  /// `wake` is called from that thread when there is news (progress, the end), so a sleeping frame
+  /// loop can look; it must be thread-safe.
+  BackgroundLoad(std::string source, LoadOptions options, Settings settings, std::function<void()> wake);
   /// Cancels; joins the worker if it ends within a second, else lets it go (it then wakes no one, and
   /// detachedWorkers() counts it until it returns), so quitting never waits on a long parse.
   ~BackgroundLoad();
@@ -38,6 +41,8 @@ class BackgroundLoad {
   void cancel();
   /// The loaded scene once Done (once); the error text once Failed.
   std::unique_ptr<Scene> takeScene();
+  /// The streams built for the scene (once, after takeScene).
+  PreparedStreams takeStreams();
   std::string error() const;
   /// The worker has returned (its thread can be joined without waiting).
   bool finished() const;
@@ -51,7 +56,7 @@ class BackgroundLoad {
 
  private:
   struct Shared;  // what the worker and the owner share; the worker keeps it alive
-  static void run(const std::shared_ptr<Shared>& shared, LoadOptions options);
+  static void run(const std::shared_ptr<Shared>& shared, LoadOptions options, const Settings& settings);
 
   std::string m_source;
   std::shared_ptr<Shared> m_shared;

@@ -87,7 +87,7 @@ bool Editor::loadModel(const std::string& source) {
   options.budget = m_settings.load;
   m_loadStart = std::chrono::steady_clock::now();
   try {
-    m_load = std::make_unique<BackgroundLoad>(source, options, [this] { m_window.wake(); });
+    m_load = std::make_unique<BackgroundLoad>(source, options, m_settings, [this] { m_window.wake(); });
   } catch (const std::exception& e) {  // no thread to be had
     m_load.reset();
     setMessage(e.what(), true);
@@ -121,7 +121,8 @@ void Editor::pollLoad() {
       std::unique_ptr<BackgroundLoad> load = std::move(m_load);
       m_loadSeconds = load->seconds();
       try {
-        adoptScene(load->takeScene(), load->source());
+        std::unique_ptr<Scene> scene = load->takeScene();
+        adoptScene(std::move(scene), load->source(), load->takeStreams());
       } catch (const std::exception& e) {
         setMessage(e.what(), true);
       }
@@ -148,19 +149,26 @@ void Editor::pollLoad() {
 
 // As lightlab-render does: the shaders the file calls for are compiled (and drawn once, where llvmpipe
 // makes machine code) on this thread while the worker still validates and converts, by a renderer of
-// its own, since preparing one drops its scene and the current one stays on screen meanwhile.
+// its own, since preparing one drops its scene and the current one stays on screen meanwhile. Until
+// the file is parsed the plainest needs stand in, so the relight targets at the viewport's size and
+// the relight pass are ready before the scene is, whatever it turns out to need.
 void Editor::prepareNextRenderer() {
   std::vector<ShadingNeeds> needs;
-  if (!m_load->takeShadingNeeds(needs)) return;
+  if (!m_load->takeShadingNeeds(needs)) {
+    if (m_nextRenderer) return;
+    needs = {ShadingNeeds{}};
+  }
   try {
     const glm::ivec2 size = viewportPixels();
-    OffscreenTarget scratch(size.x, size.y, 0);
+    // The stand-in's picture is thrown away: one pixel holds it (GL clips the viewport to it), while
+    // the renderer's own targets are made at the viewport's size.
+    OffscreenTarget scratch(1, 1, 0);
     scratch.bind();
-    auto next = std::make_unique<Renderer>();
+    if (!m_nextRenderer) m_nextRenderer = std::make_unique<Renderer>();
+    m_nextRenderer->drawNextDirect();  // as adoptScene will ask
     Settings s = m_settings;
     s.output.background.a = 1.0f;
-    next->prepare(s, needs, size.x, size.y);
-    m_nextRenderer = std::move(next);
+    m_nextRenderer->prepare(s, needs, size.x, size.y);
   } catch (const std::exception& e) {
     m_nextRenderer.reset();  // the first draw builds them instead
     std::cerr << "lightlab: warning: shaders not prepared: " << e.what() << "\n";
@@ -178,13 +186,14 @@ void Editor::cancelLoad() {
   if (!m_scene) loadModelNow("builtin:pyramid");
 }
 
-void Editor::adoptScene(std::unique_ptr<Scene> scene, const std::string& source) {
+void Editor::adoptScene(std::unique_ptr<Scene> scene, const std::string& source, PreparedStreams streams) {
   if (!scene) return;
   if (m_nextRenderer) {
     m_retiredCounters = renderCounters();
     m_renderer = std::move(m_nextRenderer);
   }
-  m_renderer->setScene(scene.get());  // uploaded by the next draw, on this (the GL) thread
+  m_renderer->setScene(scene.get(), std::move(streams));  // uploaded by the next draw, on this (GL) thread
+  m_renderer->drawNextDirect();  // the picture first; its relight targets the frame after
   m_scene = std::move(scene);
   m_view.invalidate();
   m_hit = {};

@@ -61,6 +61,9 @@ Editor::~Editor() {
 
 void Editor::frame() {
   m_frameStart = std::chrono::steady_clock::now();
+  // Before the UI is built, from the last frame's panel and menu (or their defaults): a load that ends
+  // now prepares its renderer at the size the viewport will have.
+  layoutViewport();
   pollLoad();
   handleDrops();
   updateUiScale();
@@ -86,10 +89,12 @@ void Editor::afterPresent() {
     m_timeFirstPicture = false;
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_loadStart).count();
-    char text[160];
+    const RenderStats& st = m_renderer->stats();
+    char text[200];
     std::snprintf(text, sizeof text,
-                  "lightlab: first picture %.1f ms after the load started (loader %.1f ms)", ms,
-                  m_loadSeconds * 1000.0);
+                  "lightlab: first picture %.1f ms after the load started (loader %.1f ms; its frame: normals "
+                  "%.1f, upload %.1f, draw %.1f ms)",
+                  ms, m_loadSeconds * 1000.0, st.normalsMs, st.uploadMs, st.drawMs);
     std::cerr << text << "\n";
     m_firstPictureMs = ms;
   }
@@ -176,6 +181,12 @@ void Editor::updateProbe() {
           : ProbeSample{};
 }
 
+void Editor::layoutViewport() {
+  const glm::ivec2 window = m_window.windowSize();
+  m_viewportW = std::max(1.0f, float(window.x) - m_panelWidth);
+  m_viewportH = std::max(1.0f, float(window.y) - m_menuHeight);
+}
+
 glm::ivec2 Editor::viewportPixels() const {
   const glm::vec2 scale = m_window.pixelScale();
   return {std::max(1, int(std::lround(m_viewportW * scale.x))),
@@ -209,6 +220,10 @@ void Editor::drawViewport() {
       return;
     }
     m_sceneDrawn = m_view.update(*m_renderer, s, size, samples);
+    if (m_sceneDrawn && m_renderer->targetsPending()) {
+      m_view.invalidate();  // drawn straight: the next frame makes the relight targets
+      m_window.requestFrames(1);
+    }
     if (m_sceneDrawn) {
       ++m_counters.sceneDraws;
       if (m_renderer->stats().normalsRecomputed) {
@@ -262,10 +277,8 @@ SurfaceHit Editor::pickAt(glm::vec2 mouse, bool needTriangle) {
 
 void Editor::buildUi() {
   menuBar();
-  const int winW = m_window.windowSize().x, winH = m_window.windowSize().y;
   sidebar();
-  m_viewportW = std::max(1.0f, float(winW) - m_panelWidth);
-  m_viewportH = std::max(1.0f, float(winH) - m_menuHeight);
+  layoutViewport();  // the panel's width as the sidebar just laid it out
 
   errorMapOverlay();
   viewportOverlay();

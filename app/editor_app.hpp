@@ -124,7 +124,7 @@ class Editor : public CommandHost {
   RenderCounters renderCounters() const;
   void loadProgressWindow();
   /// Shows a loaded scene: hands it to the renderer (which uploads at the next draw), frames it.
-  void adoptScene(std::unique_ptr<Scene> scene, const std::string& source);
+  void adoptScene(std::unique_ptr<Scene> scene, const std::string& source, PreparedStreams streams = {});
   bool loadSettings(const std::string& path);
   bool saveSettings(const std::string& path);
   void exportModel(const std::string& path);
@@ -150,6 +150,8 @@ class Editor : public CommandHost {
 
   void frameScene();
   void setMessage(const std::string& text, bool error);
+  /// The viewport is the window less the panel and the menu bar.
+  void layoutViewport();
   ViewportRect viewportRect() const { return {{0.0f, m_menuHeight}, {m_viewportW, m_viewportH}}; }
   CameraMatrices camera() const;
   /// The viewport's size in framebuffer pixels (more than window pixels on a HiDPI screen).

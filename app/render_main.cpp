@@ -51,7 +51,9 @@ double msSince(Clock::time_point start) {
 // thread can set GL up and build those shaders while the geometry is still validated and converted.
 struct Loaded {
   Scene scene;
-  double ms = 0.0;  ///< the load's own time
+  PreparedStreams streams;  ///< the first draw's vertex streams, built on the loading thread too
+  double ms = 0.0;          ///< the load's own time
+  double streamsMs = 0.0;   ///< the streams' time, after the load on the same thread
 };
 
 struct Loading {
@@ -59,11 +61,11 @@ struct Loading {
   std::future<Loaded> loaded;
 };
 
-Loading startLoading(const std::string& model, LoadOptions options) {
+Loading startLoading(const std::string& model, LoadOptions options, const Settings& settings) {
   auto needs = std::make_shared<std::promise<std::vector<ShadingNeeds>>>();
   Loading loading;
   loading.needs = needs->get_future();
-  loading.loaded = std::async(std::launch::async, [model, options, needs]() mutable {
+  loading.loaded = std::async(std::launch::async, [model, options, needs, settings]() mutable {
     bool told = false;
     options.onParsed = [&](const std::vector<ShadingNeeds>& n) {
       needs->set_value(n);
@@ -71,8 +73,11 @@ Loading startLoading(const std::string& model, LoadOptions options) {
     };
     const auto start = Clock::now();
     try {
-      Loaded loaded{loadScene(model, options), 0.0};
+      Loaded loaded{loadScene(model, options), {}, 0.0};
       loaded.ms = msSince(start);
+      const auto streamsStart = Clock::now();
+      loaded.streams = prepareStreams(loaded.scene, settings);
+      loaded.streamsMs = msSince(streamsStart);
       if (!told) needs->set_value({});
       return loaded;
     } catch (...) {
@@ -235,7 +240,7 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     // The model loads on the other core while this one creates the context, the target and the shaders.
     LoadOptions loadOptions = job.loadOptions;
     loadOptions.budget = settings.load;
-    Loading loading = startLoading(job.model, loadOptions);
+    Loading loading = startLoading(job.model, loadOptions, settings);
     auto start = Clock::now();
     HeadlessContext context;
     TiledRender tiles(settings, job.tilePixels);  // binds the first tile's target
@@ -263,13 +268,13 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
       job.lightFlags(settings);
       if (!note.empty()) std::cerr << "lightlab-render: " << oneLine(note) << "\n";
     }
-    renderer.setScene(&scene);
+    renderer.setScene(&scene, std::move(loaded.streams));
     // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
     SweepResult sweep;
     if (job.sweep) sweep = renderSweep(renderer, settings, tiles, job.sweepSpec, job.output);
     const TiledStats ts = job.sweep ? sweep.last : renderPngInTiles(renderer, settings, tiles, job.output);
     if (job.sweep) ms["sweep"] = sweep.totalMs;
-    ms["normals"] = ts.normalsMs;
+    ms["normals"] = loaded.streamsMs + ts.normalsMs;  // on the loading thread, then any in the draw
     ms["upload"] = ts.uploadMs;
     ms["render"] = ts.renderMs;
     ms["readback"] = ts.readbackMs;

@@ -31,6 +31,7 @@ add_library(lightlab_render STATIC
   gltf/load_context.cpp
   gltf/two_threads.cpp
   gltf/validation_structure.cpp
+  normal_use.cpp
   normals.cpp
   normals/accumulate.cpp
   normals/arrow_lines.cpp
@@ -40,9 +41,11 @@ add_library(lightlab_render STATIC
   normals/weld.cpp
   offscreen.cpp
   png_io.cpp
+  prepared_streams.cpp
   relight.cpp
   renderer.cpp
   renderer_gpu.cpp
+  renderer_overlays.cpp
   scene.cpp
   quote.cpp
   reference_surfaces.cpp

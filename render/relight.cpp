@@ -1,5 +1,6 @@
 #include "relight.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,21 @@ void allocateTexture(gl::Texture& texture, GLenum internalFormat, GLenum format,
 }  // namespace
 
 bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
-  if (m_fbo.id() != 0 && width == m_width && height == m_height && preciseSurface == m_preciseSurface)
-    return false;
+  // The textures are made a little larger than asked (to the next multiple of kSlack) and kept while
+  // the picture fits them and fills a quarter of them: a window dragged wider, or a first picture a few
+  // rows off the size it was prepared at, reallocates nothing (llvmpipe zero-fills new textures: about
+  // 65 ms for a 920x781 viewport's four targets).
+  constexpr int kSlack = 128;
   m_width = width;
   m_height = height;
+  const bool fits = m_fbo.id() != 0 && width <= m_allocWidth && height <= m_allocHeight &&
+                    4 * std::int64_t(width) * height >= std::int64_t(m_allocWidth) * m_allocHeight;
+  if (fits && preciseSurface == m_preciseSurface) return false;
   m_preciseSurface = preciseSurface;
+  m_allocWidth = (width + kSlack - 1) / kSlack * kSlack;
+  m_allocHeight = (height + kSlack - 1) / kSlack * kSlack;
+  width = m_allocWidth;
+  height = m_allocHeight;
   allocateTexture(m_normals, GL_RGBA16F, GL_RGBA, GL_FLOAT, width, height);
   // Under sRGB output 8 bits of linear surface colour would show as steps in the dark (the encode's
   // slope there is 12.92): half floats keep the relit picture within 1/255 of the full draw.

@@ -17,7 +17,8 @@ class ShaderProgram;
 /// 24-bit, all textures so the relight pass reads them.
 class RelightTargets {
  public:
-  /// (Re)allocates when the size or the surface precision changes; false if nothing was reallocated.
+  /// Makes the targets hold a width x height picture, (re)allocating when it no longer fits them (or
+  /// fills under a quarter of them) or the surface precision changes; false if nothing was reallocated.
   bool ensure(int width, int height, bool preciseSurface);
   /// Binds the framebuffer for drawing both colour attachments.
   void bind() const;
@@ -39,7 +40,8 @@ class RelightTargets {
   Texel read(int x, int y, bool faceNormal) const;
 
  private:
-  int m_width = 0, m_height = 0;
+  int m_width = 0, m_height = 0;            // the picture's
+  int m_allocWidth = 0, m_allocHeight = 0;  // the textures', at least the picture's
   bool m_preciseSurface = false;
   gl::Framebuffer m_fbo{gl::NoCreate};
   gl::Texture m_normals{gl::NoCreate}, m_surface{gl::NoCreate}, m_faceNormals{gl::NoCreate},

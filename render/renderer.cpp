@@ -8,85 +8,13 @@
 #include "lightlab/lightlab_shaders.hpp"
 #include "relight.hpp"
 #include "renderer_gpu.hpp"
+#include "renderer_impl.hpp"
 #include "shader_program.hpp"
 #include "unit_vector.hpp"
 
 namespace lightlab {
-namespace {
 
 using namespace detail;
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-constexpr glm::vec3 kWireframeColor{0.1f, 0.8f, 1.0f};
-
-struct ArrowKey {
-  bool valid = false;
-  float length = 0.0f;  // the setting: 0 is automatic
-  int maxArrows = 0;
-  NormalMatrixMode normalMatrix = NormalMatrixMode::InverseTranspose;
-  NormalSettings normals;
-  bool operator==(const ArrowKey& o) const {
-    return valid == o.valid && length == o.length && maxArrows == o.maxArrows &&
-           normalMatrix == o.normalMatrix && normals == o.normals;
-  }
-};
-
-// What the arrows' screen-facing triangles were last built for.
-struct ArrowView {
-  glm::mat4 viewProj{0.0f};
-  glm::vec4 viewport{0.0f};
-  float widthPx = 0.0f;
-  bool heads = false, lines = false;
-  bool operator==(const ArrowView& o) const {
-    return viewProj == o.viewProj && viewport == o.viewport && widthPx == o.widthPx && heads == o.heads &&
-           lines == o.lines;
-  }
-};
-
-}  // namespace
-
-struct Renderer::Impl {
-  std::vector<GpuMesh> meshes;
-  std::vector<GpuTexture> textures;
-  std::unordered_map<unsigned, LightingProgram> programs;
-  std::unique_ptr<ShaderProgram> lines;
-  gl::VertexArray arrowVao;
-  gl::Buffer arrowBuffer;
-  GLsizei arrowVertices = 0;
-  ArrowKey arrowKey;
-  RenderCounters counters;
-  RelightTargets targets;
-  std::unique_ptr<RelightPass> relight;
-  TargetsContent cached;   // what the targets hold
-  bool relitFaces = false;  // the last relight shaded with the face normals
-  // The scene pass's viewport and clip map of the last draw, for the overlays and sampleSurface.
-  glm::ivec4 viewport{0};
-  glm::mat4 toWindow{1.0f};
-  std::vector<NormalArrow> arrows;  // world space, rebuilt when arrowKey changes
-  ArrowView arrowView;              // the uploaded triangles (or lines) are for this view
-
-  LightingProgram& program(const Variant& v, RenderStats& stats) {
-    LightingProgram& slot = programs[v.key()];
-    if (!slot.program) {
-      ++stats.programsBuilt;
-      ++counters.shaderCompiles;
-      buildLightingProgram(slot, v);
-    }
-    return slot;
-  }
-
-  ShaderProgram& linesProgram() {
-    if (!lines) {
-      ++counters.shaderCompiles;
-      lines = std::make_unique<ShaderProgram>(std::vector<std::string_view>{embedded::k_lines_vert},
-                                              std::vector<std::string_view>{embedded::k_lines_frag}, "");
-    }
-    return *lines;
-  }
-};
 
 Renderer::Renderer(RendererOptions options) : m_impl(std::make_unique<Impl>()), m_options(options) {}
 Renderer::~Renderer() = default;
@@ -100,6 +28,17 @@ void Renderer::setScene(const Scene* scene) {
   if (scene == nullptr) return;
   m_impl->meshes.resize(scene->meshes.size());
   m_impl->textures.resize(scene->images.size());
+}
+
+void Renderer::setScene(const Scene* scene, PreparedStreams prepared) {
+  setScene(scene);
+  if (scene == nullptr || prepared.meshes.size() != scene->meshes.size()) return;
+  for (std::size_t i = 0; i < prepared.meshes.size(); ++i) {
+    GpuMesh& g = m_impl->meshes[i];
+    g.shaded = std::move(prepared.meshes[i]);
+    g.preparedKey = effectiveNormalSettings(scene->meshes[i], prepared.normals);
+    g.prepared = true;
+  }
 }
 
 std::string Renderer::glRendererName() {
@@ -127,12 +66,17 @@ void Renderer::ensureStreams(int mesh, const NormalSettings& settings, bool with
     g.fallbackNormals = 0;
     return;
   }
-  auto start = Clock::now();
-  g.shaded = buildShadedMesh(source, key);
+  // Streams prepareStreams built for these settings are uploaded as they are (their time was the
+  // loader's, not this frame's); otherwise they are built here.
+  if (!(g.prepared && g.preparedKey == key)) {
+    const auto start = Clock::now();
+    g.shaded = buildShadedMesh(source, key);
+    m_stats.normalsMs += msSince(start);
+  }
+  g.prepared = false;
   ++m_impl->counters.normalRecomputes;
-  m_stats.normalsMs += msSince(start);
   m_stats.normalsRecomputed = true;
-  start = Clock::now();
+  const auto start = Clock::now();
   m_impl->counters.uploads += std::uint64_t(uploadShaded(g));
   m_stats.uploadMs += msSince(start);
   g.built = true;
@@ -200,8 +144,12 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
   // The warm-up's draw is no frame of the picture: only its compiles stay counted.
   RenderCounters before = m_impl->counters;
   setScene(&standIn);
+  // After drawNextDirect() the straight path is warmed, not the relit one: the first picture needs
+  // the first only, and the relit draw that follows it pays for its own programs and targets.
+  const bool direct = m_directNext;
   try {
     draw(s, width, height);
+    m_directNext = direct;
   } catch (...) {
     setScene(nullptr);  // never left pointing at the stand-in
     throw;
@@ -252,7 +200,10 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   // reproduce; multisampled targets would need a per-sample pass: both draw in full (see README).
   GLint samples = 0;
   glGetIntegerv(GL_SAMPLES, &samples);
-  const bool relit = m_options.relight && settings.shading == Shading::Fragment && samples <= 1;
+  const bool relightable = m_options.relight && settings.shading == Shading::Fragment && samples <= 1;
+  const bool relit = relightable && !m_directNext;
+  m_targetsPending = relightable && m_directNext;
+  m_directNext = false;
   if (!relit) {
     impl.cached = {};
     rasterize(settings, direction, false);
@@ -372,92 +323,6 @@ void Renderer::rasterize(const Settings& settings, const glm::vec3& direction, b
   }
   glBindVertexArray(0);
   glFrontFace(GL_CCW);
-}
-
-// Two caches: the world-space arrows (per mesh and arrow settings) and their screen-facing triangles
-// (per view).
-void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
-  Impl& impl = *m_impl;
-  const ArrowSettings& as = settings.arrows;
-  const ArrowKey key{true, as.length, as.maxArrows, settings.normalMatrix, settings.normals};
-  if (!(impl.arrowKey == key)) {
-    const auto start = Clock::now();
-    impl.arrows = sceneArrows(*m_scene, as, settings.normalMatrix, [&](int mesh) -> const ShadedMesh& {
-      return shadedMesh(mesh, settings.normals);
-    });
-    impl.arrowKey = key;
-    impl.arrowView = {};
-    m_stats.uploadMs += msSince(start);
-  }
-  // Width 1 without heads keeps the plain GL lines (world space, uploaded once); anything else is
-  // triangles facing the screen, rebuilt when the view changes.
-  GLint vp[4] = {0, 0, 1, 1};
-  glGetIntegerv(GL_VIEWPORT, vp);
-  const bool lines = as.widthPx <= 1.0f && !as.heads;
-  const ArrowView view{lines ? glm::mat4(0.0f) : viewProj,
-                       lines ? glm::vec4(0.0f) : glm::vec4(vp[0], vp[1], vp[2], vp[3]), as.widthPx, as.heads,
-                       lines};
-  if (!(impl.arrowView == view)) {
-    const std::vector<glm::vec3> points =
-        lines ? arrowLinePoints(impl.arrows)
-              : arrowTriangles(impl.arrows, viewProj, glm::vec2(float(vp[2]), float(vp[3])), as.widthPx,
-                               as.heads);
-    glBindVertexArray(impl.arrowVao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, impl.arrowBuffer.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(points.size() * sizeof(glm::vec3)), points.data(),
-                 GL_STREAM_DRAW);
-    ++impl.counters.uploads;
-    glEnableVertexAttribArray(kPosition);
-    glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
-    impl.arrowVertices = GLsizei(points.size());
-    impl.arrowView = view;
-  }
-  ShaderProgram& p = impl.linesProgram();
-  p.use();
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  const glm::mat4 toClip = lines ? viewProj : glm::mat4(1.0f);  // the triangles are in NDC already
-  glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(toClip));
-  glUniform4f(p.uniform("gColor"), as.color.r, as.color.g, as.color.b, 1.0f);
-  const GLboolean culled = glIsEnabled(GL_CULL_FACE);
-  glDisable(GL_CULL_FACE);  // a quad's winding follows the arrow's screen direction
-  glBindVertexArray(impl.arrowVao.id());
-  glDrawArrays(lines ? GL_LINES : GL_TRIANGLES, 0, impl.arrowVertices);
-  glBindVertexArray(0);
-  if (culled) glEnable(GL_CULL_FACE);
-}
-
-void Renderer::drawWireframe(const Settings& settings) {
-  (void)settings;
-  Impl& impl = *m_impl;
-  ++impl.counters.rasterizations;  // a pass over the geometry, if only its edges
-  ShaderProgram& p = impl.linesProgram();
-  p.use();
-  glUniform4f(p.uniform("gColor"), kWireframeColor.r, kWireframeColor.g, kWireframeColor.b, 1.0f);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  // Pulled towards the eye a little, so edges are not lost in the depth of their own faces.
-  glEnable(GL_POLYGON_OFFSET_LINE);
-  glPolygonOffset(-1.0f, -1.0f);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  for (const MeshInstance& instance : m_scene->instances) {
-    const GpuMesh& g = impl.meshes[std::size_t(instance.mesh)];
-    if (!g.built || g.indexCount == 0) continue;
-    const glm::mat4 wvp = impl.toWindow * clipMatrix(m_camera, instance.world);
-    glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(wvp));
-    glFrontFace(glm::determinant(glm::dmat3(glm::mat3(instance.world))) < 0.0 ? GL_CW : GL_CCW);
-    if (materialOf(*m_scene, m_scene->meshes[std::size_t(instance.mesh)]).doubleSided)
-      glDisable(GL_CULL_FACE);
-    else
-      glEnable(GL_CULL_FACE);
-    glBindVertexArray(g.vao.id());
-    glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
-  }
-  glBindVertexArray(0);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glDisable(GL_POLYGON_OFFSET_LINE);
-  glFrontFace(GL_CCW);
-  glDepthFunc(GL_LESS);
 }
 
 SurfaceSample Renderer::sampleSurface(int x, int y) const {

@@ -12,6 +12,7 @@
 #include "gl_objects.hpp"
 #include "normal_matrix.hpp"
 #include "normals.hpp"
+#include "prepared_streams.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
 
@@ -79,11 +80,15 @@ class Renderer {
 
   /// Replaces the scene (kept by pointer, must outlive the renderer or the next setScene).
   void setScene(const Scene* scene);
+  /// The same, with streams prepareStreams built for it: a draw whose normal settings they were built
+  /// for uploads them instead of building its own (counted as the normal recompute it replaces).
+  void setScene(const Scene* scene, PreparedStreams prepared);
   const Scene* scene() const { return m_scene; }
 
   /// Builds the shaders that meshes with `needs` call for under `settings`, ready for a first draw at
   /// width x height into the bound framebuffer, which it leaves to be cleared by that draw. Meant to run
   /// while the scene still loads on another thread (see LoadOptions::onParsed). Drops the current scene.
+  /// After drawNextDirect() it warms the straight draw (and leaves the relit one to the draw after).
   void prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs, int width, int height);
 
   /// Draws into the bound framebuffer at viewport (0, 0, width, height), clearing it first. With a
@@ -93,6 +98,14 @@ class Renderer {
   /// the camera, geometry, normal settings, normal matrix, size, sRGB or background changed, and
   /// otherwise draws one full-screen relight pass; per-vertex shading and MSAA draw in full.
   void draw(const Settings& settings, int width, int height, const FrameWindow* window = nullptr);
+
+  /// The next draw draws the picture straight, as a one-shot render does, and skips the relight
+  /// targets; targetsPending() then asks for one more draw, with nothing changed, to make them. A new
+  /// model's first picture comes sooner so (at 1M triangles the targets' first rasterisation, which
+  /// writes three images, costs about twice a straight one), and the second draw's picture is the same.
+  void drawNextDirect() { m_directNext = true; }
+  /// The last draw was straight where relighting would have made targets: draw once more to make them.
+  bool targetsPending() const { return m_targetsPending; }
 
   const RenderStats& stats() const { return m_stats; }
   /// Pixel (x, y) of the last draw, in its framebuffer's pixels with rows bottom-up as GL counts them:
@@ -122,6 +135,7 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> m_impl;
   RendererOptions m_options;
+  bool m_directNext = false, m_targetsPending = false;
   const Scene* m_scene = nullptr;
   RenderStats m_stats;
   CameraMatrices m_camera;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gl_objects.hpp"
+#include "normal_use.hpp"
 #include "normals.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
@@ -19,18 +20,6 @@ namespace detail {
 
 // Vertex attribute locations, as in the seed's shaders (colour added after them).
 enum Attribute : GLuint { kPosition = 0, kTexCoord = 1, kNormal = 2, kColor = 3 };
-
-/// The normal settings that actually decide a mesh's streams: File mode ignores weighting, weld and
-/// crease (so changing them there recomputes nothing), and a mesh without normals smooths instead.
-NormalSettings effectiveNormalSettings(const Mesh& mesh, NormalSettings s);
-
-/// Views that read no normal: the ambient view, and combined or diffuse with no diffuse light.
-bool readsNoNormals(const Settings& settings);
-
-/// Flat shading from the screen-space derivatives of the position (no face streams needed).
-inline bool derivativeFaces(const Settings& settings) {
-  return settings.normals.mode == NormalMode::Face && settings.shading == Shading::Fragment;
-}
 
 /// One bit per shader feature; a scene only pays for the features it uses.
 struct Variant {
@@ -58,6 +47,9 @@ struct GpuMesh {
   bool withNormals = false;
   NormalSettings key;
   ShadedMesh shaded;  ///< the CPU copy; emptied after upload unless RendererOptions::keepCpuStreams
+  /// `shaded` was built off the GL thread for `preparedKey` and not yet uploaded (prepareStreams).
+  bool prepared = false;
+  NormalSettings preparedKey;
   /// Face streams built on the CPU only for arrows and probes while the GPU draws derivative faces.
   ShadedMesh cpuFaces;
   GLsizei indexCount = 0;

@@ -1,5 +1,6 @@
 // The relight path: counters for each kind of change (a light drag relights and does nothing else, a
-// camera orbit rasterises but recomputes and uploads nothing, face <-> vertex switches only relight, the ambient view computes no normals), relit pictures against full redraws on the golden
+// camera orbit rasterises but recomputes and uploads nothing, the ambient view computes no normals;
+// face <-> vertex switches are relight_switch_gl_test's), relit pictures against full redraws on the golden
 // scenes, derivative flat shading against the CPU's face normals, sampleSurface against the analytic
 // sphere, the bands view against its band colours, and the wireframe.
 #include <gtest/gtest.h>
@@ -11,54 +12,12 @@
 #include "band_colors.hpp"
 #include "builtin_models.hpp"
 #include "gl_test_util.hpp"
+#include "relight_test_util.hpp"
 
 namespace lightlab {
 namespace {
 
-using Pixels = std::vector<std::uint8_t>;
-
-Settings small() {
-  Settings s;
-  s.output.width = 160;
-  s.output.height = 120;
-  return s;
-}
-
-// One renderer drawing into one target, as the editor's viewport does.
-struct Viewport {
-  explicit Viewport(const Scene& scene, RendererOptions options = {}, int w = 160, int h = 120, int msaa = 0)
-      : renderer((test::ensureContext(), options)), target(w, h, msaa) {
-    renderer.setScene(&scene);
-  }
-  Pixels draw(const Settings& s) {
-    target.bind();
-    renderer.draw(s, target.width(), target.height());
-    return target.readRgba();
-  }
-  RenderCounters counters() const { return renderer.stats().counters; }
-  Renderer renderer;
-  OffscreenTarget target;
-};
-
-RenderCounters operator-(const RenderCounters& a, const RenderCounters& b) {
-  return {a.rasterizations - b.rasterizations,     a.relightPasses - b.relightPasses,
-          a.normalRecomputes - b.normalRecomputes, a.uploads - b.uploads,
-          a.shaderCompiles - b.shaderCompiles,     a.frames - b.frames};
-}
-
-int maxDifference(const Pixels& a, const Pixels& b) {
-  EXPECT_EQ(a.size(), b.size());
-  int worst = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    worst = std::max(worst, std::abs(a[i] - b[i]));
-  return worst;
-}
-
-// A full redraw of `s` by a renderer that keeps no targets.
-Pixels fullRedraw(const Scene& scene, const Settings& s) {
-  Viewport v(scene, RendererOptions{true, false}, s.output.width, s.output.height, s.output.msaa);
-  return v.draw(s);
-}
+using namespace relight_test;
 
 TEST(RelightCounters, LightDragOfHundredFramesOnlyRelights) {
   const Scene scene = makeBuiltin("sphere:20000");
@@ -126,55 +85,6 @@ TEST(RelightCounters, CameraOrbitRasterisesButRecomputesAndUploadsNothing) {
   EXPECT_EQ(d.uploads, 0u);
 }
 
-TEST(RelightCounters, FaceVertexSwitchRecomputesNothing) {
-  const Scene scene = makeBuiltin("sphere:20000");
-  Viewport v(scene);
-  Settings s = small();
-  s.normals.mode = NormalMode::Vertex;
-  v.draw(s);
-  const RenderCounters before = v.counters();
-  for (int i = 0; i < 6; ++i) {
-    s.normals.mode = i % 2 == 0 ? NormalMode::Face : NormalMode::Vertex;
-    EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1);
-  }
-  const RenderCounters d = v.counters() - before;
-  EXPECT_EQ(d.normalRecomputes, 0u);
-  EXPECT_EQ(d.uploads, 0u);
-  // The smooth rasterisation kept the face normals too: every switch is a relight pass.
-  EXPECT_EQ(d.rasterizations, 0u);
-  EXPECT_EQ(d.relightPasses, 6u);
-}
-
-// Started flat, the targets hold no smooth normals: the first switch to smooth rasterises (and computes
-// the vertex normals) once; from then on both kinds are cached and the switches only relight.
-TEST(RelightCounters, FaceFirstRasterisesOnceForSmooth) {
-  const Scene scene = makeBuiltin("sphere:20000");
-  Viewport v(scene);
-  Settings s = small();
-  s.normals.mode = NormalMode::Face;
-  v.draw(s);
-  EXPECT_EQ(v.counters().normalRecomputes, 0u);
-  RenderCounters before = v.counters();
-  s.normals.mode = NormalMode::Vertex;
-  EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1);
-  RenderCounters d = v.counters() - before;
-  EXPECT_EQ(d.rasterizations, 1u);
-  EXPECT_EQ(d.normalRecomputes, 1u);
-  before = v.counters();
-  for (int i = 0; i < 4; ++i) {
-    s.normals.mode = i % 2 == 0 ? NormalMode::Face : NormalMode::Vertex;
-    EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1) << i;
-  }
-  d = v.counters() - before;
-  EXPECT_EQ(d.rasterizations, 0u);
-  EXPECT_EQ(d.normalRecomputes, 0u);
-  // Other smooth settings are other normals: those rasterise again.
-  s.normals.weighting = Weighting::Angle;
-  before = v.counters();
-  EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1);
-  EXPECT_EQ((v.counters() - before).rasterizations, 1u);
-}
-
 TEST(RelightCounters, AmbientViewComputesAndUploadsNoNormals) {
   const Scene scene = makeBuiltin("sphere:20000");
   for (int variant = 0; variant < 3; ++variant) {
@@ -213,27 +123,6 @@ TEST(RelightCounters, PerVertexShadingAndMsaaDrawInFull) {
   EXPECT_EQ(msaa.counters().rasterizations, 1u);
 }
 
-struct SceneCase {
-  const char* golden;
-  const char* model;
-  glm::vec3 scale{1.0f};
-};
-
-// The golden scenes (tests/golden_gl_test.cpp), each with its settings read from its baseline PNG.
-const SceneCase kGoldenScenes[] = {
-    {"pyramid_defaults", "pyramid"},   {"pyramid_face", "pyramid"},
-    {"cube_angled", "cube"},           {"sphere_angle_arrows", "sphere"},
-    {"torus_gouraud", "torus"},        {"plane_cosine", "plane:32"},
-    {"sphere_normals_view", "sphere"}, {"sphere_stretched", "sphere", {3.0f, 1.0f, 1.0f}},
-};
-
-Scene sceneOf(const SceneCase& c) {
-  Scene scene = makeBuiltin(c.model);
-  for (MeshInstance& inst : scene.instances) inst.world = glm::scale(glm::mat4(1.0f), c.scale) * inst.world;
-  scene.bounds = computeWorldBounds(scene);
-  return scene;
-}
-
 TEST(RelightPictures, RelitEqualsFullRedrawOnEveryGoldenScene) {
   for (const SceneCase& c : kGoldenScenes) {
     const Scene scene = sceneOf(c);
@@ -263,26 +152,6 @@ TEST(RelightPictures, RelitEqualsFullRedrawOnEveryGoldenScene) {
       EXPECT_EQ(d.rasterizations, 0u) << c.golden;
       EXPECT_EQ(d.relightPasses, 1u) << c.golden;
     }
-  }
-}
-
-// Each golden scene drawn smooth, then switched to flat and back: both relit from the one rasterisation,
-// each equal to a full redraw of its mode (mirrored, stretched and double-sided scenes among them).
-TEST(RelightPictures, FaceVertexSwitchEqualsFullRedrawOnEveryGoldenScene) {
-  for (const SceneCase& c : kGoldenScenes) {
-    Settings s = loadSettingsFile(
-        (std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / (std::string(c.golden) + ".png")).string());
-    if (s.shading != Shading::Fragment) continue;
-    const Scene scene = sceneOf(c);
-    Viewport v(scene, {}, s.output.width, s.output.height);
-    s.normals.mode = NormalMode::File;
-    v.draw(s);
-    const RenderCounters before = v.counters();
-    for (NormalMode mode : {NormalMode::Face, NormalMode::File}) {
-      s.normals.mode = mode;
-      EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1) << c.golden << " mode " << int(mode);
-    }
-    EXPECT_EQ((v.counters() - before).rasterizations, 0u) << c.golden;
   }
 }
 
@@ -411,31 +280,6 @@ TEST(RelightSurface, SampleSurfaceGivesTheSpherePointAndItsNormal) {
   const SurfaceSample centre = v.renderer.sampleSurface(100, 100);
   ASSERT_TRUE(centre.hit);
   EXPECT_NEAR(centre.position.z, 1.0f, 0.01f);  // the camera looks from +Z
-}
-
-// Switched to flat from smooth targets, a sample gives the face normal: the one a renderer that
-// rasterised flat from the start reads, not the smooth normal beside it.
-TEST(RelightSurface, SampleAfterASwitchToFacesGivesTheFaceNormal) {
-  const Scene scene = makeBuiltin("sphere:200");  // coarse: face and smooth normals differ visibly
-  Settings s = small();
-  s.normals.mode = NormalMode::File;
-  Viewport switched(scene, {}, 200, 200), flat(scene, {}, 200, 200);
-  switched.draw(s);
-  s.normals.mode = NormalMode::Face;
-  switched.draw(s);
-  flat.draw(s);
-  int compared = 0, differFromSmooth = 0;
-  for (int y = 10; y < 200; y += 17)
-    for (int x = 10; x < 200; x += 17) {
-      const SurfaceSample a = switched.renderer.sampleSurface(x, y), b = flat.renderer.sampleSurface(x, y);
-      ASSERT_EQ(a.hit, b.hit);
-      if (!a.hit) continue;
-      ++compared;
-      EXPECT_GT(glm::dot(a.normal, b.normal), 0.99999f) << x << "," << y;
-      differFromSmooth += glm::dot(a.normal, glm::normalize(a.position)) < 0.9995f;
-    }
-  EXPECT_GT(compared, 20);
-  EXPECT_GT(differFromSmooth, compared / 2);  // the coarse facets really are off the sphere
 }
 
 TEST(RelightBands, FlatPlaneShowsItsBandGreyAndTheSphereItsTerminator) {

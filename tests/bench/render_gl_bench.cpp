@@ -298,6 +298,70 @@ void BM_FaceVertexSwitch(benchmark::State& state) {
   state.counters["switch_over_full"] = median(ratios);
 }
 
+// The camera orbits every frame: the relit renderer rasterises into its targets (two normals, the
+// surface) and relights, the other draws the picture; what relighting costs the frames it cannot save.
+void BM_OrbitRelitVsDirect(benchmark::State& state) {
+  ensureContext();
+  const Scene& scene = sphere(state.range(0));
+  OffscreenTarget target(kWidth, kHeight, 0);
+  Renderer relit, direct(RendererOptions{true, false});
+  relit.setScene(&scene);
+  direct.setScene(&scene);
+  Settings s = frameSettings();
+  s.camera.automatic = false;
+  relit.draw(s, kWidth, kHeight);
+  direct.draw(s, kWidth, kHeight);
+  glFinish();
+  std::vector<double> relitMs, directMs, ratios;
+  int frame = 0;
+  for (auto _ : state) {
+    const float a = 0.02f * float(++frame);
+    s.camera.eye = {3.0f * std::sin(a), 0.5f, 3.0f * std::cos(a)};
+    relitMs.push_back(timedMs([&] { relit.draw(s, kWidth, kHeight); }));
+    directMs.push_back(timedMs([&] { direct.draw(s, kWidth, kHeight); }));
+    ratios.push_back(relitMs.back() / directMs.back());
+  }
+  if (relit.stats().counters.relightPasses == 0) state.SkipWithError("the relit renderer did not relight");
+  state.counters["relit_ms"] = median(relitMs);
+  state.counters["direct_ms"] = median(directMs);
+  state.counters["relit_over_direct"] = median(ratios);
+}
+
+// A model's first picture: a new renderer's first draw (normals, upload, rasterisation), into the
+// relight targets or (as lightlab-render's one shot) straight into the picture; alternated.
+void BM_FirstDraw(benchmark::State& state) {
+  ensureContext();
+  const Scene& scene = sphere(state.range(0));
+  OffscreenTarget target(kWidth, kHeight, 0);
+  const Settings s = frameSettings();
+  {  // compiles and JIT-compiles both paths' programs first, as prepare() does before a load ends
+    Renderer warm, warmFull(RendererOptions{false, false});
+    warm.prepare(s, {ShadingNeeds{}}, kWidth, kHeight);
+    warmFull.prepare(s, {ShadingNeeds{}}, kWidth, kHeight);
+  }
+  std::vector<double> relitMs, fullMs, ratios;
+  for (auto _ : state) {
+    const double r = timedMs([&] {
+      Renderer renderer;
+      renderer.setScene(&scene);
+      renderer.draw(s, kWidth, kHeight);
+      glFinish();
+    });
+    const double f = timedMs([&] {
+      Renderer renderer(RendererOptions{false, false});
+      renderer.setScene(&scene);
+      renderer.draw(s, kWidth, kHeight);
+      glFinish();
+    });
+    relitMs.push_back(r);
+    fullMs.push_back(f);
+    ratios.push_back(r / f);
+  }
+  state.counters["relit_ms"] = median(relitMs);
+  state.counters["one_shot_ms"] = median(fullMs);
+  state.counters["relit_over_one_shot"] = median(ratios);
+}
+
 // One program for every view, choosing by uniforms at run time: what the #define variants replace.
 constexpr const char* kBranchingVert = R"(
 layout (location = 0) in vec3 Position;
@@ -395,6 +459,8 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
 
 BENCHMARK(BM_FullScreenFloor)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_RelightVsFullRedraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_OrbitRelitVsDirect)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FirstDraw)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_FaceVertexSwitch)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_VariantVsBranchingShader)
     ->Args({1000000, int(ViewMode::Combined)})

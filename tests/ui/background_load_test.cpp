@@ -23,7 +23,7 @@ void waitFinished(const BackgroundLoad& load) {
 
 TEST(BackgroundLoad, DeliversTheSceneOnceAndWakesTheLoop) {
   std::atomic<int> wakes{0};
-  BackgroundLoad load("builtin:cube", {}, [&] { ++wakes; });
+  BackgroundLoad load("builtin:cube", {}, Settings{}, [&] { ++wakes; });
   waitFinished(load);
   ASSERT_EQ(load.state(), State::Done);
   EXPECT_GE(wakes.load(), 1);  // the end wakes a sleeping loop
@@ -34,8 +34,32 @@ TEST(BackgroundLoad, DeliversTheSceneOnceAndWakesTheLoop) {
   EXPECT_FALSE(load.takeScene());  // once
 }
 
+// The first draw's streams come with the scene, built for the settings the load was started with: the
+// vertex normals of a mesh the loader gave none, as the GL thread would have built them.
+TEST(BackgroundLoad, BuildsTheFirstDrawsStreamsForItsSettings) {
+  Settings settings;
+  settings.normals.mode = NormalMode::Vertex;
+  settings.normals.weighting = Weighting::Angle;
+  BackgroundLoad load("builtin:sphere:2000", {}, settings, nullptr);
+  waitFinished(load);
+  ASSERT_EQ(load.state(), State::Done);
+  const std::unique_ptr<Scene> scene = load.takeScene();
+  const PreparedStreams streams = load.takeStreams();
+  ASSERT_EQ(streams.meshes.size(), scene->meshes.size());
+  EXPECT_EQ(streams.normals, settings.normals);
+  const ShadedMesh expected = buildShadedMesh(scene->meshes[0], settings.normals);
+  ASSERT_EQ(streams.meshes[0].vertices.size(), expected.vertices.size());
+  for (std::size_t i = 0; i < expected.vertices.size(); i += 97)
+    EXPECT_EQ(streams.meshes[0].vertices[i].m_normal, expected.vertices[i].m_normal) << i;
+  // The ambient view reads no normal: nothing is built for it.
+  settings.view = ViewMode::Ambient;
+  BackgroundLoad ambient("builtin:sphere:2000", {}, settings, nullptr);
+  waitFinished(ambient);
+  EXPECT_TRUE(ambient.takeStreams().meshes.empty());
+}
+
 TEST(BackgroundLoad, AFailureKeepsTheLoadersMessage) {
-  BackgroundLoad load("/nonexistent/folder/model.glb", {}, nullptr);
+  BackgroundLoad load("/nonexistent/folder/model.glb", {}, Settings{}, nullptr);
   waitFinished(load);
   EXPECT_EQ(load.state(), State::Failed);
   EXPECT_NE(load.error().find("model.glb"), std::string::npos) << load.error();
@@ -45,7 +69,7 @@ TEST(BackgroundLoad, AFailureKeepsTheLoadersMessage) {
 TEST(BackgroundLoad, ACancelledLoadNeverDeliversEvenIfItFinishes) {
   // Big enough that the cancel comes first; the loader may or may not notice it (LoadOptions::cancel),
   // either way the result is thrown away.
-  BackgroundLoad load("builtin:sphere:2000000", {}, nullptr);
+  BackgroundLoad load("builtin:sphere:2000000", {}, Settings{}, nullptr);
   load.cancel();
   EXPECT_EQ(load.state(), State::Cancelled);  // at once, not when the worker returns
   waitFinished(load);
@@ -54,7 +78,7 @@ TEST(BackgroundLoad, ACancelledLoadNeverDeliversEvenIfItFinishes) {
 }
 
 TEST(BackgroundLoad, ACancelAfterTheEndIsTooLate) {
-  BackgroundLoad load("builtin:plane", {}, nullptr);
+  BackgroundLoad load("builtin:plane", {}, Settings{}, nullptr);
   waitFinished(load);
   load.cancel();
   EXPECT_EQ(load.state(), State::Done);
@@ -63,7 +87,7 @@ TEST(BackgroundLoad, ACancelAfterTheEndIsTooLate) {
 
 TEST(BackgroundLoad, ReportsWhatTheShadersNeedOnceTheFileIsParsed) {
   std::atomic<int> wakes{0};
-  BackgroundLoad load(std::string(LIGHTLAB_SOURCE_DIR) + "/tests/fixtures/mirrored_node.gltf", {},
+  BackgroundLoad load(std::string(LIGHTLAB_SOURCE_DIR) + "/tests/fixtures/mirrored_node.gltf", {}, Settings{},
                       [&] { ++wakes; });
   waitFinished(load);
   ASSERT_EQ(load.state(), State::Done) << load.error();
@@ -75,7 +99,7 @@ TEST(BackgroundLoad, ReportsWhatTheShadersNeedOnceTheFileIsParsed) {
 }
 
 TEST(BackgroundLoad, BuiltinsReportNoShaderNeeds) {
-  BackgroundLoad load("builtin:cube", {}, nullptr);
+  BackgroundLoad load("builtin:cube", {}, Settings{}, nullptr);
   waitFinished(load);
   std::vector<ShadingNeeds> needs;
   EXPECT_FALSE(load.takeShadingNeeds(needs));
@@ -83,7 +107,7 @@ TEST(BackgroundLoad, BuiltinsReportNoShaderNeeds) {
 
 TEST(LoadReaper, JoinsCancelledLoadsAsTheyFinish) {
   LoadReaper reaper;
-  auto load = std::make_unique<BackgroundLoad>("builtin:sphere:200000", LoadOptions{}, nullptr);
+  auto load = std::make_unique<BackgroundLoad>("builtin:sphere:200000", LoadOptions{}, Settings{}, nullptr);
   load->cancel();
   reaper.add(std::move(load));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
