@@ -308,15 +308,8 @@ void Renderer::rasterize(const Settings& settings, const glm::vec3& direction, b
     glUniform1f(p.diffuse, light.diffuseIntensity);
     glUniform3fv(p.direction, 1, glm::value_ptr(direction));
 
-    // A mirroring transform reverses the screen-space winding of every triangle.
-    // In double: a node scale of 1e-20 makes a float determinant underflow to zero.
-    const bool mirrored = glm::determinant(glm::dmat3(glm::mat3(instance.world))) < 0.0;
-    glFrontFace(mirrored ? GL_CW : GL_CCW);
+    const bool mirrored = setFaceState(instance.world, material.doubleSided);
     glUniform1f(p.mirror, mirrored ? -1.0f : 1.0f);
-    if (material.doubleSided)
-      glDisable(GL_CULL_FACE);
-    else
-      glEnable(GL_CULL_FACE);
 
     glBindVertexArray(g.vao.id());
     glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);

@@ -217,6 +217,17 @@ glm::mat4 windowToClip(const FrameWindow* window, int width, int height) {
   return m;
 }
 
+bool setFaceState(const glm::mat4& world, bool doubleSided) {
+  // In double: a node scale of 1e-20 makes a float determinant underflow to zero.
+  const bool mirrored = glm::determinant(glm::dmat3(glm::mat3(world))) < 0.0;
+  glFrontFace(mirrored ? GL_CW : GL_CCW);
+  if (doubleSided)
+    glDisable(GL_CULL_FACE);
+  else
+    glEnable(GL_CULL_FACE);
+  return mirrored;
+}
+
 glm::ivec4 coveredRect(const Bounds& worldBounds, const glm::dmat4& clipFromWorld, const glm::ivec4& viewport,
                        int width, int height) {
   const glm::ivec4 whole(0, 0, width, height);

@@ -88,6 +88,10 @@ bool viewportReaches(const FrameWindow& window, int height);
 /// when no window is given or the viewport reaches it).
 glm::mat4 windowToClip(const FrameWindow* window, int width, int height);
 
+/// Front faces and culling for one instance's draw: a mirroring world matrix reverses the screen-space
+/// winding of every triangle, and a double-sided material is not culled. Returns whether it mirrors.
+bool setFaceState(const glm::mat4& world, bool doubleSided);
+
 /// The pixels (x, y, width, height) of a `width` x `height` target that the box `worldBounds` can cover
 /// through `clipFromWorld` and `viewport`, a pixel wider on each side; the whole target if the box
 /// reaches behind the eye. The relight pass shades only these: the rest is background.

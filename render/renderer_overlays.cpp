@@ -78,11 +78,7 @@ void Renderer::drawWireframe(const Settings& settings) {
     if (!g.built || g.indexCount == 0) continue;
     const glm::mat4 wvp = impl.toWindow * clipMatrix(m_camera, instance.world);
     glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(wvp));
-    glFrontFace(glm::determinant(glm::dmat3(glm::mat3(instance.world))) < 0.0 ? GL_CW : GL_CCW);
-    if (materialOf(*m_scene, m_scene->meshes[std::size_t(instance.mesh)]).doubleSided)
-      glDisable(GL_CULL_FACE);
-    else
-      glEnable(GL_CULL_FACE);
+    setFaceState(instance.world, materialOf(*m_scene, m_scene->meshes[std::size_t(instance.mesh)]).doubleSided);
     glBindVertexArray(g.vao.id());
     glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
   }
