@@ -43,6 +43,7 @@ bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
   allocateTexture(m_surface, preciseSurface ? GL_RGBA16F : GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width,
                   height);
   allocateTexture(m_faceNormals, GL_RGBA16F, GL_RGBA, GL_FLOAT, width, height);
+  allocateTexture(m_picture, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height);
   allocateTexture(m_depth, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, width, height);
   glBindTexture(GL_TEXTURE_2D, 0);
   m_fbo = gl::Framebuffer();
@@ -52,15 +53,36 @@ bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_normals.id(), 0);
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, m_surface.id(), 0);
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, m_faceNormals.id(), 0);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT3, GL_TEXTURE_2D, m_picture.id(), 0);
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_depth.id(), 0);
-  const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glDrawBuffers(3, buffers);
+  const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                             GL_COLOR_ATTACHMENT3};
+  glDrawBuffers(4, buffers);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous));
   return true;
 }
 
 void RelightTargets::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, m_fbo.id());
+}
+
+void RelightTargets::clear(const glm::vec4& background) const {
+  const GLfloat none[4] = {0.0f, 0.0f, 0.0f, 0.0f}, far = 1.0f;
+  for (GLint i = 0; i < 3; ++i) glClearBufferfv(GL_COLOR, i, none);
+  glClearBufferfv(GL_COLOR, 3, &background[0]);
+  glClearBufferfv(GL_DEPTH, 0, &far);
+}
+
+void RelightTargets::copyPictureTo(GLuint framebuffer) const {
+  GLint read = 0, draw = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo.id());
+  glReadBuffer(GL_COLOR_ATTACHMENT3);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw));
 }
 
 RelightTargets::Texel RelightTargets::read(int x, int y, bool faceNormal) const {
@@ -110,8 +132,7 @@ TargetsContent TargetsContent::after(const TargetsKey& k, const NormalSettings& 
 RelightPass::RelightPass() = default;
 RelightPass::~RelightPass() = default;
 
-bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
-                       bool noNormals, bool faces, const glm::ivec4& rect) {
+ShaderProgram& RelightPass::program(const Settings& settings, bool noNormals, bool& compiled) {
   const bool srgb = settings.output.srgb;
   // Only the arrows and the wireframe test against depth: without them the pass neither reads the
   // depth target nor writes gl_FragDepth, which on llvmpipe costs about a quarter of the pass.
@@ -119,7 +140,7 @@ bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, 
   const unsigned key =
       unsigned(settings.view) | unsigned(srgb) << 4 | unsigned(noNormals) << 5 | unsigned(withDepth) << 6;
   std::unique_ptr<ShaderProgram>& slot = m_programs[key];
-  const bool compiled = !slot;
+  compiled = !slot;
   if (!slot) {
     std::string defines = "#define VIEW_MODE " + std::to_string(int(settings.view)) + "\n";
     if (srgb) defines += "#define SRGB_OUTPUT 1\n";
@@ -133,7 +154,20 @@ bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, 
     glUniform1i(slot->uniform("gSurface"), 1);
     glUniform1i(slot->uniform("gDepth"), 2);
   }
-  ShaderProgram& p = *slot;
+  return *slot;
+}
+
+bool RelightPass::prepare(const Settings& settings, bool noNormals) {
+  bool compiled = false;
+  program(settings, noNormals, compiled);
+  return compiled;
+}
+
+bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
+                       bool noNormals, bool faces, const glm::ivec4& rect) {
+  const bool withDepth = settings.arrows.show || settings.wireframe;
+  bool compiled = false;
+  ShaderProgram& p = program(settings, noNormals, compiled);
   p.use();
   const DirectionalLight& light = settings.light;
   glUniform3fv(p.uniform("gDirectionalLight.Color"), 1, &light.color[0]);

@@ -13,8 +13,8 @@ namespace lightlab {
 class ShaderProgram;
 
 /// The renderer's own framebuffer: the current mode's normal RGBA16F (attachment 0), surface RGBA8 or
-/// RGBA16F under sRGB (attachment 1, alpha = coverage), the face normal RGBA16F (attachment 2), depth
-/// 24-bit, all textures so the relight pass reads them.
+/// RGBA16F under sRGB (attachment 1, alpha = coverage), the face normal RGBA16F (attachment 2), the
+/// rasterisation's own picture RGBA8 (attachment 3), depth 24-bit; textures, so the relight pass reads them.
 class RelightTargets {
  public:
   /// Makes the targets hold a width x height picture, (re)allocating when it no longer fits them (or
@@ -26,6 +26,11 @@ class RelightTargets {
   int height() const { return m_height; }
   GLuint normals() const { return m_normals.id(); }
   GLuint faceNormals() const { return m_faceNormals.id(); }
+  /// Copies the picture the last rasterisation shaded beside the targets (attachment 3) into the
+  /// bottom-left width x height pixels of `framebuffer`; leaves the bindings as it found them.
+  void copyPictureTo(GLuint framebuffer) const;
+  /// Clears every target for a rasterisation: nothing covered, the picture `background` (premultiplied).
+  void clear(const glm::vec4& background) const;
   GLuint surface() const { return m_surface.id(); }
   GLuint depth() const { return m_depth.id(); }
 
@@ -45,7 +50,7 @@ class RelightTargets {
   bool m_preciseSurface = false;
   gl::Framebuffer m_fbo{gl::NoCreate};
   gl::Texture m_normals{gl::NoCreate}, m_surface{gl::NoCreate}, m_faceNormals{gl::NoCreate},
-      m_depth{gl::NoCreate};
+      m_picture{gl::NoCreate}, m_depth{gl::NoCreate};
 };
 
 /// Everything a rasterisation's per-pixel targets depend on apart from the normals; a light-only
@@ -89,8 +94,12 @@ class RelightPass {
   /// only the pixels in `rect` (x, y, width, height), where the scene can be, are shaded.
   bool draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
             bool noNormals, bool faces, const glm::ivec4& rect);
+  /// Builds the program draw would use for `settings`, so the light changes after a rasterisation find
+  /// it ready; true if it compiled one.
+  bool prepare(const Settings& settings, bool noNormals);
 
  private:
+  ShaderProgram& program(const Settings& settings, bool noNormals, bool& compiled);
   std::unordered_map<unsigned, std::unique_ptr<ShaderProgram>> m_programs;
   gl::VertexArray m_emptyVao;
 };

@@ -240,27 +240,35 @@ void Renderer::relight(const Settings& settings, int width, int height, const gl
                  settings.output.background};
   const bool noNormals = readsNoNormals(settings);
   const bool faces = derivativeFaces(settings);
+  impl.relitFaces = faces;
+  const auto countCompile = [&] {
+    ++impl.counters.shaderCompiles;
+    ++m_stats.programsBuilt;
+  };
   if (!impl.cached.serves(key, settings.normals, faces, noNormals)) {
-    GLint previous = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    GLint output = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &output);
     impl.targets.ensure(width, height, settings.output.srgb);
     impl.targets.bind();
     glViewport(0, 0, width, height);
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const glm::vec4 bg = settings.output.background;
+    impl.targets.clear(glm::vec4(glm::vec3(bg) * bg.a, bg.a));
     rasterize(settings, direction, true);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(output));
     impl.cached = TargetsContent::after(key, settings.normals, faces, noNormals);
+    // The rasterisation shaded this frame's picture beside the targets: copied out, no relight pass
+    // (whose program is built now, for the light changes to come). With the arrows or the wireframe
+    // the relight pass draws it instead, since it also writes the depth they are tested against.
+    if (!settings.arrows.show && !settings.wireframe) {
+      impl.targets.copyPictureTo(GLuint(output));
+      if (impl.relightPass().prepare(settings, noNormals)) countCompile();
+      return;
+    }
   }
   glViewport(0, 0, width, height);
-  if (!impl.relight) impl.relight = std::make_unique<RelightPass>();
-  impl.relitFaces = faces;
   const glm::ivec4 rect =
       coveredRect(m_scene->bounds, glm::dmat4(impl.toWindow) * m_camera.viewProj, impl.viewport, width, height);
-  if (impl.relight->draw(impl.targets, settings, direction, noNormals, faces, rect)) {
-    ++impl.counters.shaderCompiles;
-    ++m_stats.programsBuilt;
-  }
+  if (impl.relightPass().draw(impl.targets, settings, direction, noNormals, faces, rect)) countCompile();
   ++impl.counters.relightPasses;
 }
 

@@ -24,9 +24,10 @@ Variant Variant::of(const ShadingNeeds& needs, const Settings& settings, bool ta
                                 settings.view == ViewMode::Ambient || settings.view == ViewMode::Diffuse);
   v.color = needs.color;
   v.doubleSided = needs.doubleSided;
-  // The targets hold linear values whatever the output; the relight pass encodes.
-  v.srgb = settings.output.srgb && !targets;
-  v.view = targets ? ViewMode::Combined : settings.view;
+  // The targets hold linear values whatever the output (the relight pass encodes); the picture drawn
+  // beside them is this view's, encoded as the output asks.
+  v.srgb = settings.output.srgb;
+  v.view = settings.view;
   return v;
 }
 

@@ -84,6 +84,11 @@ struct Renderer::Impl {
     return slot;
   }
 
+  RelightPass& relightPass() {
+    if (!relight) relight = std::make_unique<RelightPass>();
+    return *relight;
+  }
+
   ShaderProgram& linesProgram() {
     if (!lines) {
       ++counters.shaderCompiles;

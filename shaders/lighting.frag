@@ -25,10 +25,12 @@ uniform vec4 gBaseColorFactor;
 
 #ifdef OUTPUT_TARGETS
 // The relight pass's inputs: the world normal of the current mode, the surface colour (alpha the
-// coverage) and, under FACE_NORMAL_OUT, the face normal as well, so a switch to flat shading relights.
+// coverage) and, under FACE_NORMAL_OUT, the face normal as well, so a switch to flat shading relights;
+// and this frame's picture, as the straight draw shades it, which the renderer copies out.
 layout (location = 0) out vec4 NormalOut;
 layout (location = 1) out vec4 SurfaceOut;
 layout (location = 2) out vec4 FaceNormalOut;
+layout (location = 3) out vec4 PictureOut;
 #else
 out vec4 FragColor;
 #endif
@@ -91,7 +93,8 @@ void main()
 #else
     FaceNormalOut = vec4(0.0);
 #endif
-#else
+#endif
+
 #if defined(NO_NORMALS)
     vec3 light = LightFactorWithoutNormal();
 #elif !defined(SHADING_VERTEX) || defined(FACE_DERIVATIVE)
@@ -110,6 +113,9 @@ void main()
 #else
     vec3 color = surface.rgb * light;
 #endif
+#ifdef OUTPUT_TARGETS
+    PictureOut = vec4(EncodeOutput(clamp(color, 0.0, 1.0)), 1.0);
+#else
     FragColor = vec4(EncodeOutput(clamp(color, 0.0, 1.0)), 1.0);
 #endif
 }

@@ -134,7 +134,8 @@ TEST(RelightPictures, RelitEqualsFullRedrawOnEveryGoldenScene) {
     other.light.color = {0.2f, 1.0f, 0.4f};
     other.light.ambientIntensity = 0.3f;
     Viewport v(scene, {}, s.output.width, s.output.height);
-    v.draw(other);
+    // The rasterising frame shades its own picture beside the targets: the full redraw's, copied out.
+    EXPECT_LE(maxDifference(v.draw(other), fullRedraw(scene, other)), 1) << c.golden << " (rasterised)";
     const RenderCounters before = v.counters();
     const Pixels relit = v.draw(s);
     const RenderCounters d = v.counters() - before;
@@ -185,8 +186,8 @@ TEST(RelightPictures, SrgbAndTiledWindowsRelightAsTheyRedraw) {
     EXPECT_LE(maxDifference(relit.target.readRgba(), full.target.readRgba()), 1) << x;
     t.light.direction = {1.0f, 0.0f, 0.0f};
   }
-  EXPECT_EQ(relit.counters().rasterizations, 2u);  // once per window
-  EXPECT_EQ(relit.counters().relightPasses, 4u);
+  EXPECT_EQ(relit.counters().rasterizations, 2u);  // once per window, shading it too
+  EXPECT_EQ(relit.counters().relightPasses, 2u);   // the new light, in each window
 }
 
 // The CPU's face normals, flat per triangle, are what per-vertex shading of face streams draws: the

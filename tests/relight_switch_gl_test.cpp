@@ -76,11 +76,12 @@ TEST(RelightCounters, DirectFirstPictureThenTargets) {
   EXPECT_LE(maxDifference(second, first), 1);
   EXPECT_FALSE(v.renderer.targetsPending());
   EXPECT_EQ(v.counters().rasterizations, 2u);
-  EXPECT_EQ(v.counters().relightPasses, 1u);
+  EXPECT_EQ(v.counters().relightPasses, 0u);  // the rasterisation shaded its own picture
   EXPECT_TRUE(v.renderer.sampleSurface(80, 60).hit);
   s.light.direction = {0.3f, -0.5f, -0.8f};
   v.draw(s);
   EXPECT_EQ(v.counters().rasterizations, 2u);
+  EXPECT_EQ(v.counters().relightPasses, 1u);
   // Per-vertex shading never makes targets: nothing is left pending.
   s.shading = Shading::Vertex;
   v.renderer.drawNextDirect();

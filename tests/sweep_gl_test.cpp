@@ -30,7 +30,9 @@ glm::vec2 leftRight(const PngImage& img) {
 struct SweepGl : ::testing::Test {
   void SetUp() override {
     test::ensureContext();
-    dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "sweep";
+    // A folder per test: CTest runs them in parallel, and each empties its own first.
+    dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "sweep" /
+          ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir);
     fs::create_directories(dir);
     settings.output.width = 160;
@@ -100,7 +102,8 @@ TEST_F(SweepGl, OneFrameSweepIsFrom) {
 }
 
 // A sweep changes only the light, so only the first frame passes over the geometry (into the renderer's
-// cached targets); every frame, the first included, is shaded by one full-screen relight pass.
+// cached targets, shading its own picture beside them); each frame after it is one full-screen relight
+// pass.
 TEST_F(SweepGl, OnlyTheFirstFrameRasterises) {
   const Scene scene = loadScene("builtin:sphere:2000");
   Renderer renderer;
@@ -109,11 +112,9 @@ TEST_F(SweepGl, OnlyTheFirstFrameRasterises) {
   const RenderCounters before = renderer.stats().counters;
   renderSweep(renderer, settings, tiles, {-90.0f, 90.0f, 6}, (dir / "count.png").string());
   const RenderCounters& after = renderer.stats().counters;
-  if (after.frames == before.frames)
-    GTEST_SKIP() << "the renderer does not count its passes yet (RenderCounters)";
   EXPECT_EQ(after.frames - before.frames, 6u);
   EXPECT_EQ(after.rasterizations - before.rasterizations, 1u);
-  EXPECT_EQ(after.relightPasses - before.relightPasses, 6u);
+  EXPECT_EQ(after.relightPasses - before.relightPasses, 5u);
   EXPECT_LE(after.normalRecomputes - before.normalRecomputes, 1u);
 }
 

@@ -299,7 +299,8 @@ void BM_FaceVertexSwitch(benchmark::State& state) {
 }
 
 // The camera orbits every frame: the relit renderer rasterises into its targets (two normals, the
-// surface) and relights, the other draws the picture; what relighting costs the frames it cannot save.
+// surface, the picture it copies out), the other draws the picture alone; what keeping the targets costs
+// the frames that cannot relight.
 void BM_OrbitRelitVsDirect(benchmark::State& state) {
   ensureContext();
   const Scene& scene = sphere(state.range(0));
@@ -321,7 +322,9 @@ void BM_OrbitRelitVsDirect(benchmark::State& state) {
     directMs.push_back(timedMs([&] { direct.draw(s, kWidth, kHeight); }));
     ratios.push_back(relitMs.back() / directMs.back());
   }
-  if (relit.stats().counters.relightPasses == 0) state.SkipWithError("the relit renderer did not relight");
+  if (relit.stats().counters.rasterizations < std::uint64_t(frame))
+    state.SkipWithError("the relit renderer did not rasterise every orbit frame");
+  if (!relit.sampleSurface(kWidth / 2, kHeight / 2).hit) state.SkipWithError("no targets were kept");
   state.counters["relit_ms"] = median(relitMs);
   state.counters["direct_ms"] = median(directMs);
   state.counters["relit_over_direct"] = median(ratios);

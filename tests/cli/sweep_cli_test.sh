@@ -8,8 +8,8 @@ source "$(dirname "$0")/cli_lib.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 
 check "a 5-frame sweep renders" "$render" builtin:sphere:500 --sweep -90:90:5 --size 200x100 -o arc.png
-check "the sweep rasterises once and relights its frames" bash -c \
-  "'$render' builtin:sphere:500 --sweep -90:90:5 --size 200x100 -o stats.png --stats | grep -q '\"rasterizations\": 1, \"relight_passes\": 5,'"
+check "the sweep rasterises once (its first frame) and relights the other four" bash -c \
+  "'$render' builtin:sphere:500 --sweep -90:90:5 --size 200x100 -o stats.png --stats | grep -q '\"rasterizations\": 1, \"relight_passes\": 4,'"
 rm -f stats_*.png
 check "frames arc_000 .. arc_004 and the sheet, nothing else" bash -c \
   '[ "$(ls | grep "^arc" | sort | tr "\n" " ")" = "arc_000.png arc_001.png arc_002.png arc_003.png arc_004.png arc_sheet.png " ]'
