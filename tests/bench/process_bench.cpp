@@ -136,6 +136,26 @@ BENCHMARK(BM_LoadThreads)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
+// The ambient view reads no normal: none is computed or uploaded, and the shader variant has no normal
+// input. Against the full equation on the same file, alternated.
+void BM_AmbientVsFullEquation(benchmark::State& state) {
+  const std::string model = sphereModel(state.range(0));
+  const std::string png = workDir() + "/out.png";
+  std::vector<double> ambientMs, fullMs, ratios;
+  for (auto _ : state) {
+    const Run a = runProcess({LIGHTLAB_RENDER, model, "-o", png, "--view", "ambient"});
+    const Run f = runProcess({LIGHTLAB_RENDER, model, "-o", png});
+    ambientMs.push_back(a.ms);
+    fullMs.push_back(f.ms);
+    ratios.push_back(a.ms / f.ms);
+    state.SetIterationTime((a.ms + f.ms) / 1000.0);
+  }
+  state.counters["ambient_ms"] = median(ambientMs);
+  state.counters["full_ms"] = median(fullMs);
+  state.counters["ambient_over_full"] = median(ratios);
+}
+BENCHMARK(BM_AmbientVsFullEquation)->Arg(1000000)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+
 // The default settings (4x MSAA): what the accuracy option costs in a one-shot render.
 void BM_ProcessDefaults(benchmark::State& state) {
   const std::string model = sphereModel(state.range(0));
