@@ -225,7 +225,8 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   m_stats.counters = impl.counters;
 }
 
-// The relit frame: rasterise into the targets only if what they depend on changed, then shade from them.
+// The relit frame: when what the targets depend on changed, one rasterisation into them that shades the
+// picture too; otherwise one relight pass from them.
 void Renderer::relight(const Settings& settings, int width, int height, const glm::vec3& direction) {
   Impl& impl = *m_impl;
   TargetsKey key{m_camera.view,
