@@ -37,11 +37,7 @@ TEST(RelightCounters, LightDragOfHundredFramesOnlyRelights) {
     v.draw(s);
   }
   const RenderCounters d = v.counters() - before;
-  EXPECT_EQ(d.rasterizations, 0u);
-  EXPECT_EQ(d.normalRecomputes, 0u);
-  EXPECT_EQ(d.uploads, 0u);
-  EXPECT_EQ(d.shaderCompiles, 0u);
-  EXPECT_EQ(d.relightPasses, 100u);
+  expectOnlyRelit(d, 100);
   EXPECT_EQ(d.frames, 100u);
   // The last relit frame is the full redraw of its settings.
   EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1);

@@ -21,12 +21,9 @@ TEST(RelightCounters, FaceVertexSwitchRecomputesNothing) {
     s.normals.mode = i % 2 == 0 ? NormalMode::Face : NormalMode::Vertex;
     EXPECT_LE(maxDifference(v.draw(s), fullRedraw(scene, s)), 1);
   }
-  const RenderCounters d = v.counters() - before;
-  EXPECT_EQ(d.normalRecomputes, 0u);
-  EXPECT_EQ(d.uploads, 0u);
-  // The smooth rasterisation kept the face normals too: every switch is a relight pass.
-  EXPECT_EQ(d.rasterizations, 0u);
-  EXPECT_EQ(d.relightPasses, 6u);
+  // The smooth rasterisation kept the face normals too: every switch is a relight pass (and the face
+  // view's relight program was built with the targets).
+  expectOnlyRelit(v.counters() - before, 6);
 }
 
 // Started flat, the targets hold no smooth normals: the first switch to smooth rasterises (and computes

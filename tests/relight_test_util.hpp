@@ -45,6 +45,16 @@ inline RenderCounters operator-(const RenderCounters& a, const RenderCounters& b
           a.shaderCompiles - b.shaderCompiles,     a.frames - b.frames};
 }
 
+// `d` (counters over some frames) is `passes` relight passes and nothing else: no rasterisation, normal
+// recompute, upload or shader compile.
+inline void expectOnlyRelit(const RenderCounters& d, std::uint64_t passes) {
+  EXPECT_EQ(d.rasterizations, 0u);
+  EXPECT_EQ(d.normalRecomputes, 0u);
+  EXPECT_EQ(d.uploads, 0u);
+  EXPECT_EQ(d.shaderCompiles, 0u);
+  EXPECT_EQ(d.relightPasses, passes);
+}
+
 inline int maxDifference(const Pixels& a, const Pixels& b) {
   EXPECT_EQ(a.size(), b.size());
   int worst = 0;
