@@ -149,15 +149,12 @@ void Editor::pollLoad() {
 
 // As lightlab-render does: the shaders the file calls for are compiled (and drawn once, where llvmpipe
 // makes machine code) on this thread while the worker still validates and converts, by a renderer of
-// its own, since preparing one drops its scene and the current one stays on screen meanwhile. Until
-// the file is parsed the plainest needs stand in, so the relight targets at the viewport's size and
-// the relight pass are ready before the scene is, whatever it turns out to need.
+// its own, since preparing one drops its scene and the current one stays on screen meanwhile. The
+// straight draw of the first picture is what it warms (drawNextDirect); the relit one that follows
+// builds its own targets and programs.
 void Editor::prepareNextRenderer() {
   std::vector<ShadingNeeds> needs;
-  if (!m_load->takeShadingNeeds(needs)) {
-    if (m_nextRenderer) return;
-    needs = {ShadingNeeds{}};
-  }
+  if (!m_load->takeShadingNeeds(needs)) return;
   try {
     const glm::ivec2 size = viewportPixels();
     // The stand-in's picture is thrown away: one pixel holds it (GL clips the viewport to it), while
