@@ -1,8 +1,8 @@
 #pragma once
 // A model load on a worker thread (read, parse, validate, convert: loadScene, then the first draw's
 // vertex streams: prepareStreams), polled by the editor's frame, which uploads the result on the GL
-// thread. Cancelling never blocks the UI: the worker is told
-// to stop (LoadOptions::cancel) and its result, whenever it comes, is thrown away.
+// thread. Cancelling never blocks the UI: the worker is told to stop (LoadOptions::cancel) and its
+// result, whenever it comes, is thrown away.
 #include <atomic>
 #include <functional>
 #include <memory>

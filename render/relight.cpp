@@ -136,7 +136,7 @@ ShaderProgram& RelightPass::program(const Settings& settings, bool noNormals, bo
   const bool srgb = settings.output.srgb;
   // Only the arrows and the wireframe test against depth: without them the pass neither reads the
   // depth target nor writes gl_FragDepth, which on llvmpipe costs about a quarter of the pass.
-  const bool withDepth = settings.arrows.show || settings.wireframe;
+  const bool withDepth = overlaysNeedDepth(settings);
   const unsigned key =
       unsigned(settings.view) | unsigned(srgb) << 4 | unsigned(noNormals) << 5 | unsigned(withDepth) << 6;
   std::unique_ptr<ShaderProgram>& slot = m_programs[key];
@@ -165,7 +165,7 @@ bool RelightPass::prepare(const Settings& settings, bool noNormals) {
 
 bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
                        bool noNormals, bool faces, const glm::ivec4& rect) {
-  const bool withDepth = settings.arrows.show || settings.wireframe;
+  const bool withDepth = overlaysNeedDepth(settings);
   bool compiled = false;
   ShaderProgram& p = program(settings, noNormals, compiled);
   p.use();

@@ -81,6 +81,10 @@ struct TargetsContent {
   static TargetsContent after(const TargetsKey& k, const NormalSettings& normals, bool faces, bool noNormals);
 };
 
+/// The arrows and the wireframe are depth-tested against the scene: with either on, the relight pass
+/// reads the cached depth and writes it into the output.
+inline bool overlaysNeedDepth(const Settings& settings) { return settings.arrows.show || settings.wireframe; }
+
 /// The full-screen relight pass, one program per view / output encoding / normal use.
 class RelightPass {
  public:

@@ -260,7 +260,7 @@ void Renderer::relight(const Settings& settings, int width, int height, const gl
     // The rasterisation shaded this frame's picture beside the targets: copied out, no relight pass
     // (whose program is built now, for the light changes to come). With the arrows or the wireframe
     // the relight pass draws it instead, since it also writes the depth they are tested against.
-    if (!settings.arrows.show && !settings.wireframe) {
+    if (!overlaysNeedDepth(settings)) {
       impl.targets.copyPictureTo(GLuint(output));
       if (impl.relightPass().prepare(settings, noNormals)) countCompile();
       return;
