@@ -1,11 +1,10 @@
 find_package(CLI11 REQUIRED)
 
 add_executable(lightlab-render render_main.cpp)
-target_link_libraries(lightlab-render PRIVATE lightlab_render lightlab_huge_pages lightlab_headless CLI11::CLI11 lightlab_warnings)
+target_link_libraries(lightlab-render PRIVATE lightlab_editor lightlab_huge_pages lightlab_headless CLI11::CLI11 lightlab_warnings)
 
 if(LIGHTLAB_BUILD_EDITOR)
-  add_executable(lightlab editor_main.cpp editor_window.cpp editor_app.cpp editor_actions.cpp viewport_view.cpp
-                          background_load.cpp editor_view.cpp editor_accuracy.cpp accuracy_worker.cpp
-                          error_map_view.cpp editor_lessons.cpp split_renderer.cpp)
-  target_link_libraries(lightlab PRIVATE lightlab_ui lightlab_render lightlab_huge_pages glfw OpenGL::GL CLI11::CLI11 lightlab_warnings)
+  add_executable(lightlab editor_main.cpp editor_window.cpp editor_app.cpp editor_actions.cpp editor_view.cpp
+                          editor_accuracy.cpp accuracy_worker.cpp editor_lessons.cpp)
+  target_link_libraries(lightlab PRIVATE lightlab_ui lightlab_editor lightlab_huge_pages glfw OpenGL::GL CLI11::CLI11 lightlab_warnings)
 endif()

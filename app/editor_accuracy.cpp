@@ -12,6 +12,7 @@
 #include "editor_app.hpp"
 #include "editor_window.hpp"
 #include "error_map_view.hpp"
+#include "legends.hpp"
 #include "ui_map.hpp"
 
 namespace lightlab {

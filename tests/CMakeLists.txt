@@ -12,7 +12,7 @@ set(LIGHTLAB_CORPUS_DIR ${lightlab_default_corpus} CACHE PATH "The shared glTF c
 function(lightlab_test name)
   cmake_parse_arguments(T "GL" "" "" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE lightlab_render lightlab_huge_pages GTest::gtest_main lightlab_warnings)
+  target_link_libraries(${name} PRIVATE lightlab_editor lightlab_huge_pages GTest::gtest_main lightlab_warnings)
   if(T_GL)
     target_link_libraries(${name} PRIVATE lightlab_headless)
   endif()
@@ -35,14 +35,9 @@ foreach(src IN LISTS unit_tests)
   endif()
 endforeach()
 
-# The lessons headless: presets (ui/presets.cpp, pure) and the split view's composition
-# (app/split_renderer.cpp, GL only), built here without ImGui or a window.
-if(LIGHTLAB_BUILD_EDITOR)
-  lightlab_test(lessons_gl_test GL lessons/lessons_gl_test.cpp ${PROJECT_SOURCE_DIR}/ui/presets.cpp
-                ${PROJECT_SOURCE_DIR}/ui/split_view.cpp ${PROJECT_SOURCE_DIR}/app/split_renderer.cpp)
-  target_include_directories(lessons_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app)
-  target_link_libraries(lessons_gl_test PRIVATE lightlab_assets nlohmann_json::nlohmann_json)
-endif()
+# The lessons headless: presets and the split view's composition (editor/), without ImGui or a window.
+lightlab_test(lessons_gl_test GL lessons/lessons_gl_test.cpp)
+target_link_libraries(lessons_gl_test PRIVATE lightlab_assets nlohmann_json::nlohmann_json)
 
 # lightlab-render as a user runs it (exit codes, error lines, reproducing a shot from its PNG), then on
 # the corpus's invalid files; that part exits 77 (skipped) where the corpus is missing.
@@ -99,7 +94,3 @@ if(LIGHTLAB_BUILD_EDITOR)
   add_subdirectory(ui)
   add_subdirectory(gui)
 endif()
-
-# The editor's viewport image is plain GL over the renderer: tested headless, without a window.
-target_sources(viewport_view_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/app/viewport_view.cpp)
-target_include_directories(viewport_view_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -118,4 +118,34 @@ glm::vec2 bandsLegend(ImDrawList* dl, glm::vec2 topLeft, const std::function<glm
   return {width, height};
 }
 
+void errorMapLegend(glm::vec2 corner, float scaleDeg, ErrorMapMeasure measure) {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const float w = 290.0f, barH = 14.0f, pad = 8.0f;
+  // Without a reference the number to know is where the choice stops mattering.
+  const char* note =
+      measure == ErrorMapMeasure::Disagreement ? "below 0.1 deg the weighting does not matter" : nullptr;
+  const float noteH = note ? ImGui::GetTextLineHeight() : 0.0f;
+  const ImVec2 lo(corner.x - w - 2.0f * pad, corner.y - barH - 44.0f - noteH);
+  dl->AddRectFilled(lo, ImVec2(corner.x, corner.y), IM_COL32(0, 0, 0, 190), 4.0f);
+  const char* title = errorMapTitle(measure);
+  dl->AddText(ImVec2(lo.x + pad, lo.y + 4.0f), IM_COL32(235, 235, 235, 255), title);
+  if (note) dl->AddText(ImVec2(lo.x + pad, lo.y + 4.0f + noteH), IM_COL32(190, 190, 190, 255), note);
+  const float x0 = lo.x + pad, y0 = lo.y + 22.0f + noteH;
+  const int n = 64;
+  for (int i = 0; i < n; ++i) {
+    const glm::u8vec3 c = errorRamp((float(i) + 0.5f) / float(n));
+    dl->AddRectFilled(ImVec2(x0 + w * float(i) / n, y0), ImVec2(x0 + w * float(i + 1) / n, y0 + barH),
+                      IM_COL32(c.r, c.g, c.b, 255));
+  }
+  for (int k = 0; k <= 4; k += 2) {
+    const float v = scaleDeg * float(k) / 4.0f, x = x0 + w * float(k) / 4.0f;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, k == 4 ? "%g deg+" : "%g", double(v));
+    const float tw = ImGui::CalcTextSize(buf).x;
+    dl->AddLine(ImVec2(x, y0 + barH), ImVec2(x, y0 + barH + 3.0f), IM_COL32(235, 235, 235, 255));
+    dl->AddText(ImVec2(std::min(x - tw * 0.5f, corner.x - pad - tw), y0 + barH + 3.0f),
+                IM_COL32(235, 235, 235, 255), buf);
+  }
+}
+
 }  // namespace lightlab

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "error_map.hpp"
 #include "image_diff.hpp"
 
 struct ImDrawList;
@@ -29,5 +30,8 @@ std::vector<float> bandEdges();
 /// Returns its size.
 glm::vec2 bandsLegend(ImDrawList* dl, glm::vec2 topLeft, const std::function<glm::vec3(int band)>& bandColor,
                       const glm::vec3& unlitColor, const glm::vec3& terminatorColor);
+
+/// The error map's legend (ramp, ticks in degrees, title) with its bottom-right corner at `corner`.
+void errorMapLegend(glm::vec2 corner, float scaleDeg, ErrorMapMeasure measure);
 
 }  // namespace lightlab

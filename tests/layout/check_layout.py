@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """LightLab's layout rules, checked on the source tree:
-  - render/ includes nothing of ui/ or app/, nor GLFW or ImGui;
+  - render/ includes nothing of editor/, ui/ or app/, nor GLFW or ImGui;
+  - editor/ includes nothing of ui/ or app/, nor GLFW or ImGui;
   - ui/ includes nothing of app/ and makes no GL call;
   - no include cycle among the project's own headers;
   - no source file over 500 lines, and no function over 80 lines, unless a comment right above it
@@ -70,14 +71,24 @@ def main():
     checks = 0
     app_headers = {p.name for p in (root / "app").glob("*.hpp")}
     ui_headers = {p.name for p in (root / "ui").glob("*.hpp")}
+    editor_headers = {p.name for p in (root / "editor").glob("*.hpp")}
 
     for p in sources(root, ["render"]):
         checks += 1
         for _, inc in INCLUDE.findall(p.read_text()):
             name = inc.split("/")[-1]
             if inc.startswith(("imgui", "GLFW", "backends/")) or name in app_headers or name in ui_headers \
+                    or name in editor_headers or inc.startswith(("ui/", "app/", "editor/")):
+                problems.append("%s includes %s (render/ must not depend on the editor or the UI)" %
+                                (p.relative_to(root), inc))
+    for p in sources(root, ["editor"]):
+        checks += 1
+        for _, inc in INCLUDE.findall(p.read_text()):
+            name = inc.split("/")[-1]
+            if inc.startswith(("imgui", "GLFW", "backends/")) or name in app_headers or name in ui_headers \
                     or inc.startswith(("ui/", "app/")):
-                problems.append("%s includes %s (render/ must not depend on the UI)" % (p.relative_to(root), inc))
+                problems.append("%s includes %s (editor/ must not depend on ui/, app/, GLFW or ImGui)" %
+                                (p.relative_to(root), inc))
     for p in sources(root, ["ui"]):
         checks += 1
         text = p.read_text()
@@ -90,7 +101,7 @@ def main():
 
     # Include cycles among the project's headers, resolved by path relative to the including file or to
     # one of the module folders.
-    folders = ["render", "ui", "app", "headless", "tests"]
+    folders = ["render", "editor", "ui", "app", "headless", "tests"]
     all_files = list(sources(root, folders))
     by_path = {p.resolve(): p for p in all_files}
     graph = {}

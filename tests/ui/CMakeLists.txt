@@ -27,8 +27,5 @@ add_executable(ui_logic_test
 )
 # The widget-ID check reads the sources that lay the windows out.
 target_compile_definitions(ui_logic_test PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The editor's background load is plain threads over loadScene: tested here without a window.
-target_sources(ui_logic_test PRIVATE ${PROJECT_SOURCE_DIR}/app/background_load.cpp)
-target_include_directories(ui_logic_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(ui_logic_test PRIVATE lightlab_ui GTest::gtest_main lightlab_warnings)
 gtest_discover_tests(ui_logic_test DISCOVERY_TIMEOUT 60)

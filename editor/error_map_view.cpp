@@ -1,5 +1,7 @@
 #include "error_map_view.hpp"
 
+#include <lightlab/lightlab_shaders.hpp>
+
 #include "gl.hpp"
 #include "gl_objects.hpp"
 #include "normal_matrix.hpp"
@@ -9,42 +11,6 @@ namespace lightlab {
 
 namespace {
 
-// The reference normal rides in xyz; w carries the vertex's disagreement when there is no reference
-// (uDisagreement), so one program draws both kinds.
-constexpr const char* kVertex = R"(
-layout(location = 0) in vec3 aPos;
-layout(location = 1) in vec3 aShade;
-layout(location = 2) in vec4 aRef;
-uniform mat4 uMvp;
-uniform mat3 uShadeMatrix;
-uniform mat3 uRefMatrix;
-out vec3 vShade;
-out vec3 vRef;
-out float vDisagreement;
-void main() {
-  gl_Position = uMvp * vec4(aPos, 1.0);
-  vShade = uShadeMatrix * aShade;
-  vRef = uRefMatrix * aRef.xyz;
-  vDisagreement = aRef.w;
-}
-)";
-
-constexpr const char* kFragment = R"(
-in vec3 vShade;
-in vec3 vRef;
-in float vDisagreement;
-uniform int uDisagreement;
-out vec4 fragAngle;
-void main() {
-  float a = vDisagreement;
-  if (uDisagreement == 0) {
-    vec3 s = normalize(vShade), r = normalize(vRef);
-    a = degrees(atan(length(cross(s, r)), dot(s, r)));
-  }
-  fragAngle = vec4(a, 0.0, 0.0, 1.0);
-}
-)";
-
 struct Corner {
   glm::vec3 pos, shade;
   glm::vec4 ref;
@@ -53,7 +19,7 @@ struct Corner {
 }  // namespace
 
 struct ErrorMapView::Gl {
-  ShaderProgram program{{kVertex}, {kFragment}, ""};
+  ShaderProgram program{{embedded::k_error_map_vert}, {embedded::k_error_map_frag}, ""};
   struct MeshGl {
     gl::VertexArray vao;
     gl::Buffer vbo;

@@ -1,6 +1,6 @@
 #pragma once
 // The error map view's logic: per vertex, how far the smoothing methods disagree (for models with no
-// reference normals), the legend's scale, the colour ramp and the legend itself. No GL calls.
+// reference normals), the legend's scale, and the colour ramp. No GL calls.
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <string>
@@ -33,7 +33,5 @@ std::vector<std::uint8_t> colourErrorMap(const std::vector<float>& angles, float
 
 /// The legend's title: "angle from the exact normals", "difference from the file's normals", ...
 const char* errorMapTitle(ErrorMapMeasure measure);
-/// Draws the legend (ramp, ticks in degrees, title) with its bottom-right corner at `corner`.
-void errorMapLegend(glm::vec2 corner, float scaleDeg, ErrorMapMeasure measure);
 
 }  // namespace lightlab
