@@ -87,7 +87,7 @@ class EditorWindow {
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
   std::atomic<bool> m_woken{false};
-  double m_frameWithin = 0.0;  ///< seconds; 0 for none
+  double m_frameWithin = 0.0;                   ///< seconds; 0 for none
   double m_wakeAt = 0.0;                        ///< glfwGetTime() of a timed frame, 0 for none
   float m_fontPixels = 0.0f, m_uiScale = 1.0f;  ///< asked for
   float m_builtFontPixels = 0.0f;               ///< in the atlas

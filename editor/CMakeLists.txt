@@ -4,7 +4,9 @@
 add_library(lightlab_editor STATIC
   arcball.cpp
   background_load.cpp
+  document.cpp
   edit_state.cpp
+  editor_files.cpp
   error_map.cpp
   error_map_view.cpp
   light_sweep.cpp

@@ -63,7 +63,8 @@ int BackgroundLoad::detachedWorkers() {
   return g_detached.load();
 }
 
-void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions options, const Settings& settings) {
+void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions options,
+                         const Settings& settings) {
   Shared& s = *shared;
   const auto start = std::chrono::steady_clock::now();
   options.cancel = &s.cancel;

@@ -39,17 +39,14 @@ unsigned ErrorMapView::texture() const {
   return m_gl->colours.id();
 }
 
-void ErrorMapView::update(const Scene& scene, Renderer& renderer, const Settings& settings,
-                          const CameraMatrices& camera, glm::ivec2 size) {
-  const bool meshesChanged = !m_valid || m_scene != &scene || m_source != scene.source ||
-                             m_triangles != scene.triangleCount() || m_normals != settings.normals;
+void ErrorMapView::update(const Scene& scene, std::uint64_t generation, Renderer& renderer,
+                          const Settings& settings, const CameraMatrices& camera, glm::ivec2 size) {
+  const bool meshesChanged = !m_valid || m_generation != generation || m_normals != settings.normals;
   if (meshesChanged) buildMeshes(scene, renderer, settings.normals);
   if (meshesChanged || m_size != size || !(m_camera == settings.camera) ||
       m_normalMatrix != settings.normalMatrix)
     render(scene, settings, camera, size);
-  m_scene = &scene;
-  m_source = scene.source;
-  m_triangles = scene.triangleCount();
+  m_generation = generation;
   m_normals = settings.normals;
   m_normalMatrix = settings.normalMatrix;
   m_camera = settings.camera;

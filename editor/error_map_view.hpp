@@ -2,6 +2,7 @@
 // The error map view: per pixel, the angle between the shading normal in use and the reference normal
 // (or the methods' disagreement), drawn into a float target of its own, coloured on the CPU and shown
 // over the viewport as a texture. Recomputed only when the scene, normals, camera or size change.
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
@@ -21,10 +22,11 @@ class ErrorMapView {
   ErrorMapView(const ErrorMapView&) = delete;
   ErrorMapView& operator=(const ErrorMapView&) = delete;
 
-  /// Brings the picture up to date for `scene` as `renderer` shades it under `settings`, seen by
-  /// `camera` at size pixels. Leaves framebuffer 0 bound.
-  void update(const Scene& scene, Renderer& renderer, const Settings& settings, const CameraMatrices& camera,
-              glm::ivec2 size);
+  /// Brings the picture up to date for `scene` (the document's `generation` of it, which the meshes are
+  /// keyed on) as `renderer` shades it under `settings`, seen by `camera` at size pixels. Leaves
+  /// framebuffer 0 bound.
+  void update(const Scene& scene, std::uint64_t generation, Renderer& renderer, const Settings& settings,
+              const CameraMatrices& camera, glm::ivec2 size);
   unsigned texture() const;  ///< RGBA8, rows bottom-up as GL stores them
   float scaleDeg() const { return m_scale; }
   float p99Deg() const { return m_p99; }
@@ -36,9 +38,7 @@ class ErrorMapView {
   void render(const Scene& scene, const Settings& settings, const CameraMatrices& camera, glm::ivec2 size);
 
   std::unique_ptr<Gl> m_gl;
-  const Scene* m_scene = nullptr;
-  std::string m_source;  ///< with the pointer: a new scene at a freed one's address still counts
-  std::size_t m_triangles = 0;
+  std::uint64_t m_generation = 0;
   NormalSettings m_normals;
   NormalMatrixMode m_normalMatrix = NormalMatrixMode::InverseTranspose;
   CameraSettings m_camera;

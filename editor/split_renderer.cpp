@@ -42,10 +42,10 @@ void fitHalves(SplitMode mode, SplitPair& pair, int width, int height) {
 SplitRenderer::SplitRenderer() : m_b(std::make_unique<Renderer>()), m_heatTexture(), m_heatFbo() {}
 SplitRenderer::~SplitRenderer() = default;
 
-void SplitRenderer::setScene(const Scene* scene) {
-  if (scene == m_scene) return;
+void SplitRenderer::setScene(const Scene* scene, std::uint64_t generation) {
+  if (generation == m_generation) return;
   // A fresh B renderer: nothing it cached for the old scene can outlive it.
-  m_scene = scene;
+  m_generation = generation;
   m_b = std::make_unique<Renderer>();
   m_b->setScene(scene);
   m_a.valid = m_bSide.valid = m_heatValid = false;
@@ -53,7 +53,8 @@ void SplitRenderer::setScene(const Scene* scene) {
 
 bool SplitRenderer::renderSide(Renderer& r, Side& side, const Settings& s, int width, int height,
                                int maxSamples) {
-  if (side.valid && side.drawn == s && side.width == width && side.height == height && side.scene == m_scene)
+  if (side.valid && side.drawn == s && side.width == width && side.height == height &&
+      side.generation == m_generation)
     return false;
   const int samples = samplesFor(s, maxSamples);
   if (!side.target || side.target->width() != width || side.target->height() != height ||
@@ -75,7 +76,7 @@ bool SplitRenderer::renderSide(Renderer& r, Side& side, const Settings& s, int w
   side.drawn = s;
   side.width = width;
   side.height = height;
-  side.scene = m_scene;
+  side.generation = m_generation;
   side.valid = true;
   return true;
 }

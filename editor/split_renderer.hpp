@@ -18,10 +18,9 @@ class SplitRenderer {
  public:
   SplitRenderer();
   ~SplitRenderer();
-  /// The scene both sides draw (kept by pointer, as Renderer::setScene). Called every frame the split
-  /// view shows; the editor drops the SplitRenderer while it does not, so a later scene at a freed
-  /// scene's address is never taken for the one cached.
-  void setScene(const Scene* scene);
+  /// The scene both sides draw (kept by pointer, as Renderer::setScene) and the document's number for
+  /// it, which the cached sides are keyed on. Called every frame the split view shows.
+  void setScene(const Scene* scene, std::uint64_t generation);
 
   /// Draws the split view into the window's framebuffer at (0, 0, width, height), A through `a`.
   /// `maxSamples` is the context's GL_MAX_SAMPLES.
@@ -48,7 +47,7 @@ class SplitRenderer {
     std::unique_ptr<OffscreenTarget> target, resolved;  ///< resolved only when multisampled
     Settings drawn;
     int width = 0, height = 0;
-    const Scene* scene = nullptr;
+    std::uint64_t generation = 0;
     bool valid = false;
     GLuint readFbo = 0;  ///< the single-sample framebuffer holding the picture
   };
@@ -57,7 +56,7 @@ class SplitRenderer {
   void blitSide(const Side& side, int srcX, int dstX, int shownWidth, int height) const;
 
   std::unique_ptr<Renderer> m_b;
-  const Scene* m_scene = nullptr;
+  std::uint64_t m_generation = 0;
   Side m_a, m_bSide;
   SplitPair m_pair;
   DiffStats m_diff;

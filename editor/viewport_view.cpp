@@ -26,8 +26,9 @@ void ViewportView::ensureTargets(glm::ivec2 size, int samples) {
   }
 }
 
-bool ViewportView::update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples) {
-  if (m_valid && size == m_size && samples == m_samples && renderer.scene() == m_scene && settings == m_drawn)
+bool ViewportView::update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples,
+                          std::uint64_t generation) {
+  if (m_valid && size == m_size && samples == m_samples && generation == m_generation && settings == m_drawn)
     return false;
   m_valid = false;
   ensureTargets(size, samples);
@@ -52,7 +53,7 @@ bool ViewportView::update(Renderer& renderer, const Settings& settings, glm::ive
   m_drawn = settings;
   m_size = size;
   m_samples = samples;
-  m_scene = renderer.scene();
+  m_generation = generation;
   m_valid = true;
   return true;
 }

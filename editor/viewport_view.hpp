@@ -2,6 +2,7 @@
 // The editor's viewport image: drawn into an offscreen target of its own only when what the picture
 // depends on changed, and copied to the window every frame, so a frame caused by the UI alone costs a
 // blit under ImGui, not a rasterisation of the scene.
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
@@ -28,9 +29,11 @@ struct ViewportSample {
 class ViewportView {
  public:
   /// Redraws the scene into the view's target if `settings`, the size, the MSAA samples or the scene
-  /// changed since the last draw, or after invalidate(). Returns true if it drew. Throws what the
-  /// renderer throws (the target stays marked stale, so the next frame tries again).
-  bool update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples);
+  /// (its `generation`: the document's number for the scene the renderer holds) changed since the last
+  /// draw, or after invalidate(). Returns true if it drew. Throws what the renderer throws (the target
+  /// stays marked stale, so the next frame tries again).
+  bool update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples,
+              std::uint64_t generation);
   /// The image shows `settings` (the camera included) as it stands.
   bool current(const Settings& settings) const { return m_valid && settings == m_drawn; }
   /// The next update redraws (another draw through the renderer replaced its cached targets).
@@ -53,7 +56,7 @@ class ViewportView {
   Settings m_drawn;
   glm::ivec2 m_size{0};
   int m_samples = -1;
-  const Scene* m_scene = nullptr;
+  std::uint64_t m_generation = 0;
 };
 
 }  // namespace lightlab

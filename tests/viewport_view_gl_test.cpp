@@ -44,24 +44,24 @@ TEST(ViewportView, RedrawsOnlyWhenThePictureWouldChange) {
   renderer.setScene(&scene);
   ViewportView view;
   Settings s = fixedCamera();
-  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0));   // first picture
-  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0));  // a UI-only frame: nothing changed
-  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0));
+  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0, 1));   // first picture
+  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0, 1));  // a UI-only frame: nothing changed
+  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0, 1));
   s.light.ambientIntensity = 0.3f;
-  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0));  // the light
+  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0, 1));  // the light
   s.camera.eye = glm::vec3(0.1f, 0.0f, 3.0f);
-  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0));  // the camera
-  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0));
-  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // the size
+  EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0, 1));  // the camera
+  EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0, 1));
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 1));  // the size
   EXPECT_TRUE(view.current(s));
   const Scene other = upperQuad();
   renderer.setScene(&other);
-  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // the scene
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));  // the scene: its generation
   view.invalidate();
   EXPECT_FALSE(view.current(s));
-  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // another draw replaced the targets
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));  // another draw replaced the targets
   s.arrows.show = true;
-  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0));  // an overlay
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));  // an overlay
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -72,7 +72,7 @@ TEST(ViewportView, SamplesTellTheBackgroundFromTheSurfaceTopDown) {
   renderer.setScene(&scene);
   ViewportView view;
   const Settings s = fixedCamera();
-  ASSERT_TRUE(view.update(renderer, s, {kW, kH}, 0));
+  ASSERT_TRUE(view.update(renderer, s, {kW, kH}, 0, 1));
   // y = 0.6 at z = 0 from 3 units away under a 45-degree vertical field: tan(22.5) * 3 = 1.243 per half
   // height, so the quad's middle row is 0.6 / 1.243 = 48% of the half height above the centre.
   const int quadRow = int(kH * 0.5f * (1.0f - 0.6f / 1.2426f));

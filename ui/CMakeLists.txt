@@ -7,7 +7,6 @@ add_library(lightlab_ui STATIC
   pareto_plot.cpp
   commands.cpp
   dialogs.cpp
-  editor_files.cpp
   file_browser.cpp
   file_listing.cpp
   frame_stats.cpp

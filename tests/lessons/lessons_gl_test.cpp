@@ -64,7 +64,7 @@ struct SplitComposeGl : ::testing::Test {
     scene = loadScene("builtin:sphere:300");
     current = small(Settings{});
     current.light.direction = {0.6f, -0.5f, -0.6f};
-    split.setScene(&scene);
+    split.setScene(&scene, 1);
     a.setScene(&scene);
   }
   Scene scene;
