@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
-#include <future>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -23,6 +22,7 @@
 #include "accuracy.hpp"
 #include "accuracy_report.hpp"
 #include "atomic_file.hpp"
+#include "background_load.hpp"
 #include "default_light.hpp"
 #include "error.hpp"
 #include "gltf_export.hpp"
@@ -44,48 +44,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-// A model loading on a second thread. `needs` becomes ready as soon as the file is parsed, with what its
-// meshes need from the shader (empty for a built-in or a file that fails before that), so the main
-// thread can set GL up and build those shaders while the geometry is still validated and converted.
-struct Loaded {
-  Scene scene;
-  PreparedStreams streams;  ///< the first draw's vertex streams, built on the loading thread too
-  double ms = 0.0;          ///< the load's own time
-  double streamsMs = 0.0;   ///< the streams' time, after the load on the same thread
-};
-
-struct Loading {
-  std::future<std::vector<ShadingNeeds>> needs;
-  std::future<Loaded> loaded;
-};
-
-Loading startLoading(const std::string& model, LoadOptions options, const Settings& settings) {
-  auto needs = std::make_shared<std::promise<std::vector<ShadingNeeds>>>();
-  Loading loading;
-  loading.needs = needs->get_future();
-  loading.loaded = std::async(std::launch::async, [model, options, needs, settings]() mutable {
-    bool told = false;
-    options.onParsed = [&](const std::vector<ShadingNeeds>& n) {
-      needs->set_value(n);
-      told = true;
-    };
-    const auto start = Clock::now();
-    try {
-      Loaded loaded{loadScene(model, options), {}, 0.0};
-      loaded.ms = msSince(start);
-      const auto streamsStart = Clock::now();
-      loaded.streams = prepareStreams(loaded.scene, settings);
-      loaded.streamsMs = msSince(streamsStart);
-      if (!told) needs->set_value({});
-      return loaded;
-    } catch (...) {
-      if (!told) needs->set_value({});
-      throw;
-    }
-  });
-  return loading;
 }
 
 // Parses "A,B,C[,D]" into exactly `n` (or `n - 1` when the last is optional) finite numbers.
@@ -240,7 +198,7 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     // The model loads on the other core while this one creates the context, the target and the shaders.
     LoadOptions loadOptions = job.loadOptions;
     loadOptions.budget = settings.load;
-    Loading loading = startLoading(job.model, loadOptions, settings);
+    BackgroundLoad loading(job.model, loadOptions, settings, nullptr);
     auto start = Clock::now();
     HeadlessContext context;
     TiledRender tiles(settings, job.tilePixels);  // binds the first tile's target
@@ -252,14 +210,17 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     // sweep changes only the light from frame to frame: its frames after the first relight.
     options.relight = job.sweep;
     Renderer renderer(options);
-    const std::vector<ShadingNeeds> needs = loading.needs.get();
+    std::vector<ShadingNeeds> needs;  // none for a built-in or a file that fails before it is parsed
+    loading.waitForShadingNeeds(needs);
     start = Clock::now();
     renderer.prepare(settings, needs, grid.tileWidth, grid.tileHeight);
     ms["shaders"] = msSince(start);
     start = Clock::now();
-    Loaded loaded = loading.loaded.get();
-    const Scene& scene = loaded.scene;
-    ms["load"] = loaded.ms;
+    if (loading.wait() != BackgroundLoad::State::Done) return fail(loading.error(), 1);
+    const std::unique_ptr<Scene> loaded = loading.takeScene();
+    const Scene& scene = *loaded;
+    const double streamsMs = loading.streamsSeconds() * 1000.0;
+    ms["load"] = loading.seconds() * 1000.0 - streamsMs;
     ms["load_wait"] = msSince(start);
     for (const std::string& w : scene.warnings)
       std::cerr << "lightlab-render: warning: " << printable(job.model) << ": " << oneLine(w) << "\n";
@@ -268,13 +229,13 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
       job.lightFlags(settings);
       if (!note.empty()) std::cerr << "lightlab-render: " << oneLine(note) << "\n";
     }
-    renderer.setScene(&scene, std::move(loaded.streams));
+    renderer.setScene(&scene, loading.takeStreams());
     // Large pictures go in tiles, each strip of rows into the PNG as soon as it is drawn.
     SweepResult sweep;
     if (job.sweep) sweep = renderSweep(renderer, settings, tiles, job.sweepSpec, job.output);
     const TiledStats ts = job.sweep ? sweep.last : renderPngInTiles(renderer, settings, tiles, job.output);
     if (job.sweep) ms["sweep"] = sweep.totalMs;
-    ms["normals"] = loaded.streamsMs + ts.normalsMs;  // on the loading thread, then any in the draw
+    ms["normals"] = streamsMs + ts.normalsMs;  // on the loading thread, then any in the draw
     ms["upload"] = ts.uploadMs;
     ms["render"] = ts.renderMs;
     ms["readback"] = ts.readbackMs;

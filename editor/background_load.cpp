@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 
 namespace lightlab {
 
@@ -20,8 +21,9 @@ struct BackgroundLoad::Shared {
   std::unique_ptr<Scene> scene;
   PreparedStreams streams;
   std::vector<ShadingNeeds> needs;
-  double seconds = 0.0;
-  std::mutex wakeMutex;  // guards wake, which the owner clears when it lets the worker go
+  double seconds = 0.0, streamsSeconds = 0.0;
+  std::condition_variable changed;  // with `mutex`: parsed, or finished
+  std::mutex wakeMutex;             // guards wake, which the owner clears when it lets the worker go
   std::function<void()> wake;
 
   void notify() {
@@ -85,8 +87,9 @@ void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions opti
     {
       std::lock_guard<std::mutex> lock(s.mutex);
       s.needs = needs;
+      s.parsed = true;
     }
-    s.parsed = true;
+    s.changed.notify_all();
     s.notify();
   };
   State result = State::Done;
@@ -95,8 +98,10 @@ void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions opti
     // What the GL thread's first draw would compute there, computed here (the bar shows it as a stage).
     options.onProgress(1.0f, "computing normals");
     PreparedStreams streams;
+    const auto streamsStart = std::chrono::steady_clock::now();
     if (!s.cancel) streams = prepareStreams(*scene, settings);
     std::lock_guard<std::mutex> lock(s.mutex);
+    s.streamsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - streamsStart).count();
     s.scene = std::move(scene);
     s.streams = std::move(streams);
   } catch (const LoadCancelled&) {
@@ -115,7 +120,25 @@ void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions opti
   s.state.compare_exchange_strong(running, result);
   s.notify();
   if (s.detached) --g_detached;
-  s.finished = true;  // last: the owner may join or drop its share from here on
+  {
+    std::lock_guard<std::mutex> lock(s.mutex);
+    s.finished = true;  // the owner may join or drop its share from here on
+  }
+  s.changed.notify_all();
+}
+
+bool BackgroundLoad::waitForShadingNeeds(std::vector<ShadingNeeds>& needs) {
+  {
+    std::unique_lock<std::mutex> lock(m_shared->mutex);
+    m_shared->changed.wait(lock, [this] { return m_shared->parsed.load() || m_shared->finished.load(); });
+  }
+  return takeShadingNeeds(needs);
+}
+
+BackgroundLoad::State BackgroundLoad::wait() {
+  std::unique_lock<std::mutex> lock(m_shared->mutex);
+  m_shared->changed.wait(lock, [this] { return m_shared->finished.load(); });
+  return m_shared->state.load();
 }
 
 BackgroundLoad::State BackgroundLoad::state() const {
@@ -160,6 +183,11 @@ std::string BackgroundLoad::error() const {
 double BackgroundLoad::seconds() const {
   std::lock_guard<std::mutex> lock(m_shared->mutex);
   return m_shared->seconds;
+}
+
+double BackgroundLoad::streamsSeconds() const {
+  std::lock_guard<std::mutex> lock(m_shared->mutex);
+  return m_shared->streamsSeconds;
 }
 
 bool BackgroundLoad::takeShadingNeeds(std::vector<ShadingNeeds>& needs) {

@@ -1,8 +1,8 @@
 #pragma once
 // A model load on a worker thread (read, parse, validate, convert: loadScene, then the first draw's
-// vertex streams: prepareStreams), polled by the editor's frame, which uploads the result on the GL
-// thread. Cancelling never blocks the UI: the worker is told to stop (LoadOptions::cancel) and its
-// result, whenever it comes, is thrown away.
+// vertex streams: prepareStreams), polled by the editor's frame or waited for by lightlab-render, which
+// upload the result on the GL thread. Cancelling never blocks the UI: the worker is told to stop
+// (LoadOptions::cancel) and its result, whenever it comes, is thrown away.
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -46,7 +46,13 @@ class BackgroundLoad {
   std::string error() const;
   /// The worker has returned (its thread can be joined without waiting).
   bool finished() const;
-  double seconds() const;  ///< how long loadScene took, once finished
+  double seconds() const;         ///< how long the load and the streams took, once finished
+  double streamsSeconds() const;  ///< the streams' share of it
+  /// Blocks until the file is parsed or the load ends: takeShadingNeeds then (false when it ended
+  /// before the file was parsed, `needs` left as it was).
+  bool waitForShadingNeeds(std::vector<ShadingNeeds>& needs);
+  /// Blocks until the worker has returned; its final state.
+  State wait();
   /// What the file's meshes will need from the shader, once it is parsed (LoadOptions::onParsed), so the
   /// GL thread can build those shaders while the rest loads. True once, with `needs` filled.
   bool takeShadingNeeds(std::vector<ShadingNeeds>& needs);
