@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
 
-add_executable(lightlab-render render_main.cpp)
+add_executable(lightlab-render render_main.cpp settings_options.cpp)
 target_link_libraries(lightlab-render PRIVATE lightlab_editor lightlab_huge_pages lightlab_headless CLI11::CLI11 lightlab_warnings)
 
 if(LIGHTLAB_BUILD_EDITOR)
