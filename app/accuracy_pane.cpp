@@ -62,7 +62,7 @@ void AccuracyPane::window(bool* shown, bool following) {
 void AccuracyPane::measure(bool* windowShown) {
   const Document& doc = m_ctx.doc;
   if (!doc.scene() || m_state.measuring) return;
-  if (!m_worker) m_worker = std::make_unique<AccuracyWorker>();
+  if (!m_worker) m_worker = std::make_unique<AccuracyWorker>([this] { m_ctx.window.wake(); });
   AccuracyOptions options;
   const glm::ivec2 size = accuracyRenderSize(m_ctx.viewportPixels().x, m_ctx.viewportPixels().y);
   options.width = size.x;

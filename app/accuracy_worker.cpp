@@ -41,7 +41,7 @@ bool AccuracyWorker::start(std::shared_ptr<const Scene> scene, const Settings& s
   m_result = Result{};
   options.onProgress = [this](float f) {
     m_progress = f;
-    glfwPostEmptyEvent();  // wakes the main loop to show it
+    if (m_wake) m_wake();  // the main loop shows it
   };
   options.cancel = &m_cancel;
   m_thread = std::thread(&AccuracyWorker::run, this, std::move(scene), settings, std::move(options));
@@ -62,7 +62,7 @@ void AccuracyWorker::run(std::shared_ptr<const Scene> scene, Settings settings, 
   glFinish();
   glfwMakeContextCurrent(nullptr);
   m_done = true;
-  glfwPostEmptyEvent();
+  if (m_wake) m_wake();
 }
 
 std::optional<AccuracyWorker::Result> AccuracyWorker::take() {

@@ -2,6 +2,7 @@
 // Measures accuracy off the main thread: a hidden GLFW window (made on the main thread, sharing
 // nothing) gives the worker a GL context of its own, so the viewport keeps drawing while it measures.
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,7 +24,8 @@ class AccuracyWorker {
     AccuracyReport report;
   };
 
-  AccuracyWorker() = default;
+  /// `wake` (thread-safe) is called from the worker when there is news: progress, the end.
+  explicit AccuracyWorker(std::function<void()> wake) : m_wake(std::move(wake)) {}
   AccuracyWorker(const AccuracyWorker&) = delete;
   AccuracyWorker& operator=(const AccuracyWorker&) = delete;
   /// Cancels a running measurement and waits for its thread, then destroys the hidden window.
@@ -44,6 +46,7 @@ class AccuracyWorker {
  private:
   void run(std::shared_ptr<const Scene> scene, Settings settings, AccuracyOptions options);
 
+  std::function<void()> m_wake;
   GLFWwindow* m_context = nullptr;  ///< the hidden window whose context the worker makes current
   std::thread m_thread;
   std::atomic<bool> m_cancel{false}, m_done{false};

@@ -104,7 +104,7 @@ void Editor::loadProgressWindow() {
   UiMap::item("loadCancel");
   UiMap::value("loading", load->source() + " | " + stage + " | " + std::to_string(load->fraction()));
   ImGui::End();
-  m_window.frameWithin(0.25);  // the seconds tick on while the loader is quiet
+  m_window.requestFrameIn(0.25);  // the seconds tick on while the loader is quiet
   if (cancel) {
     LoadNews ended;
     ended.ended = true;

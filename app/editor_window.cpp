@@ -129,12 +129,10 @@ bool EditorWindow::shouldClose() const {
 bool EditorWindow::waitForFrame() {
   if (m_framesToDraw > 0 || m_queue.pending()) {
     glfwPollEvents();
-  } else if (m_frameWithin > 0.0) {
-    glfwWaitEventsTimeout(m_frameWithin);
-    m_framesToDraw = std::max(m_framesToDraw, 1);
   } else if (ImGui::GetIO().WantTextInput) {
-    // A text field is being edited: wake twice a second for its cursor blink, nothing more.
-    glfwWaitEventsTimeout(0.5);
+    // A text field is being edited: wake twice a second for its cursor blink (or sooner for a timed
+    // frame), nothing more.
+    glfwWaitEventsTimeout(m_wakeAt > 0.0 ? std::clamp(m_wakeAt - glfwGetTime(), 0.0, 0.5) : 0.5);
     m_framesToDraw = std::max(m_framesToDraw, 1);
   } else if (m_wakeAt > 0.0) {
     glfwWaitEventsTimeout(std::max(0.0, m_wakeAt - glfwGetTime()));  // idle until input or the timed frame
@@ -147,7 +145,6 @@ bool EditorWindow::waitForFrame() {
   }
   if (m_queue.pending()) requestFrames(1);  // events still wait for their frame
   if (m_woken.exchange(false)) requestFrames(1);
-  m_frameWithin = 0.0;
   if (m_framesToDraw <= 0) return false;
   --m_framesToDraw;
   return true;
@@ -253,10 +250,6 @@ void EditorWindow::abandonFrame() {
 
 void EditorWindow::requestFrames(int frames) {
   m_framesToDraw = std::max(m_framesToDraw, frames);
-}
-
-void EditorWindow::frameWithin(double seconds) {
-  m_frameWithin = m_frameWithin > 0.0 ? std::min(m_frameWithin, seconds) : seconds;
 }
 
 void EditorWindow::wake() {

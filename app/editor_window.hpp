@@ -42,11 +42,11 @@ class EditorWindow {
   std::vector<std::string> takeDrops();
   /// Draw at least `frames` more frames before sleeping (something changed or is animating).
   void requestFrames(int frames);
-  /// From any thread: wakes the loop for one frame (a worker has news for the UI).
+  /// From any thread: wakes the loop for one frame (a worker has news for the UI). The one way a
+  /// thread other than the loop's asks for a frame.
   void wake();
-  /// Draw one frame within `seconds` even without input (a clock on screen); asked again each frame.
-  void frameWithin(double seconds);
-  /// Wake and draw a frame `seconds` from now even without input (a message that dismisses itself).
+  /// Wake and draw a frame `seconds` from now even without input (a message that dismisses itself, a
+  /// clock on screen asking again each frame); the soonest of the requests wins.
   void requestFrameIn(double seconds);
 
   glm::ivec2 windowSize() const;  ///< in window (ImGui) units
@@ -87,7 +87,6 @@ class EditorWindow {
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
   std::atomic<bool> m_woken{false};
-  double m_frameWithin = 0.0;                   ///< seconds; 0 for none
   double m_wakeAt = 0.0;                        ///< glfwGetTime() of a timed frame, 0 for none
   float m_fontPixels = 0.0f, m_uiScale = 1.0f;  ///< asked for
   float m_builtFontPixels = 0.0f;               ///< in the atlas
