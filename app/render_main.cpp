@@ -110,6 +110,15 @@ int fail(const std::string& message, int code) {
   return code;
 }
 
+// --accuracy: the measurement at the output's size (fitted to the accuracy renders' limit) as JSON.
+void printAccuracy(const Scene& scene, const Settings& settings) {
+  AccuracyOptions measure;
+  const glm::ivec2 fit = accuracyRenderSize(settings.output.width, settings.output.height);
+  measure.width = fit.x;
+  measure.height = fit.y;
+  std::cout << accuracyToJson(measureAccuracy(scene, settings, measure)) << std::flush;
+}
+
 // Loads, renders (in tiles) and writes the job's outputs; the exit code.
 int renderJob(const Job& job, Settings settings, Clock::time_point processStart) {
   std::map<std::string, double> ms;
@@ -180,16 +189,8 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
       (job.accuracy ? std::cerr : std::cout)
           << "lightlab-render: wrote " << printable(job.output) << " (" << grid.width << "x" << grid.height
           << ", " << ts.triangles << " triangles)\n";
-    if (job.accuracy) {
-      AccuracyOptions measure;
-      const glm::ivec2 fit = accuracyRenderSize(settings.output.width, settings.output.height);
-      measure.width = fit.x;
-      measure.height = fit.y;
-      std::cout << accuracyToJson(measureAccuracy(scene, settings, measure)) << std::flush;
-    }
-  } catch (const Error& e) {
-    return fail(e.what(), 1);
-  } catch (const std::exception& e) {  // e.g. no thread could be started for the load
+    if (job.accuracy) printAccuracy(scene, settings);
+  } catch (const std::exception& e) {  // Error, or e.g. no thread could be started for the load
     return fail(e.what(), 1);
   }
   return 0;

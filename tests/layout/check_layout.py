@@ -4,6 +4,8 @@
   - editor/ includes nothing of ui/ or app/, nor GLFW or ImGui;
   - ui/ includes nothing of app/ and makes no GL call;
   - no include cycle among the project's own headers;
+  - app/ files at most 400 lines: the programs hold only what a program itself does;
+  - no class or struct with more than 25 data members (counted as the m_ names declared in its body);
   - no source file over 500 lines, and no function over 80 lines, unless a comment right above it
     says why ("Long function: ..." or "Over 80 lines: ...", and "Long file: ..." in the file's first
     comment). Function bodies are found by their closing brace at column 0: a heuristic that fits
@@ -17,6 +19,10 @@ from pathlib import Path
 
 MAX_FILE_LINES = 500
 MAX_FUNCTION_LINES = 80
+MAX_APP_FILE_LINES = 400
+MAX_DATA_MEMBERS = 25
+CLASS_START = re.compile(r'^\s*(?:class|struct)\s+(\w+)[^;()]*\{\s*$')
+MEMBER_NAME = re.compile(r'\bm_\w+(?=\s*(?:[;={\[,]|$))')
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 GL_CALL = re.compile(r'\bgl[A-Z]\w*\s*\(')
 FUNC_START = re.compile(r'^[A-Za-z_][\w:<>,\s\*&~]*\([^;]*$')
@@ -53,6 +59,25 @@ def long_functions(lines):
                     found.append((i, length))
                 i = end
         i += 1
+    return found
+
+
+def data_members(lines):
+    """(class name, line, count) of each class or struct body: the m_ names declared at its own depth."""
+    found = []
+    for i, line in enumerate(lines):
+        m = CLASS_START.match(line)
+        if not m:
+            continue
+        depth, count = 1, 0
+        for body in lines[i + 1:]:
+            code = body.split("//")[0].rstrip()
+            if depth == 1 and code.endswith((";", "}")) and "(" not in code.split("m_")[0]:
+                count += len(MEMBER_NAME.findall(code))
+            depth += body.count("{") - body.count("}")
+            if depth <= 0:
+                break
+        found.append((m.group(1), i, count))
     return found
 
 
@@ -142,6 +167,13 @@ def main():
         if len(lines) > MAX_FILE_LINES and "Long file:" not in head and "over 500 lines" not in head.lower():
             problems.append("%s has %d lines (limit %d, or say why in a 'Long file:' comment at its top)" %
                             (p.relative_to(root), len(lines), MAX_FILE_LINES))
+        if p.parts[len(root.parts)] == "app" and len(lines) > MAX_APP_FILE_LINES:
+            problems.append("%s has %d lines (app/ files at most %d)" %
+                            (p.relative_to(root), len(lines), MAX_APP_FILE_LINES))
+        for name, index, count in data_members(lines):
+            if count > MAX_DATA_MEMBERS:
+                problems.append("%s:%d: %s has %d data members (limit %d)" %
+                                (p.relative_to(root), index + 1, name, count, MAX_DATA_MEMBERS))
         for index, length in long_functions(lines):
             if not justified(lines, index):
                 problems.append("%s:%d: a function of %d lines (limit %d, or a 'Long function:' comment)" %
