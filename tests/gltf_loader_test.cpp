@@ -18,11 +18,13 @@
 #include "corpus.hpp"
 #include "error.hpp"
 #include "gltf_raw.hpp"
+#include "load_error.hpp"
 
 namespace lightlab {
 namespace {
 
 namespace fs = std::filesystem;
+using test::loadError;
 
 // A folder of this test's own: ctest runs the tests in parallel processes, so no two may share one.
 fs::path scratchDir() {
@@ -72,23 +74,6 @@ std::string testName(const testing::TestParamInfo<std::string>& info) {
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   }
   return s;
-}
-
-std::string loadErrorWith(const std::string& path, LoadOptions options, unsigned threads) {
-  options.threads = threads;
-  try {
-    loadScene(path, options);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return std::string();
-}
-
-/// Loads and returns the error message, or "" if the load succeeded; the same on one thread and two.
-std::string loadError(const std::string& path, const LoadOptions& options = {}) {
-  const std::string serial = loadErrorWith(path, options, 1);
-  EXPECT_EQ(loadErrorWith(path, options, 2), serial) << path;
-  return serial;
 }
 
 bool hasWarning(const Scene& scene, const std::string& part) {

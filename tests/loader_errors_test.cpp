@@ -15,12 +15,14 @@
 
 #include "error.hpp"
 #include "gltf_loader.hpp"
+#include "load_error.hpp"
 
 namespace lightlab {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::loadError;
 
 const fs::path kOut = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "loader_errors";
 const float kInf = std::numeric_limits<float>::infinity();
@@ -83,24 +85,6 @@ std::string write(const std::string& name, const std::string& bytes) {
   const std::string path = (kOut / name).string();
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
-}
-
-std::string loadErrorWith(const std::string& path, unsigned threads) {
-  LoadOptions options;
-  options.threads = threads;
-  try {
-    loadScene(path, options);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return std::string();
-}
-
-// The loader's two-thread split must not change which error is reported.
-std::string loadError(const std::string& path) {
-  const std::string serial = loadErrorWith(path, 1);
-  EXPECT_EQ(loadErrorWith(path, 2), serial) << path;
-  return serial;
 }
 
 void expectOneLineError(const std::string& path, const std::string& reason) {

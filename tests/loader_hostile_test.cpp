@@ -16,6 +16,7 @@
 
 #include "error.hpp"
 #include "gltf_loader.hpp"
+#include "load_error.hpp"
 #include "png_io.hpp"
 
 namespace lightlab {
@@ -23,6 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::loadError;
 
 fs::path scratch() {
   const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
@@ -79,23 +81,6 @@ std::string save(const fs::path& dir, const std::string& name, const std::string
 }
 std::string save(const fs::path& dir, const std::string& name, const json& model) {
   return save(dir, name, model.dump());
-}
-
-std::string loadErrorWith(const std::string& path, LoadOptions options, unsigned threads) {
-  options.threads = threads;
-  try {
-    loadGltf(path, options);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// The loader's two-thread split must not change which error is reported.
-std::string loadError(const std::string& path, const LoadOptions& options = {}) {
-  const std::string serial = loadErrorWith(path, options, 1);
-  EXPECT_EQ(loadErrorWith(path, options, 2), serial) << path;
-  return serial;
 }
 
 bool hasWarning(const Scene& scene, const std::string& part) {
