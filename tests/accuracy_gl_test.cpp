@@ -10,24 +10,18 @@
 #include <nlohmann/json.hpp>
 
 #include "accuracy.hpp"
+#include "accuracy_test_util.hpp"
 #include "builtin_models.hpp"
 #include "gl_test_util.hpp"
 
 namespace lightlab {
 namespace {
 
-AccuracyOptions small() {
-  AccuracyOptions o;
-  o.width = 160;
-  o.height = 120;
-  o.frames = 2;
-  o.runs = 3;
-  return o;
-}
+const AccuracyOptions kSmall = test::smallAccuracy(2);
 
 AccuracyReport measure(const Scene& scene, const Settings& settings = {}) {
   test::ensureContext();
-  return measureAccuracy(scene, settings, small());
+  return measureAccuracy(scene, settings, kSmall);
 }
 
 const AccuracyChoice& choice(const AccuracyReport& r, AccuracyOption option, const std::string& name) {
@@ -185,8 +179,8 @@ TEST(Accuracy, MsaaErrorDoesNotGrowWithMoreSamples) {
 // Covered pixels of `scene` at the measurement's size, counted from the colour buffer's alpha over a
 // transparent background (the measurement counts them from depth).
 std::size_t coveredPixels(const Scene& scene, Settings s) {
-  s.output.width = small().width;
-  s.output.height = small().height;
+  s.output.width = kSmall.width;
+  s.output.height = kSmall.height;
   s.output.background = {0, 0, 0, 0};
   const std::vector<std::uint8_t> img = test::render(scene, s);
   std::size_t n = 0;
@@ -224,7 +218,7 @@ TEST(Accuracy, VertexShadingEqualsFragmentShadingOnAUniformlyLitQuadOnly) {
   EXPECT_LE(v.error.max, 1.0);
   // Both are taken over exactly the covered pixels.
   const std::size_t covered = coveredPixels(plane, s);
-  EXPECT_GT(covered, std::size_t(small().width * small().height / 4));
+  EXPECT_GT(covered, std::size_t(kSmall.width * kSmall.height / 4));
   EXPECT_EQ(v.error.samples, covered);
   // The current fragment shading is the MSAA row "0", measured once; the shading option lists the other.
   EXPECT_EQ(flat.find(AccuracyOption::Shading)->choices.size(), 1u);
@@ -306,7 +300,7 @@ TEST(Accuracy, RestoresTheBoundFramebufferAndViewport) {
   OffscreenTarget mine(32, 16, 0);
   mine.bind();
   glViewport(3, 4, 20, 10);
-  measureAccuracy(makeBuiltin("cube"), Settings{}, small());
+  measureAccuracy(makeBuiltin("cube"), Settings{}, kSmall);
   GLint fbo = 0, vp[4] = {};
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
   glGetIntegerv(GL_VIEWPORT, vp);

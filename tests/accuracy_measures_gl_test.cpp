@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "accuracy.hpp"
+#include "accuracy_test_util.hpp"
 #include "gl_test_util.hpp"
 #include "gltf_export.hpp"
 #include "reference_surfaces.hpp"
@@ -18,16 +19,9 @@
 namespace lightlab {
 namespace {
 
-AccuracyOptions small() {
-  AccuracyOptions o;
-  o.width = 160;
-  o.height = 120;
-  o.frames = 3;
-  o.runs = 3;
-  return o;
-}
+const AccuracyOptions kSmall = test::smallAccuracy(3);
 
-AccuracyReport measure(const Scene& scene, const Settings& settings = {}, AccuracyOptions o = small()) {
+AccuracyReport measure(const Scene& scene, const Settings& settings = {}, AccuracyOptions o = kSmall) {
   test::ensureContext();
   return measureAccuracy(scene, settings, o);
 }
@@ -129,7 +123,7 @@ TEST(AccuracyMeasures, ExportedSphereReportsDifferenceFromTheFile) {
 TEST(AccuracyMeasures, OneRowPerConfigurationAndRepeatsAgreeWithinTheirSpread) {
   Settings s;
   s.output.msaa = 2;
-  AccuracyOptions o = small();
+  AccuracyOptions o = kSmall;
   o.msaaChoices = {0, 2, 4, 8};
   o.frames = 9;  // enough rounds that a spread shows the machine's noise
   o.runs = 9;
@@ -183,7 +177,7 @@ TEST(AccuracyMeasures, OneRowPerConfigurationAndRepeatsAgreeWithinTheirSpread) {
 }
 
 TEST(AccuracyMeasures, ReportsProgressAndCancels) {
-  AccuracyOptions o = small();
+  AccuracyOptions o = kSmall;
   std::vector<float> seen;
   o.onProgress = [&](float f) { seen.push_back(f); };
   measure(loadScene("builtin:ellipsoid:2000"), {}, o);
