@@ -5,33 +5,14 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "probe_quad.hpp"
+
 namespace lightlab {
 namespace {
 
 constexpr float kDeg = 3.14159265358979f / 180.0f;
 
-// A quad in the XY plane facing +Z (normal (0, 0, 1)) and its shaded streams.
-struct Quad {
-  Scene scene;
-  ShadedMesh shaded;
-  Quad() {
-    Mesh m;
-    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    m.indices = {0, 1, 2, 0, 2, 3};
-    scene.meshes.push_back(m);
-    scene.instances.push_back({0, glm::mat4(1.0f)});
-    for (const glm::vec3& p : m.positions) shaded.vertices.push_back({p, {0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}});
-    shaded.indices = m.indices;
-    scene.bounds = computeWorldBounds(scene);
-  }
-  SurfaceHit hitAt(float x, float y) const {
-    return pickSurface({{x, y, 5.0f}, {0.0f, 0.0f, -1.0f}}, scene,
-                       [this](int) -> const ShadedMesh& { return shaded; });
-  }
-  ProbeSample probe(const SurfaceHit& h, const Settings& s) const {
-    return probeSurface(h, scene, shaded, s);
-  }
-};
+using test::ProbeQuad;
 
 // The light arriving at `angleDeg` from the normal, in the XZ plane: it travels along -toLight.
 Settings lightAt(float angleDeg) {
@@ -41,7 +22,7 @@ Settings lightAt(float angleDeg) {
 }
 
 TEST(ProbeText, ShowsTheSignedCosineAndThatItIsClamped) {
-  Quad q;
+  ProbeQuad q;
   const ProbeSample away = q.probe(q.hitAt(0.1f, 0.2f), lightAt(105.9f));
   ASSERT_TRUE(away.valid);
   EXPECT_NEAR(away.angleDeg, 105.9f, 1e-3f);
@@ -62,7 +43,7 @@ TEST(ProbeText, ShowsTheSignedCosineAndThatItIsClamped) {
 }
 
 TEST(ProbeText, TheFormulaCarriesTheLightsColourAndThisPixelsNumbers) {
-  Quad q;
+  ProbeQuad q;
   Settings s = lightAt(60.0f);
   s.light.color = {1.0f, 0.5f, 0.25f};
   s.light.ambientIntensity = 0.2f;
@@ -74,7 +55,7 @@ TEST(ProbeText, TheFormulaCarriesTheLightsColourAndThisPixelsNumbers) {
 }
 
 TEST(ProbePins, UpToEightEachKeepingItsNumber) {
-  Quad q;
+  ProbeQuad q;
   ProbePins pins;
   const SurfaceHit hit = q.hitAt(0.0f, 0.0f);
   for (int i = 1; i <= ProbePins::kMaxPins; ++i) EXPECT_EQ(pins.add(hit, {}), i);
@@ -95,7 +76,7 @@ TEST(ProbePins, UpToEightEachKeepingItsNumber) {
 }
 
 TEST(ProbePins, TheirCosinesFollowTheLight) {
-  Quad q;
+  ProbeQuad q;
   ProbePins pins;
   Settings s = lightAt(0.0f);
   pins.add(q.hitAt(0.5f, 0.5f), q.probe(q.hitAt(0.5f, 0.5f), s));
@@ -113,7 +94,7 @@ TEST(ProbePins, TheirCosinesFollowTheLight) {
 }
 
 TEST(ProbePins, MarksSitWhereThePointsProjectWithTheirCosine) {
-  Quad q;
+  ProbeQuad q;
   ProbePins pins;
   const Settings s = lightAt(60.0f);
   pins.add(q.hitAt(0.0f, 0.0f), q.probe(q.hitAt(0.0f, 0.0f), s));

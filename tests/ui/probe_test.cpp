@@ -6,28 +6,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gizmo.hpp"
+#include "probe_quad.hpp"
 
 namespace lightlab {
 namespace {
 
-// A unit quad in the XY plane facing +Z, and the streams the renderer would draw for it.
-struct QuadScene {
-  Scene scene;
-  ShadedMesh shaded;
-  QuadScene() {
-    Mesh m;
-    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    m.indices = {0, 1, 2, 0, 2, 3};
-    scene.meshes.push_back(m);
-    scene.instances.push_back({0, glm::mat4(1.0f)});
-    for (const glm::vec3& p : m.positions) shaded.vertices.push_back({p, {0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}});
-    shaded.indices = m.indices;
-    scene.bounds = computeWorldBounds(scene);
-  }
-  ShadedMeshSource source() const {
-    return [this](int) -> const ShadedMesh& { return shaded; };
-  }
-};
+using test::ProbeQuad;
 
 TEST(Probe, PixelRayAndProjectionAgree) {
   const glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
@@ -45,7 +29,7 @@ TEST(Probe, PixelRayAndProjectionAgree) {
 }
 
 TEST(Probe, PicksTheQuadAndSplitsTheColourByTheSeedsEquation) {
-  QuadScene q;
+  ProbeQuad q;
   const Ray ray{{0.2f, 0.3f, 5.0f}, {0.0f, 0.0f, -1.0f}};
   const SurfaceHit hit = pickSurface(ray, q.scene, q.source());
   ASSERT_TRUE(hit.hit);
@@ -69,7 +53,7 @@ TEST(Probe, PicksTheQuadAndSplitsTheColourByTheSeedsEquation) {
 // The quad with u = (x + 1) / 2, v = (y + 1) / 2, textured with `image`, lit by ambient alone so the
 // probed pixel is the surface colour.
 ProbeSample probeTextured(const Image& image, float x, bool srgb, float ambient = 1.0f) {
-  QuadScene q;
+  ProbeQuad q;
   Mesh& m = q.scene.meshes[0];
   for (std::size_t v = 0; v < m.positions.size(); ++v) {
     const glm::vec2 uv = (glm::vec2(m.positions[v]) + 1.0f) * 0.5f;
@@ -118,7 +102,7 @@ TEST(Probe, SrgbTexturesAreDecodedAndThePixelEncoded) {
 }
 
 TEST(Probe, MissesAndBackFacesOfSingleSidedMeshes) {
-  QuadScene q;
+  ProbeQuad q;
   EXPECT_FALSE(pickSurface({{3.0f, 0.0f, 5.0f}, {0.0f, 0.0f, -1.0f}}, q.scene, q.source()).hit);
   // From behind: culled by the renderer, so not picked.
   EXPECT_FALSE(pickSurface({{0.0f, 0.0f, -5.0f}, {0.0f, 0.0f, 1.0f}}, q.scene, q.source()).hit);
@@ -148,7 +132,7 @@ TEST(Probe, NormalMatrixModesDifferUnderNonUniformScale) {
 // The probe's normal at the centre of the quad's first triangle when every vertex carries `normal` and
 // the instance sits under `world` (the hit is given, not picked: a singular world flattens the quad).
 glm::vec3 probedNormal(const glm::mat4& world, const glm::vec3& normal) {
-  QuadScene q;
+  ProbeQuad q;
   q.scene.instances[0].world = world;
   for (auto& v : q.shaded.vertices) v.m_normal = normal;
   SurfaceHit hit;
@@ -185,7 +169,7 @@ TEST(Probe, AgreesWithTheRendererOnASingularMatrix) {
 }
 
 TEST(Gizmo, HandleSitsOnTheSphereWhereTheLightComesFrom) {
-  QuadScene q;
+  ProbeQuad q;
   const glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 6), glm::vec3(0), glm::vec3(0, 1, 0));
   const glm::mat4 proj = glm::perspective(glm::radians(45.0f), 1.0f, 0.1f, 100.0f);
   // Light travelling to -X comes from +X: the handle is right of the centre.
