@@ -1,5 +1,8 @@
 # Shared by the cli tests: `check` and `expect_error` count failures; `finish` reports and sets the exit code.
-# Sourced after setting render=PATH-TO-lightlab-render.
+# Sourced after setting render=PATH-TO-lightlab-render, before leaving the script's folder.
+# The checks written in Python read PNGs with tests/pylib/png.py, the Python tests' one PNG reader.
+PYTHONPATH=$(cd "$(dirname "${BASH_SOURCE[0]}")/../pylib" && pwd)${PYTHONPATH:+:$PYTHONPATH}
+export PYTHONPATH
 failures=0 checks=0
 check() {  # check DESCRIPTION COMMAND...: the command must succeed
   local what=$1; shift

@@ -59,12 +59,10 @@ expect_error 1 'esc.gltf: unsupported glTF version "1.0\\n\\x1b\[31mforged"' esc
 # Tiles: a picture drawn in many small tiles equals the one drawn whole (the golden tolerance).
 "$render" builtin:torus --size 400x300 --msaa 4 -o whole.png >/dev/null
 "$render" builtin:torus --size 400x300 --msaa 4 --tile-pixels 4000 -o tiled.png >/dev/null
-check "a tiled render equals the whole one" python3 - "$(dirname "$0")/../hostile" <<'PY'
-import sys
-sys.path.insert(0, sys.argv[1])
-import png_check
-w, h, c, a = png_check.decode(open("whole.png", "rb").read())
-_, _, _, b = png_check.decode(open("tiled.png", "rb").read())
+check "a tiled render equals the whole one" python3 - <<'PY'
+import png
+w, h, c, a, _ = png.read("whole.png")
+b = png.read("tiled.png").rows
 diffs = [max(abs(p - q) for p, q in zip(ra[i:i + c], rb[i:i + c])) for ra, rb in zip(a, b) for i in range(0, w * c, c)]
 assert sum(d > 2 for d in diffs) <= 0.005 * w * h and max(diffs) <= 96, (sum(d > 2 for d in diffs), max(diffs))
 PY

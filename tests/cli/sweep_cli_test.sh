@@ -14,28 +14,24 @@ rm -f stats_*.png
 check "frames arc_000 .. arc_004 and the sheet, nothing else" bash -c \
   '[ "$(ls | grep "^arc" | sort | tr "\n" " ")" = "arc_000.png arc_001.png arc_002.png arc_003.png arc_004.png arc_sheet.png " ]'
 check "frames are the output size, the sheet 3x2 cells of 200x100 thumbnails" python3 -c '
-import struct
-def size(p):
-    d = open(p, "rb").read(24)
-    return struct.unpack(">II", d[16:24])
+from png import size
 assert size("arc_003.png") == (200, 100), size("arc_003.png")
 gap = 4
 assert size("arc_sheet.png") == (gap + 3 * (200 + gap), gap + 2 * (100 + 14 + gap)), size("arc_sheet.png")'
 # A frame of the sweep is relit; re-rendered from its own settings chunk it is drawn in full, which the
 # relight pass equals within 1/255 (tests/relight_gl_test.cpp checks that on every golden scene too).
-hostile_dir=$(cd "$(dirname "$0")/../hostile" && pwd)
 cat > within_1.py <<'PY'
 import sys
-from png_check import decode
-a, b = (decode(open(p, "rb").read()) for p in sys.argv[1:3])
+import png
+a, b = (png.read(p) for p in sys.argv[1:3])
 assert a[:3] == b[:3], (a[:3], b[:3])
-worst = max(abs(x - y) for ra, rb in zip(a[3], b[3]) for x, y in zip(ra, rb))
+worst = max(abs(x - y) for ra, rb in zip(a.rows, b.rows) for x, y in zip(ra, rb))
 assert worst <= 1, "a channel differs by %d/255" % worst
 PY
 check "the first frame reproduces from its own settings (within 1/255)" bash -c \
-  "'$render' builtin:sphere:500 --settings arc_000.png -o again.png && PYTHONPATH='$hostile_dir' python3 within_1.py arc_000.png again.png"
+  "'$render' builtin:sphere:500 --settings arc_000.png -o again.png && python3 within_1.py arc_000.png again.png"
 check "the last frame reproduces from its own settings (within 1/255)" bash -c \
-  "'$render' builtin:sphere:500 --settings arc_004.png -o again4.png && PYTHONPATH='$hostile_dir' python3 within_1.py arc_004.png again4.png"
+  "'$render' builtin:sphere:500 --settings arc_004.png -o again4.png && python3 within_1.py arc_004.png again4.png"
 check "the middle and the ends differ" bash -c '! cmp -s arc_000.png arc_002.png && ! cmp -s arc_000.png arc_004.png'
 check "N = 1 gives one frame" "$render" builtin:cube --sweep 30:60:1 --size 64x64 -o one.png
 check "one.png itself is not written" bash -c '[ -f one_000.png ] && [ -f one_sheet.png ] && [ ! -e one_001.png ] && [ ! -e one.png ]'

@@ -4,6 +4,8 @@ import json
 import struct
 import zlib
 
+import png
+
 # A triangle facing +Z that fills much of the default camera's view, with texture coordinates.
 TRIANGLE_POS = [-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, 0.0, 1.0, 0.0]
 TRIANGLE_UV = [0.0, 1.0, 1.0, 1.0, 0.5, 0.0]
@@ -58,18 +60,14 @@ def glb_bytes(json_text, binary=b""):
     return struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks
 
 
-def _chunk(kind, body):
-    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
-
-
 def png_bytes(width, height, rgba=(200, 120, 40, 255)):
     """An RGBA PNG of one colour, compressed row by row so a huge declared size stays a small file."""
     comp = zlib.compressobj(9)
     row = b"\x00" + bytes(rgba) * width
     parts = [comp.compress(row) for _ in range(height)]
     idat = b"".join(parts) + comp.flush()
-    return (b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
-            _chunk(b"IDAT", idat) + _chunk(b"IEND", b""))
+    return (png.SIGNATURE + png.chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
+            png.chunk(b"IDAT", idat) + png.chunk(b"IEND", b""))
 
 
 def grey_png_bytes(width, height, level=180):
@@ -77,13 +75,13 @@ def grey_png_bytes(width, height, level=180):
     comp = zlib.compressobj(9)
     row = b"\x00" + bytes([level]) * width
     idat = b"".join(comp.compress(row) for _ in range(height)) + comp.flush()
-    return (b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
-            _chunk(b"IDAT", idat) + _chunk(b"IEND", b""))
+    return (png.SIGNATURE + png.chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)) +
+            png.chunk(b"IDAT", idat) + png.chunk(b"IEND", b""))
 
 
 def png_header_only(width, height):
     """A PNG signature and IHDR declaring any size, with no image data after it."""
-    return b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
+    return png.SIGNATURE + png.chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
 
 
 def jpeg_bytes(width, height):

@@ -27,6 +27,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "pylib"))  # png.py, the Python tests' one PNG reader
 import png_check  # noqa: E402  (beside this file)
 from case import Case  # noqa: E402
 

@@ -4,6 +4,7 @@ import struct
 import zlib
 
 import gltf_fixtures as g
+import png
 from case import Case
 
 LIT = ((0, 0, 0), 0.05, 20)
@@ -42,8 +43,8 @@ def foreign_images():
         "png_declares_0x0": g.png_header_only(0, 0) + good_png[33:],
         "png_declares_20000": g.png_header_only(20000, 20000),
         "png_declares_2_to_31": g.png_header_only(2 ** 31 - 1, 1),
-        "png_garbage_idat": good_png[:33] + g._chunk(b"IDAT", b"\x78\x9c" + b"\xff" * 200) + g._chunk(b"IEND", b""),
-        "png_short_idat": good_png[:33] + g._chunk(b"IDAT", zlib.compress(b"\0" * 100)) + g._chunk(b"IEND", b""),
+        "png_garbage_idat": good_png[:33] + png.chunk(b"IDAT", b"\x78\x9c" + b"\xff" * 200) + png.chunk(b"IEND", b""),
+        "png_short_idat": good_png[:33] + png.chunk(b"IDAT", zlib.compress(b"\0" * 100)) + png.chunk(b"IEND", b""),
         "jpeg_truncated": jpeg[:len(jpeg) // 3],
         "jpeg_header_only": jpeg[:200],
         "jpeg_declares_0_height": g.jpeg_bytes(64, 0),

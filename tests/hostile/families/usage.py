@@ -2,11 +2,9 @@
 outputs render in tiles within a 1.2 GB address-space limit."""
 import json
 import os
-import struct
-import zlib
 from pathlib import Path
 
-import png_check
+import png
 from case import Case
 
 AS_LIMIT_MB = 1200
@@ -16,20 +14,16 @@ def _big_png(path, width, height):
     """Whole and of the right size, checked by streaming (a 16384^2 PNG is too big to unfilter here)."""
     def check(rc, err, work):
         data = Path(path).read_bytes() if Path(path).exists() else None
-        why = png_check.structure_problem(data)
+        why = png.structure_problem(data)
         if why:
             return "output: " + why
-        w, h = struct.unpack(">II", data[16:24])
+        w, h = png.size(data)
         if (w, h) != (width, height):
             return "output is %dx%d, expected %dx%d" % (w, h, width, height)
-        inflate, pos, total, lit = zlib.decompressobj(), 8, 0, 0
-        while pos + 12 <= len(data):
-            n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-            if kind == b"IDAT":
-                raw = inflate.decompress(data[pos + 8:pos + 8 + n])
-                total += len(raw)
-                lit += len(raw) - raw.count(0)
-            pos += 12 + n
+        total = lit = 0
+        for raw in png.inflated(data):
+            total += len(raw)
+            lit += len(raw) - raw.count(0)
         if total != height * (width * 4 + 1):
             return "pixel data of %d bytes, expected %d" % (total, height * (width * 4 + 1))
         if lit < 1000:  # filtered (UP) rows are zeros where nothing changes: a blank picture is all zeros

@@ -7,6 +7,7 @@ import threading
 import time
 from pathlib import Path
 
+import png
 import png_check
 from case import Case
 
@@ -60,7 +61,7 @@ def extra(render, work):
         while not stop.is_set():
             data = out.read_bytes()
             polls["n"] += 1
-            if png_check.structure_problem(data):
+            if png.structure_problem(data):
                 polls["bad"] += 1
             time.sleep(0.001)
 
