@@ -11,10 +11,9 @@ import os
 import sys
 import time
 
-from gui_harness import Checks, Display, Editor, fresh_dir
+from gui_harness import SUN_RGB, VIEW_BOX, Checks, Display, Editor, fresh_dir
 
 check = Checks()
-SUN_RGB = (255, 200, 40)  # the gizmo's sun handle (ui/gizmo.hpp kSunHandleColor)
 MEASURE_TIMEOUT = float(os.environ.get("LIGHTLAB_GUI_MEASURE_TIMEOUT", "180"))
 
 
@@ -42,19 +41,15 @@ def main():
         ed = Editor(lightlab, display, out_dir, ["builtin:sphere:40000", "--settings", setup])
 
         def saved():
-            before = os.path.getmtime(setup)
-            ed.xdo("mousemove", 300, 760)
-            ed.xdo("key", "ctrl+s")
-            ed.wait_for(lambda: os.path.getmtime(setup) != before, "Ctrl+S")
+            text = ed.save(setup, at=(300, 760))
             time.sleep(0.1)
-            return json.load(open(setup))
+            return json.loads(text)
 
         def state():
             return ed.value("accuracy state")
 
         # ---- measure, with the viewport alive meanwhile
-        view_box = (10, 30, 1280 - 380, 790)
-        sun = ed.grab("before.png").find(SUN_RGB, view_box)  # found first: the scan takes a moment
+        sun = ed.grab("before.png").find(SUN_RGB, VIEW_BOX)  # found first: the scan takes a moment
         check(sun is not None, "the sun handle is visible")
         ed.click("accuracy measure sidebar")
         ed.wait_for(lambda: state() == "measuring", "the measurement to start")
@@ -82,7 +77,7 @@ def main():
         check(len(seen) >= 3 or watched < 1.0,
               "frames keep coming while it measures (%d progress texts in %.1f s)" % (len(seen), watched))
         if sun is not None:
-            after = ed.grab("dragged.png").find(SUN_RGB, view_box)
+            after = ed.grab("dragged.png").find(SUN_RGB, VIEW_BOX)
             dragged = after is not None and after[1] < sun[1] - 40
             check(dragged, "the light followed the drag during the measurement (%s -> %s)" % (sun, after))
 

@@ -47,11 +47,7 @@ def main():
         ed = Editor(lightlab, display, out_dir, ["builtin:pyramid", "--settings", setup])
 
         def saved_mode():
-            before = os.path.getmtime(setup)
-            ed.xdo("mousemove", 300, 700)
-            ed.xdo("key", "ctrl+s")
-            ed.wait_for(lambda: os.path.getmtime(setup) != before, "Ctrl+S")
-            return json.load(open(setup))["normals"]["mode"]
+            return json.loads(ed.save(setup))["normals"]["mode"]
 
         def wheel(notches, button):
             # Over the panel's scrolling sections (the Accuracy block below them stays put).

@@ -16,11 +16,9 @@ import subprocess
 import sys
 import time
 
-from gui_harness import Checks, Display, Editor, differing, fresh_dir
-from editor_gui_test import SUN_RGB
+from gui_harness import SUN_RGB, VIEW_BOX, Checks, Display, Editor, differing, fresh_dir
 
 check = Checks()
-VIEW_BOX = (10, 30, 1280 - 380, 790)  # the viewport, left of the sidebar, under the menu bar
 COUNTERS = re.compile(r"raster (\d+) \| relight (\d+) \| normals (\d+) \| uploads (\d+) \| compiles (\d+) \| "
                       r"frames (\d+) \(ui-only (\d+)\)")
 

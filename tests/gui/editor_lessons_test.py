@@ -3,29 +3,12 @@ drag the A/B wipe, play and pause the light sweep, export a sweep (the files and
 screenshot of the split view as shown; at 1600x1000 and at 1024x700 (where the sidebar scrolls).
 usage: editor_lessons_test.py LIGHTLAB OUT_DIR"""
 import glob
-import math
 import os
-import struct
-import subprocess
 import sys
 import time
 
 import gui_harness
-from gui_harness import Checks, Screen, differing, fresh_dir
-
-
-class Display(gui_harness.Display):
-    """An Xvfb server of the given size (the shared harness makes 1400x900)."""
-
-    def __init__(self, out_dir, size):
-        self.number = gui_harness.free_display()
-        self.proc = subprocess.Popen(["Xvfb", ":%d" % self.number, "-screen", "0", size + "x24", "-nolisten", "tcp"],
-                                     stdout=subprocess.DEVNULL, stderr=open(os.path.join(out_dir, "xvfb.log"), "w"))
-        deadline = time.time() + gui_harness.TIMEOUT
-        while not os.path.exists("/tmp/.X11-unix/X%d" % self.number):
-            if time.time() > deadline or self.proc.poll() is not None:
-                raise RuntimeError("Xvfb did not start")
-            time.sleep(0.1)
+from gui_harness import Checks, Display, Screen, differing, fresh_dir, png
 
 
 class Editor(gui_harness.Editor):
@@ -33,18 +16,7 @@ class Editor(gui_harness.Editor):
 
     def __init__(self, lightlab, display, out_dir, size, shots):
         self.size = [int(v) for v in size.split("x")]
-        real_popen = subprocess.Popen
-
-        def popen(cmd, *args, **kw):  # the harness appends its own --size to the editor's: ours replaces it
-            if isinstance(cmd, list) and cmd and cmd[0] == lightlab:
-                cmd = cmd[:-2] + ["--size", size, "--screenshot-dir", shots]
-            return real_popen(cmd, *args, **kw)
-
-        subprocess.Popen = popen
-        try:
-            super().__init__(lightlab, display, out_dir, name="lessons_" + size)
-        finally:
-            subprocess.Popen = real_popen
+        super().__init__(lightlab, display, out_dir, ["--screenshot-dir", shots], name="lessons_" + size, size=size)
 
     def visible(self, name):
         it = self.item(name)
@@ -90,11 +62,6 @@ class Editor(gui_harness.Editor):
 
     def viewport(self):
         return [float(v) for v in self.wait_for(lambda: self.value("viewportRect"), "the viewport").split()]
-
-
-def png_size(path):
-    with open(path, "rb") as f:
-        return struct.unpack(">II", f.read(24)[16:24])
 
 
 def white_column(screen, x, y0, y1):
@@ -205,12 +172,12 @@ def session(lightlab, out, size, check):
         frames = sorted(glob.glob(os.path.join(shots, "pyramid_sweep_[0-9]*.png")))
         check("%s: 13 numbered frames" % size,
               [os.path.basename(f) for f in frames] == ["pyramid_sweep_%03d.png" % i for i in range(13)])
-        fw, fh = png_size(frames[0])
+        fw, fh = png.size(frames[0])
         check("%s: frames at the viewport's size (%dx%d)" % (size, fw, fh), (fw, fh) == (int(vw), int(vh)))
         tw = min(fw, 256)
         th = max(1, int(round(tw * fh / fw)))
         want = (4 + 4 * (tw + 4), 4 + 4 * (th + 14 + 4))
-        check("%s: the sheet is 4x4 cells (%s, expected %s)" % (size, png_size(sheet), want), png_size(sheet) == want)
+        check("%s: the sheet is 4x4 cells (%s, expected %s)" % (size, png.size(sheet), want), png.size(sheet) == want)
         check("%s: the editor is still running" % size, editor.alive())
     finally:
         if editor:

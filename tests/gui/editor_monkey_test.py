@@ -104,12 +104,7 @@ def main():
         t0 = time.time()
         ed.wait_for(lambda: ed.value("inputQueued") == "0", "the input queue to drain", timeout=400)
         print("the editor caught up with the queued input %.1f s after the monkey stopped" % (time.time() - t0))
-        before = os.path.getmtime(setup_path)
-        ed.xdo("mousemove", 450, 700)
-        ed.xdo("key", "ctrl+s")
-        ed.wait_for(lambda: os.path.getmtime(setup_path) != before, "Ctrl+S", timeout=20)
-        final = setup_path
-        text = open(final).read()
+        text = ed.save(setup_path, at=(450, 700), timeout=20)
         try:
             setup = json.loads(text, parse_constant=lambda c: float("nan"))
             parsed = True

@@ -27,11 +27,7 @@ def main():
     ed = None
 
     def saved(ed):
-        before = os.path.getmtime(setup)
-        ed.xdo("mousemove", 300, 700)
-        ed.xdo("key", "ctrl+s")
-        ed.wait_for(lambda: os.path.getmtime(setup) != before, "Ctrl+S")
-        return json.load(open(setup))["light"]
+        return json.loads(ed.save(setup))["light"]
 
     def autosaved(ambient):
         files = glob.glob(os.path.join(config, "autosave-*.json"))

@@ -14,14 +14,14 @@ import sys
 import tempfile
 import time
 
-from gui_harness import Display
+from gui_harness import Display, editor_env
 
 VIEWPORT = "920x781"  # the viewport of a 1280x800 editor with the default 360-unit panel
 FIRST = re.compile(r"first picture ([0-9.]+) ms after the load started")
 
 
 def editor_run(lightlab, display, model, out_dir):
-    env = dict(os.environ, DISPLAY=":%d" % display.number, XDG_CONFIG_HOME=os.path.join(out_dir, "config"))
+    env = editor_env(display, os.path.join(out_dir, "config"))
     log_path = os.path.join(out_dir, "editor.log")
     with open(log_path, "w") as log:
         t0 = time.time()

@@ -1,14 +1,19 @@
-"""Shared harness of the GUI tests: an Xvfb display, the real editor on it with its test-only UI map
-(LIGHTLAB_UI_MAP, ui/ui_map.hpp) and xdotool to drive it. The PNG reader is editor_gui_test.py's."""
+"""Shared harness of the GUI tests: an Xvfb display of its own, the real editor on it with its test-only UI
+map (LIGHTLAB_UI_MAP, ui/ui_map.hpp), xdotool to drive it, and screenshots read back as pixels (with
+tests/pylib/png.py, the Python tests' one PNG reader)."""
 import json
 import os
 import shutil
 import subprocess
+import sys
 import time
 
-from editor_gui_test import Screen, differing, free_display, read_png  # noqa: F401 (re-exported)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "pylib"))
+import png  # noqa: E402
 
-TIMEOUT = 20.0
+TIMEOUT = 20.0  # seconds for any single wait
+SUN_RGB = (255, 200, 40)  # the gizmo's sun handle (ui/gizmo.hpp kSunHandleColor)
+VIEW_BOX = (10, 30, 1280 - 380, 790)  # a 1280x800 editor's viewport, left of the sidebar, under the menu bar
 
 
 class Checks:
@@ -29,12 +34,76 @@ class Checks:
         return 0
 
 
+def read_png(path):
+    """Image(width, height, channels, rows, text) of the PNG at `path`."""
+    return png.read(path)
+
+
+class Screen:
+    """A screenshot's pixels."""
+
+    def __init__(self, path):
+        self.w, self.h, self.ch, self.rows, _ = read_png(path)
+
+    def px(self, x, y):
+        r = self.rows[y]
+        return tuple(r[x * self.ch:x * self.ch + 3])
+
+    def mean(self, x0, y0, x1, y1):
+        total, n = 0, 0
+        for y in range(y0, y1):
+            for x in range(x0, x1):
+                total += sum(self.px(x, y))
+                n += 3
+        return total / max(n, 1)
+
+    def find(self, rgb, box, tol=10):
+        """The centre of the pixels in `box` within `tol` of `rgb`, or None where fewer than 10 are."""
+        xs, ys = [], []
+        x0, y0, x1, y1 = box
+        for y in range(y0, y1):
+            for x in range(x0, x1):
+                p = self.px(x, y)
+                if all(abs(p[i] - rgb[i]) <= tol for i in range(3)):
+                    xs.append(x)
+                    ys.append(y)
+        if len(xs) < 10:
+            return None
+        return sum(xs) // len(xs), sum(ys) // len(ys)
+
+
+def differing(a, b, box, tol=8):
+    """How many pixels in `box` differ between the screens by more than `tol` in some channel."""
+    x0, y0, x1, y1 = box
+    n = 0
+    for y in range(y0, y1):
+        for x in range(x0, x1):
+            if max(abs(p - q) for p, q in zip(a.px(x, y), b.px(x, y))) > tol:
+                n += 1
+    return n
+
+
+def cpu_ticks(pid):
+    """The CPU time process `pid` has used, in clock ticks."""
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return int(fields[11]) + int(fields[12])  # utime + stime (fields 14 and 15)
+
+
+def free_display():
+    for n in range(90, 200):
+        if not os.path.exists("/tmp/.X%d-lock" % n) and not os.path.exists("/tmp/.X11-unix/X%d" % n):
+            return n
+    raise RuntimeError("no free X display number")
+
+
 class Display:
     """An Xvfb server of its own, so tests can run side by side."""
 
-    def __init__(self, out_dir):
+    def __init__(self, out_dir, size="1400x900"):
         self.number = free_display()
-        self.proc = subprocess.Popen(["Xvfb", ":%d" % self.number, "-screen", "0", "1400x900x24", "-nolisten", "tcp"],
+        self.name = ":%d" % self.number
+        self.proc = subprocess.Popen(["Xvfb", self.name, "-screen", "0", size + "x24", "-nolisten", "tcp"],
                                      stdout=subprocess.DEVNULL, stderr=open(os.path.join(out_dir, "xvfb.log"), "w"))
         deadline = time.time() + TIMEOUT
         while not os.path.exists("/tmp/.X11-unix/X%d" % self.number):
@@ -51,31 +120,43 @@ class Display:
                 self.proc.kill()
 
 
-class Editor:
-    """One lightlab process on `display`, its config in out_dir/config, its UI map in out_dir."""
+def editor_env(display, config_home, **extra):
+    """The environment of an editor on `display` keeping its configuration in `config_home`."""
+    env = dict(os.environ, DISPLAY=display.name, XDG_CONFIG_HOME=config_home, **extra)
+    # Under AddressSanitizer the editor runs without LeakSanitizer: Mesa's GLX driver (dlopen'ed, no
+    # frame pointers) leaks a few bytes that LSan can only attribute to the executable itself, so no
+    # suppression could name them without hiding LightLab's own. ASan and UBSan stay on; the unit
+    # tests cover the editor's logic with LSan. LIGHTLAB_GUI_LSAN=1 turns it back on.
+    if os.environ.get("LIGHTLAB_GUI_LSAN") != "1":
+        env["ASAN_OPTIONS"] = (os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
+    return env
 
-    def __init__(self, lightlab, display, out_dir, args=(), name="editor", wait_loaded=True):
+
+class Editor:
+    """One lightlab process on `display` at `size`, its config in out_dir/config, its UI map in out_dir and
+    its output in out_dir/NAME.log. Without `ui_map` the editor runs as a user starts it, no test-only map
+    written: the harness then waits for its window instead, and item(), value() and click() have nothing
+    to read."""
+
+    def __init__(self, lightlab, display, out_dir, args=(), name="editor", wait_loaded=True, size="1280x800",
+                 ui_map=True):
         self.out_dir = out_dir
         self.map_path = os.path.join(out_dir, name + "_ui.json")
         if os.path.exists(self.map_path):
             os.remove(self.map_path)
-        self.env = dict(os.environ, DISPLAY=":%d" % display.number, XDG_CONFIG_HOME=os.path.join(out_dir, "config"),
-                        LIGHTLAB_UI_MAP=self.map_path)
-        # Under AddressSanitizer the editor runs without LeakSanitizer: Mesa's GLX driver (dlopen'ed, no
-        # frame pointers) leaks a few bytes that LSan can only attribute to the executable itself, so no
-        # suppression could name them without hiding LightLab's own. ASan and UBSan stay on; the unit
-        # tests cover the editor's logic with LSan. LIGHTLAB_GUI_LSAN=1 turns it back on.
-        if os.environ.get("LIGHTLAB_GUI_LSAN") != "1":
-            self.env["ASAN_OPTIONS"] = (os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
+        extra = {"LIGHTLAB_UI_MAP": self.map_path} if ui_map else {}
+        self.env = editor_env(display, os.path.join(out_dir, "config"), **extra)
         self.log_path = os.path.join(out_dir, name + ".log")
         self.log = open(self.log_path, "w")
-        self.proc = subprocess.Popen([lightlab] + list(args) + ["--size", "1280x800"], env=self.env, cwd=out_dir,
+        self.proc = subprocess.Popen([lightlab] + list(args) + ["--size", size], env=self.env, cwd=out_dir,
                                      stdout=self.log, stderr=subprocess.STDOUT)
-        self.wait_for(lambda: self.map() is not None, "the editor's first frame",
-                      timeout=float(os.environ.get("LIGHTLAB_GUI_START_TIMEOUT", "60")))
+        start_timeout = float(os.environ.get("LIGHTLAB_GUI_START_TIMEOUT", "60"))
+        if not ui_map:
+            self.window = self.xdo("search", "--sync", "--name", "LightLab", timeout=start_timeout).split()[0]
+            return
+        self.wait_for(lambda: self.map() is not None, "the editor's first frame", timeout=start_timeout)
         if wait_loaded:  # the model loads on a worker thread; the map says "loading" meanwhile
-            self.wait_for(lambda: "loading" not in self.map()["values"], "the model to load",
-                          timeout=float(os.environ.get("LIGHTLAB_GUI_START_TIMEOUT", "60")))
+            self.wait_for(lambda: "loading" not in self.map()["values"], "the model to load", timeout=start_timeout)
         self.xdo("mousemove", 300, 700)  # onto the window, so keys go to it (there is no window manager)
         time.sleep(0.3)
 
@@ -83,8 +164,9 @@ class Editor:
         return self.proc.poll() is None
 
     def xdo(self, *args, timeout=TIMEOUT):
-        subprocess.run(["xdotool"] + [str(a) for a in args], env=self.env, timeout=timeout, check=True,
-                       capture_output=True)
+        """Runs xdotool on the editor's display; returns what it printed."""
+        return subprocess.run(["xdotool"] + [str(a) for a in args], env=self.env, timeout=timeout, check=True,
+                              capture_output=True, text=True).stdout
 
     def map(self):
         try:
@@ -123,7 +205,19 @@ class Editor:
         self.xdo("click", button)
         return x, y
 
+    def save(self, path, at=(300, 700), timeout=TIMEOUT):
+        """Ctrl+S, the pointer first moved to `at` (over the viewport, so the key goes to the window; None
+        leaves it where it is); returns the text of the settings file `path` once it is rewritten."""
+        before = os.path.getmtime(path)
+        if at is not None:
+            self.xdo("mousemove", *at)
+        self.xdo("key", "ctrl+s")
+        self.wait_for(lambda: os.path.getmtime(path) != before, "Ctrl+S", timeout=timeout)
+        with open(path) as f:
+            return f.read()
+
     def grab(self, name):
+        """A screenshot of the whole display through the X server, kept as out_dir/NAME."""
         path = os.path.join(self.out_dir, name)
         subprocess.run(["import", "-window", "root", path], env=self.env, timeout=TIMEOUT, check=True,
                        capture_output=True)
