@@ -1,8 +1,10 @@
 """Shared harness of the GUI tests: an Xvfb display of its own, the real editor on it with its test-only UI
 map (LIGHTLAB_UI_MAP, ui/ui_map.hpp), xdotool to drive it, and screenshots read back as pixels (with
-tests/pylib/png.py, the Python tests' one PNG reader)."""
+tests/pylib/png.py, the Python tests' one PNG reader). The hostile tests open their editor cases on its
+Display too."""
 import json
 import os
+import select
 import shutil
 import subprocess
 import sys
@@ -90,29 +92,49 @@ def cpu_ticks(pid):
     return int(fields[11]) + int(fields[12])  # utime + stime (fields 14 and 15)
 
 
-def free_display():
-    for n in range(90, 200):
-        if not os.path.exists("/tmp/.X%d-lock" % n) and not os.path.exists("/tmp/.X11-unix/X%d" % n):
-            return n
-    raise RuntimeError("no free X display number")
-
-
 class Display:
-    """An Xvfb server of its own, so tests can run side by side."""
+    """An Xvfb server of its own, so tests can run side by side. Xvfb picks the display number itself
+    (-displayfd) and writes it to a pipe once it accepts connections: no other X server on the machine,
+    a test's or anyone's, can take the number between its choice and the start. Its stderr goes to
+    out_dir/xvfb.log (nowhere without out_dir)."""
 
-    def __init__(self, out_dir, size="1400x900"):
-        self.number = free_display()
+    def __init__(self, out_dir=None, size="1400x900"):
+        self.proc = None
+        log = open(os.path.join(out_dir, "xvfb.log"), "w") if out_dir else subprocess.DEVNULL
+        read_end, write_end = os.pipe()
+        try:
+            self.proc = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", size + "x24",
+                                          "-nolisten", "tcp"], stdout=subprocess.DEVNULL, stderr=log,
+                                         pass_fds=(write_end,))
+            os.close(write_end)
+            write_end = None
+            self.number = self._number_from(read_end)
+        except BaseException:
+            self.close()
+            raise
+        finally:
+            if write_end is not None:
+                os.close(write_end)
+            os.close(read_end)
+            if out_dir:
+                log.close()  # Xvfb has its own copy
         self.name = ":%d" % self.number
-        self.proc = subprocess.Popen(["Xvfb", self.name, "-screen", "0", size + "x24", "-nolisten", "tcp"],
-                                     stdout=subprocess.DEVNULL, stderr=open(os.path.join(out_dir, "xvfb.log"), "w"))
-        deadline = time.time() + TIMEOUT
-        while not os.path.exists("/tmp/.X11-unix/X%d" % self.number):
-            if time.time() > deadline or self.proc.poll() is not None:
-                raise RuntimeError("Xvfb did not start")
-            time.sleep(0.1)
+
+    def _number_from(self, fd):
+        """The display number Xvfb writes to `fd` ("N\\n"), read within TIMEOUT."""
+        deadline, text = time.time() + TIMEOUT, b""
+        while not text.endswith(b"\n"):
+            left = deadline - time.time()
+            if left <= 0 or not select.select([fd], [], [], left)[0]:
+                raise RuntimeError("Xvfb did not start within %.0f s" % TIMEOUT)
+            part = os.read(fd, 64)
+            if not part:  # every writer gone: Xvfb exited without a display
+                raise RuntimeError("Xvfb did not start (exit status %s)" % self.proc.wait())
+            text += part
+        return int(text)
 
     def close(self):
-        if self.proc.poll() is None:
+        if self.proc is not None and self.proc.poll() is None:
             self.proc.terminate()
             try:
                 self.proc.wait(timeout=5)

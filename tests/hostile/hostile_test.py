@@ -26,10 +26,11 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(HERE.parent / "pylib"))  # png.py, the Python tests' one PNG reader
+for folder in (HERE, HERE.parent / "pylib", HERE.parent / "gui"):  # png.py and gui_harness.py are shared
+    sys.path.insert(0, str(folder))
 import png_check  # noqa: E402  (beside this file)
 from case import Case  # noqa: E402
+from gui_harness import Display, editor_env  # noqa: E402  (the GUI tests' Xvfb and editor environment)
 
 
 def load_families(only):
@@ -160,10 +161,7 @@ def run_case(render, case, work):
 
 def run_editor_case(editor, case, work, display):
     """The editor opens the model, reports the failure (or shows it), and stays alive and responsive."""
-    env = dict(os.environ, DISPLAY=display, XDG_CONFIG_HOME=str(Path(work) / "editor_config"))
-    # Under AddressSanitizer, no leak check for the GL editor process (as in tests/gui): Mesa's driver
-    # leaks at exit would turn a clean exit into status 1.
-    env["ASAN_OPTIONS"] = (os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
+    env = editor_env(display, str(Path(work) / "editor_config"))  # no leak check, as in tests/gui
     log = Path(work) / ("editor_%s.log" % case.name)
     cmd = limited([editor, "--size", "800x600"] + case.editor_args, case)
     with open(log, "wb") as f:
@@ -195,20 +193,6 @@ def run_editor_case(editor, case, work, display):
     return problems
 
 
-def start_xvfb(work):
-    for n in range(120, 220):
-        if not os.path.exists("/tmp/.X%d-lock" % n) and not os.path.exists("/tmp/.X11-unix/X%d" % n):
-            break
-    xvfb = subprocess.Popen(["Xvfb", ":%d" % n, "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 20
-    while not os.path.exists("/tmp/.X11-unix/X%d" % n):
-        if time.time() > deadline or xvfb.poll() is not None:
-            raise RuntimeError("Xvfb did not start")
-        time.sleep(0.1)
-    return xvfb, ":%d" % n
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("render")
@@ -225,7 +209,7 @@ def main():
         return 1
     render = os.path.abspath(a.render)
     passed = failed = 0
-    xvfb = display = None
+    display = None
     try:
         for name, fam in load_families(a.family):
             work = Path(a.work) / name
@@ -240,8 +224,8 @@ def main():
             for case in cases:
                 problems = run_case(render, case, work)
                 if a.editor and case.editor_args is not None:
-                    if xvfb is None:
-                        xvfb, display = start_xvfb(work)
+                    if display is None:
+                        display = Display(size="1024x768")
                     problems += ["editor: " + p for p in run_editor_case(a.editor, case, work, display)]
                 status = "ok  " if not problems else "FAIL"
                 print("%s %s/%s (%.1f s)%s" % (status, name, case.name, getattr(case, "elapsed", 0.0),
@@ -250,8 +234,8 @@ def main():
                 failed += bool(problems)
             print("family %s: %d cases" % (name, len(cases)), flush=True)
     finally:
-        if xvfb:
-            xvfb.terminate()
+        if display:
+            display.close()
     print("%d passed, %d failed" % (passed, failed))
     return 1 if failed or not passed else 0
 
