@@ -105,6 +105,26 @@ inline std::vector<std::uint8_t> coverageMask(const Scene& scene, const Settings
   return mask;
 }
 
+/// The pixels `mask` covers (coverageMask), and how many of them differ between the RGBA8 images `a` and
+/// `b` by more than `tolerance` in some colour channel.
+struct CoveredDifference {
+  std::size_t covered = 0;
+  std::size_t over = 0;
+};
+inline CoveredDifference coveredDifference(const std::vector<std::uint8_t>& mask,
+                                           const std::vector<std::uint8_t>& a,
+                                           const std::vector<std::uint8_t>& b, int tolerance) {
+  CoveredDifference r;
+  for (std::size_t p = 0; p < mask.size(); ++p) {
+    if (!mask[p]) continue;
+    ++r.covered;
+    int d = 0;
+    for (std::size_t ch = 0; ch < 3; ++ch) d = std::max(d, std::abs(int(a[p * 4 + ch]) - int(b[p * 4 + ch])));
+    if (d > tolerance) ++r.over;
+  }
+  return r;
+}
+
 /// Rounding slack of the floor check: the framebuffer rounds, and filtering rounds once more.
 constexpr int kFloorSlack = 2;
 

@@ -182,15 +182,7 @@ TEST(GoldenNormalMatrix, WorldMatrixRendersVisiblyDifferentFromTheStretchedBasel
   const std::vector<std::uint8_t> img = test::render(scene, seeds);
   ASSERT_EQ(img.size(), baseline.rgba.size());
   const std::vector<std::uint8_t> mask = test::coverageMask(scene, seeds, img);
-  std::size_t covered = 0, changed = 0;
-  for (std::size_t p = 0; p < mask.size(); ++p) {
-    if (!mask[p]) continue;
-    ++covered;
-    int d = 0;
-    for (int ch = 0; ch < 3; ++ch)
-      d = std::max(d, std::abs(int(img[p * 4 + ch]) - int(baseline.rgba[p * 4 + ch])));
-    if (d > 16) ++changed;
-  }
+  const auto [covered, changed] = test::coveredDifference(mask, img, baseline.rgba, 16);
   ASSERT_GT(covered, mask.size() / 10);
   // 81% measured: the seed's matrix moves the terminator to the middle of the stretched sphere.
   EXPECT_GT(double(changed) / double(covered), 0.5) << changed << " of " << covered << " pixels";

@@ -236,14 +236,7 @@ TEST(RelightPictures, DerivativeFaceNormalsMatchTheCpuFaceNormals) {
     s.shading = Shading::Vertex;  // face streams from the CPU, constant over each triangle
     const Pixels cpu = fullRedraw(scene, s);
     const std::vector<std::uint8_t> mask = test::coverageMask(scene, s, cpu);
-    std::size_t covered = 0, off = 0;
-    for (std::size_t p = 0; p < mask.size(); ++p) {
-      if (!mask[p]) continue;
-      ++covered;
-      int d = 0;
-      for (int ch = 0; ch < 3; ++ch) d = std::max(d, std::abs(derivative[p * 4 + ch] - cpu[p * 4 + ch]));
-      off += d > 2;
-    }
+    const auto [covered, off] = test::coveredDifference(mask, derivative, cpu, 2);
     EXPECT_GT(covered, mask.size() / 20) << c.model;
     // Per-vertex shading interpolates the same constant: only rounding may differ, nowhere more.
     EXPECT_LE(off, covered / 1000) << c.model << ": " << off << " of " << covered << " pixels";
