@@ -53,6 +53,33 @@ in vec3 Normal0;
 out vec4 FragColor;
 void main() { FragColor = vec4(vec3(0.1 + 0.8 * max(0.0, dot(normalize(Normal0), vec3(-1, 0, 0)))), 1.0); })";
 
+// The renderer's vertex streams of `shaded` uploaded by hand into `vao` (positions at location 0, normals
+// at 2, as the lighting shader reads them), `vertices` and `indices`; the VAO is left bound.
+void uploadStreams(const ShadedMesh& shaded, const gl::VertexArray& vao, const gl::Buffer& vertices,
+                   const gl::Buffer& indices) {
+  glBindVertexArray(vao.id());
+  glBindBuffer(GL_ARRAY_BUFFER, vertices.id());
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shaded.vertices.size() * sizeof(Vertex)), shaded.vertices.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                        reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
+  glEnableVertexAttribArray(2);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(shaded.indices.size() * 4), shaded.indices.data(),
+               GL_STATIC_DRAW);
+}
+
+// The directional light's uniforms of the lighting shaders, set by hand on the bound `program`.
+void setLightUniforms(ShaderProgram& program, const DirectionalLight& light) {
+  glUniform3fv(program.uniform("gDirectionalLight.Color"), 1, glm::value_ptr(light.color));
+  glUniform1f(program.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
+  glUniform1f(program.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
+  glUniform3fv(program.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(light.direction));
+}
+
 // The timed loop of the hand-made draws: clear, one glDrawElements of the bound VAO and program, finish.
 void timeRawDraws(benchmark::State& state, GLsizei indexCount) {
   glEnable(GL_DEPTH_TEST);
@@ -107,19 +134,7 @@ void BM_RawDraw(benchmark::State& state) {
                         {embedded::k_lighting_common_glsl, embedded::k_lighting_frag}, defines);
   gl::VertexArray vao;
   gl::Buffer vertices, indices;
-  glBindVertexArray(vao.id());
-  glBindBuffer(GL_ARRAY_BUFFER, vertices.id());
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shaded.vertices.size() * sizeof(Vertex)), shaded.vertices.data(),
-               GL_STATIC_DRAW);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                        reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                        reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
-  glEnableVertexAttribArray(2);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(shaded.indices.size() * 4), shaded.indices.data(),
-               GL_STATIC_DRAW);
+  uploadStreams(shaded, vao, vertices, indices);
   program.use();
   const CameraMatrices cam =
       cameraMatrices(CameraSettings{}, sphere(state.range(0)).bounds, float(kWidth) / kHeight);
@@ -129,10 +144,7 @@ void BM_RawDraw(benchmark::State& state) {
   glUniformMatrix4fv(program.uniform("gWVP"), 1, GL_FALSE, glm::value_ptr(wvp));
   glUniformMatrix3fv(program.uniform("gNormalMatrix"), 1, GL_FALSE, glm::value_ptr(nm));
   glUniform4f(program.uniform("gBaseColorFactor"), 1, 1, 1, 1);
-  glUniform3fv(program.uniform("gDirectionalLight.Color"), 1, glm::value_ptr(light.color));
-  glUniform1f(program.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
-  glUniform1f(program.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
-  glUniform3fv(program.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(light.direction));
+  setLightUniforms(program, light);
   timeRawDraws(state, GLsizei(shaded.indices.size()));
 }
 
@@ -412,19 +424,7 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
       {"#define VIEW_MODE VIEW_COMBINED\n", embedded::k_lighting_common_glsl, kBranchingFrag}, "");
   gl::VertexArray vao;
   gl::Buffer vertices, indices;
-  glBindVertexArray(vao.id());
-  glBindBuffer(GL_ARRAY_BUFFER, vertices.id());
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(shaded.vertices.size() * sizeof(Vertex)), shaded.vertices.data(),
-               GL_STATIC_DRAW);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                        reinterpret_cast<const void*>(offsetof(Vertex, m_pos)));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                        reinterpret_cast<const void*>(offsetof(Vertex, m_normal)));
-  glEnableVertexAttribArray(2);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(shaded.indices.size() * 4), shaded.indices.data(),
-               GL_STATIC_DRAW);
+  uploadStreams(shaded, vao, vertices, indices);
   glBindVertexArray(0);
   const glm::mat4 wvp = clipMatrix(renderer.camera(), glm::mat4(1.0f));
   const glm::mat3 nm(1.0f);
@@ -432,10 +432,7 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
   glUniformMatrix4fv(program.uniform("gWVP"), 1, GL_FALSE, glm::value_ptr(wvp));
   glUniformMatrix3fv(program.uniform("gNormalMatrix"), 1, GL_FALSE, glm::value_ptr(nm));
   glUniform4f(program.uniform("gBaseColorFactor"), 1, 1, 1, 1);
-  glUniform3fv(program.uniform("gDirectionalLight.Color"), 1, glm::value_ptr(s.light.color));
-  glUniform1f(program.uniform("gDirectionalLight.AmbientIntensity"), s.light.ambientIntensity);
-  glUniform1f(program.uniform("gDirectionalLight.DiffuseIntensity"), s.light.diffuseIntensity);
-  glUniform3fv(program.uniform("gDirectionalLight.Direction"), 1, glm::value_ptr(s.light.direction));
+  setLightUniforms(program, s.light);
   glUniform1i(program.uniform("gView"), int(view));
   glUniform1i(program.uniform("gDoubleSided"), 0);
   std::vector<double> variantMs, branchingMs, ratios;
