@@ -85,11 +85,18 @@ TEST(WidgetIds, TheSidebarsWidgetsAllHaveTheirOwnIds) {
   const std::string sidebar = body(app, "void Editor::sidebar()");
   ASSERT_FALSE(sidebar.empty());
   std::vector<std::string> ids = widgetIds(sidebar);
-  for (const char* panel : {"bool lightPanel(", "bool normalsPanel(", "bool shadingPanel("}) {
-    const std::string code = body(panels, panel);
-    ASSERT_FALSE(code.empty()) << panel;
+  // The panels the sections open, and the panes' own sections (lessons with the split view's controls).
+  const std::string lessons = readSource("app/lessons_pane.cpp"), split = readSource("app/split_pane.cpp");
+  const std::pair<const std::string*, const char*> parts[] = {{&panels, "bool lightPanel("},
+                                                              {&panels, "bool normalsPanel("},
+                                                              {&panels, "bool shadingPanel("},
+                                                              {&lessons, "void LessonsPane::section("},
+                                                              {&split, "void SplitPane::section()"}};
+  for (const auto& [source, part] : parts) {
+    const std::string code = body(*source, part);
+    ASSERT_FALSE(code.empty()) << part;
     const std::vector<std::string> more = widgetIds(code);
-    ASSERT_FALSE(more.empty()) << panel;
+    ASSERT_FALSE(more.empty()) << part;
     ids.insert(ids.end(), more.begin(), more.end());
   }
   EXPECT_GE(ids.size(), 25u);  // the scan finds the widgets it checks
