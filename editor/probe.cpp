@@ -97,28 +97,36 @@ bool hitTriangle(const ShadedMesh& sm, std::uint32_t t, const Ray& local, const 
   return true;
 }
 
+// Intersect in object space: one matrix per instance instead of one per vertex.
+bool instanceRay(const Scene& scene, std::size_t instance, const Ray& ray, Ray& local, glm::mat4& toObject) {
+  const MeshInstance& inst = scene.instances[instance];
+  if (inst.mesh < 0 || static_cast<std::size_t>(inst.mesh) >= scene.meshes.size()) return false;
+  toObject = glm::inverse(inst.world);
+  local.origin = glm::vec3(toObject * glm::vec4(ray.origin, 1.0f));
+  local.direction = glm::vec3(toObject * glm::vec4(ray.direction, 0.0f));
+  const glm::vec3 o = local.origin, d = local.direction;
+  return std::isfinite(o.x + o.y + o.z + d.x + d.y + d.z);
+}
+
 SurfaceHit pickSurface(const Ray& ray, const Scene& scene, const ShadedMeshSource& shaded) {
   SurfaceHit best;
   float bestT = std::numeric_limits<float>::max();
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    Ray local;
+    glm::mat4 toObject;
+    if (!instanceRay(scene, i, ray, local, toObject)) continue;
     const MeshInstance& inst = scene.instances[i];
-    if (inst.mesh < 0 || static_cast<std::size_t>(inst.mesh) >= scene.meshes.size()) continue;
-    // Intersect in object space: one matrix per instance instead of one per vertex.
-    const glm::mat4 inv = glm::inverse(inst.world);
-    const glm::vec3 o = glm::vec3(inv * glm::vec4(ray.origin, 1.0f));
-    const glm::vec3 d = glm::vec3(inv * glm::vec4(ray.direction, 0.0f));
-    if (!std::isfinite(o.x + o.y + o.z + d.x + d.y + d.z)) continue;
     Bounds box;
     for (const glm::vec3& p : scene.meshes[inst.mesh].positions) box.extend(p);
     // Parameter t is shared by the object- and world-space rays (affine map, unnormalized d).
-    if (!rayBox(Ray{o, d}, box, bestT)) continue;
+    if (!rayBox(local, box, bestT)) continue;
     const ShadedMesh& sm = shaded(inst.mesh);
     const InstanceSides sides = instanceSides(scene, inst);
     const std::size_t tris = sm.indices.size() / 3;
     for (std::size_t t = 0; t < tris; ++t) {
       const std::uint32_t i0 = sm.indices[3 * t], i1 = sm.indices[3 * t + 1], i2 = sm.indices[3 * t + 2];
       if (i0 >= sm.vertices.size() || i1 >= sm.vertices.size() || i2 >= sm.vertices.size()) continue;
-      hitTriangle(sm, std::uint32_t(t), Ray{o, d}, ray, sides, int(i), bestT, best);
+      hitTriangle(sm, std::uint32_t(t), local, ray, sides, int(i), bestT, best);
     }
   }
   return best;

@@ -49,6 +49,10 @@ struct InstanceSides {
   float mirror = 1.0f;
 };
 InstanceSides instanceSides(const Scene& scene, const MeshInstance& inst);
+/// `ray` in the object space of instance `instance` of `scene`, and the inverse world matrix that took it
+/// there; false for an instance without a valid mesh or whose matrix gives non-finite numbers. Shared
+/// by pickSurface and ProbeLocator.
+bool instanceRay(const Scene& scene, std::size_t instance, const Ray& ray, Ray& local, glm::mat4& toObject);
 /// The probe's ray test (Möller–Trumbore) of triangle `t` of `sm` with the ray in object space `local`:
 /// if it is hit nearer than `bestT` on a side the instance shows, records the hit in `best` (its position
 /// on the world ray `world`, which shares the ray parameter) and lowers `bestT`. Shared by pickSurface and

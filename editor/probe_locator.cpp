@@ -102,19 +102,18 @@ SurfaceHit ProbeLocator::locate(const Ray& ray, const glm::vec3& point, const Sc
   SurfaceHit best;
   float bestT = std::numeric_limits<float>::max();
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    Ray local;
+    glm::mat4 toObject;
+    if (!instanceRay(scene, i, ray, local, toObject)) continue;
     const MeshInstance& inst = scene.instances[i];
-    if (inst.mesh < 0 || static_cast<std::size_t>(inst.mesh) >= scene.meshes.size()) continue;
-    const glm::mat4 inv = glm::inverse(inst.world);
-    const glm::vec3 o = glm::vec3(inv * glm::vec4(ray.origin, 1.0f));
-    const glm::vec3 d = glm::vec3(inv * glm::vec4(ray.direction, 0.0f));
-    const glm::vec3 p = glm::vec3(inv * glm::vec4(point, 1.0f));
-    if (!std::isfinite(o.x + o.y + o.z + d.x + d.y + d.z + p.x + p.y + p.z)) continue;
+    const glm::vec3 p = glm::vec3(toObject * glm::vec4(point, 1.0f));
+    if (!std::isfinite(p.x + p.y + p.z)) continue;
     const ShadedMesh& sm = shaded(inst.mesh);
     grid(inst.mesh, sm).candidates(p, m_scratch);
     if (m_scratch.empty()) continue;
     const InstanceSides sides = instanceSides(scene, inst);
     // Candidates come in index order, so a tie keeps the triangle a full cast keeps.
-    for (const std::uint32_t t : m_scratch) hitTriangle(sm, t, Ray{o, d}, ray, sides, int(i), bestT, best);
+    for (const std::uint32_t t : m_scratch) hitTriangle(sm, t, local, ray, sides, int(i), bestT, best);
   }
   return best;
 }
