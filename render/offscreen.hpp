@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "gl_objects.hpp"
+#include "render_target.hpp"
 
 namespace lightlab {
 
@@ -11,8 +12,11 @@ namespace lightlab {
 class OffscreenTarget {
  public:
   /// Throws Error if the size is outside 1..GL_MAX_RENDERBUFFER_SIZE or the framebuffer is incomplete.
+  /// Leaves its framebuffer bound.
   OffscreenTarget(int width, int height, int samples);
   void bind() const;
+  /// The framebuffer drawn into, at the target's size: what Renderer::draw takes.
+  RenderTarget renderTarget() const { return {m_fbo.id(), m_width, m_height}; }
   /// Resolves and reads the colour buffer; rows top to bottom, RGBA8.
   std::vector<std::uint8_t> readRgba() const;
   /// Copies the colour buffer, resolved first when multisampled, to (0, 0) of `framebuffer` (0 is
