@@ -160,17 +160,18 @@ void Editor::prepareNextRenderer() {
     // The stand-in's picture is thrown away: one pixel holds it (GL clips the viewport to it), while
     // the renderer's own targets are made at the viewport's size.
     OffscreenTarget scratch(1, 1, 0);
-    scratch.bind();
+    const RenderTarget stretched{scratch.renderTarget().framebuffer, size.x, size.y};
+    const glm::ivec2 window = m_window.framebufferSize();
+    const gl::ScopedTarget bound(stretched, RenderTarget::window(window.x, window.y));
     if (!m_nextRenderer) m_nextRenderer = std::make_unique<Renderer>();
     m_nextRenderer->drawNextDirect();  // as adoptScene will ask
     Settings s = m_settings;
     s.output.background.a = 1.0f;
-    m_nextRenderer->prepare(s, needs, size.x, size.y);
+    m_nextRenderer->prepare(s, needs, stretched);
   } catch (const std::exception& e) {
     m_nextRenderer.reset();  // the first draw builds them instead
     std::cerr << "lightlab: warning: shaders not prepared: " << e.what() << "\n";
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void Editor::cancelLoad() {
@@ -336,11 +337,11 @@ void Editor::takeScreenshot() {
       pixels = splitScreenshot(s);  // the split view as shown
     } else {
       OffscreenTarget target(s.output.width, s.output.height, s.output.msaa);
-      target.bind();
-      m_renderer->draw(s, target.width(), target.height());
+      const glm::ivec2 window = m_window.framebufferSize();
+      const gl::ScopedTarget bound(target.renderTarget(), RenderTarget::window(window.x, window.y));
+      m_renderer->draw(s, target.renderTarget());
       pixels = target.readRgba();
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (s.output.background.a < 1.0f) unpremultiplyAlpha(pixels);
     if (m_shot.annotated) annotateShot(pixels, s.output.width, s.output.height, s);
     writePng(path.string(), s.output.width, s.output.height, pixels, settingsToJson(s),
@@ -350,7 +351,6 @@ void Editor::takeScreenshot() {
                    std::to_string(s.output.height) + ")",
                false);
   } catch (const std::exception& e) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     setMessage(e.what(), true);
   }
 }

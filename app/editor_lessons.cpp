@@ -184,7 +184,7 @@ bool Editor::drawSplitViewport(const Settings& s, glm::ivec2 size) {
   if (!m_splitRenderer) m_splitRenderer = std::make_unique<SplitRenderer>();
   m_splitRenderer->setScene(m_scene.get());
   const int heatMaps = m_splitRenderer->counts().heatMaps;
-  m_splitRenderer->draw(*m_renderer, m_split, s, size.x, size.y, m_maxSamples);
+  m_splitRenderer->draw(*m_renderer, m_split, s, RenderTarget::window(size.x, size.y), m_maxSamples);
   // The legend was laid out before this draw: one more (UI-only) frame shows the new statistics.
   if (m_splitRenderer->counts().heatMaps != heatMaps) m_window.requestFrames(1);
   return true;

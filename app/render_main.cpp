@@ -243,7 +243,7 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     Loading loading = startLoading(job.model, loadOptions, settings);
     auto start = Clock::now();
     HeadlessContext context;
-    TiledRender tiles(settings, job.tilePixels);  // binds the first tile's target
+    TiledRender tiles(settings, job.tilePixels);  // makes the first tile's target
     const TileGrid& grid = tiles.grid();
     ms["context"] = msSince(start);
     RendererOptions options;
@@ -254,7 +254,7 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     Renderer renderer(options);
     const std::vector<ShadingNeeds> needs = loading.needs.get();
     start = Clock::now();
-    renderer.prepare(settings, needs, grid.tileWidth, grid.tileHeight);
+    renderer.prepare(settings, needs, tiles.tileTarget());
     ms["shaders"] = msSince(start);
     start = Clock::now();
     Loaded loaded = loading.loaded.get();

@@ -5,6 +5,7 @@
 #include "gl.hpp"
 #include "gl_objects.hpp"
 #include "normal_matrix.hpp"
+#include "render_target.hpp"
 #include "shader_program.hpp"
 
 namespace lightlab {
@@ -121,8 +122,8 @@ void ErrorMapView::render(const Scene& scene, const Settings& settings, const Ca
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.angles.id(), 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth.id());
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo.id());
-  glViewport(0, 0, size.x, size.y);
+  // The window is bound again when this returns, also by an exception.
+  const gl::ScopedTarget bound({g.fbo.id(), size.x, size.y}, RenderTarget::window(size.x, size.y));
   const float background[4] = {-1.0f, 0.0f, 0.0f, 0.0f};
   glClearBufferfv(GL_COLOR, 0, background);
   glClear(GL_DEPTH_BUFFER_BIT);
@@ -148,7 +149,6 @@ void ErrorMapView::render(const Scene& scene, const Settings& settings, const Ca
   std::vector<float> angles(std::size_t(size.x) * std::size_t(size.y));
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, size.x, size.y, GL_RED, GL_FLOAT, angles.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   m_p99 = errorPercentile99(angles);
   m_scale = errorMapScale(m_p99);
   const std::vector<std::uint8_t> rgba = colourErrorMap(angles, m_scale);

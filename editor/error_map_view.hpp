@@ -22,7 +22,7 @@ class ErrorMapView {
   ErrorMapView& operator=(const ErrorMapView&) = delete;
 
   /// Brings the picture up to date for `scene` as `renderer` shades it under `settings`, seen by
-  /// `camera` at size pixels. Leaves framebuffer 0 bound.
+  /// `camera` at size pixels. Leaves the window bound, at viewport (0, 0, size).
   void update(const Scene& scene, Renderer& renderer, const Settings& settings, const CameraMatrices& camera,
               glm::ivec2 size);
   unsigned texture() const;  ///< RGBA8, rows bottom-up as GL stores them

@@ -8,24 +8,18 @@ namespace lightlab {
 
 namespace {
 
-GLuint boundDrawFramebuffer() {
-  GLint id = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &id);
-  return GLuint(id);
-}
-
 int samplesFor(const Settings& s, int maxSamples) {
   return s.output.msaa <= 1 ? 0 : std::min(s.output.msaa, maxSamples);
 }
 
-// Renders `s` at width x height with `r` into fresh targets and reads it back, top-down RGBA8.
-std::vector<std::uint8_t> renderOnce(Renderer& r, const Settings& s, int width, int height, int maxSamples) {
+// Renders `s` at width x height with `r` into fresh targets and reads it back, top-down RGBA8; binds
+// `previous` after.
+std::vector<std::uint8_t> renderOnce(Renderer& r, const Settings& s, int width, int height, int maxSamples,
+                                     const RenderTarget& previous) {
   OffscreenTarget target(width, height, samplesFor(s, maxSamples));
-  target.bind();
-  r.draw(s, width, height);
-  std::vector<std::uint8_t> rgba = target.readRgba();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return rgba;
+  const gl::ScopedTarget bound(target.renderTarget(), previous);
+  r.draw(s, target.renderTarget());
+  return target.readRgba();
 }
 
 // Side by side, each half keeps the whole model in view: the camera steps back along its line of sight.
@@ -63,15 +57,9 @@ bool SplitRenderer::renderSide(Renderer& r, Side& side, const Settings& s, int w
     side.target = std::make_unique<OffscreenTarget>(width, height, samples);
     if (samples > 1) side.resolved = std::make_unique<OffscreenTarget>(width, height, 0);
   }
-  side.target->bind();
-  r.draw(s, width, height);
-  if (side.resolved) {
-    side.resolved->bind();
-    const GLuint into = boundDrawFramebuffer();
-    side.target->blitTo(into);
-  }
-  (side.resolved ? side.resolved : side.target)->bind();
-  side.readFbo = boundDrawFramebuffer();
+  r.draw(s, side.target->renderTarget());
+  if (side.resolved) side.target->blitTo(side.resolved->renderTarget().framebuffer);
+  side.readFbo = (side.resolved ? side.resolved : side.target)->renderTarget().framebuffer;
   side.drawn = s;
   side.width = width;
   side.height = height;
@@ -105,16 +93,20 @@ void SplitRenderer::updateHeat(int width, int height) {
   ++m_counts.heatMaps;
 }
 
-void SplitRenderer::blitSide(const Side& side, int srcX, int dstX, int shownWidth, int height) const {
+void SplitRenderer::blitSide(const Side& side, GLuint into, int srcX, int dstX, int shownWidth,
+                             int height) const {
   if (shownWidth <= 0) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, side.readFbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, into);
   glBlitFramebuffer(srcX, 0, srcX + shownWidth, height, dstX, 0, dstX + shownWidth, height,
                     GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
-void SplitRenderer::draw(Renderer& a, const SplitState& state, const Settings& current, int width, int height,
-                         int maxSamples) {
+void SplitRenderer::draw(Renderer& a, const SplitState& state, const Settings& current,
+                         const RenderTarget& into, int maxSamples) {
+  // `into` is bound again when this returns, also when a side's draw throws.
+  const gl::ScopedTarget bound(into, into);
+  const int width = into.width, height = into.height;
   m_pair = splitPair(current, state.difference);
   const SplitLayout l = splitLayout(state.mode, state.wipe, width);
   fitHalves(state.mode, m_pair, width, height);
@@ -126,14 +118,13 @@ void SplitRenderer::draw(Renderer& a, const SplitState& state, const Settings& c
   if (state.mode == SplitMode::Difference) {
     if (!m_heatValid) updateHeat(width, height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_heatFbo.id());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, into.framebuffer);
     // The texture holds rows top-down as read back: flip them on the way to the window.
     glBlitFramebuffer(0, 0, width, height, 0, height, width, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   } else {
-    blitSide(m_a, 0, l.aX, l.aShownWidth, height);
-    blitSide(m_bSide, l.bSourceX, l.bX, l.bShownWidth, height);
+    blitSide(m_a, into.framebuffer, 0, l.aX, l.aShownWidth, height);
+    blitSide(m_bSide, into.framebuffer, l.bSourceX, l.bX, l.bShownWidth, height);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 std::vector<std::uint8_t> SplitRenderer::compose(Renderer& a, const SplitState& state,
@@ -144,8 +135,9 @@ std::vector<std::uint8_t> SplitRenderer::compose(Renderer& a, const SplitState& 
   fitHalves(state.mode, pair, width, height);
   Settings sa = pair.a, sb = pair.b;
   sa.output.background = sb.output.background = current.output.background;
-  const std::vector<std::uint8_t> pa = renderOnce(a, sa, l.aRenderWidth, height, maxSamples);
-  const std::vector<std::uint8_t> pb = renderOnce(*m_b, sb, l.bRenderWidth, height, maxSamples);
+  const RenderTarget window = RenderTarget::window(width, height);
+  const std::vector<std::uint8_t> pa = renderOnce(a, sa, l.aRenderWidth, height, maxSamples, window);
+  const std::vector<std::uint8_t> pb = renderOnce(*m_b, sb, l.bRenderWidth, height, maxSamples, window);
   m_a.valid = m_bSide.valid = false;  // the renderers drew at another size: redraw the view next frame
   const std::size_t rowBytes = std::size_t(width) * 4;
   std::vector<std::uint8_t> out(rowBytes * std::size_t(height));

@@ -23,12 +23,13 @@ class SplitRenderer {
   /// scene's address is never taken for the one cached.
   void setScene(const Scene* scene);
 
-  /// Draws the split view into the window's framebuffer at (0, 0, width, height), A through `a`.
-  /// `maxSamples` is the context's GL_MAX_SAMPLES.
-  void draw(Renderer& a, const SplitState& state, const Settings& current, int width, int height,
+  /// Draws the split view into `into` (the window's framebuffer, at its size), A through `a`, and
+  /// leaves `into` bound, also when a side's draw throws. `maxSamples` is the context's GL_MAX_SAMPLES.
+  void draw(Renderer& a, const SplitState& state, const Settings& current, const RenderTarget& into,
             int maxSamples);
   /// The split view as draw() shows it, at width x height, top-down RGBA8 (for screenshots): both sides
-  /// rendered afresh at that size, composed on the CPU, with the wipe's divider drawn in.
+  /// rendered afresh at that size, composed on the CPU, with the wipe's divider drawn in. Leaves the
+  /// window bound, at viewport (0, 0, width, height).
   std::vector<std::uint8_t> compose(Renderer& a, const SplitState& state, const Settings& current, int width,
                                     int height, int maxSamples);
 
@@ -54,7 +55,7 @@ class SplitRenderer {
   };
   bool renderSide(Renderer& r, Side& side, const Settings& s, int width, int height, int maxSamples);
   void updateHeat(int width, int height);
-  void blitSide(const Side& side, int srcX, int dstX, int shownWidth, int height) const;
+  void blitSide(const Side& side, GLuint into, int srcX, int dstX, int shownWidth, int height) const;
 
   std::unique_ptr<Renderer> m_b;
   const Scene* m_scene = nullptr;

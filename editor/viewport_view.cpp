@@ -31,24 +31,14 @@ bool ViewportView::update(Renderer& renderer, const Settings& settings, glm::ive
     return false;
   m_valid = false;
   ensureTargets(size, samples);
-  if (m_msaa) {
-    m_msaa->bind();
-  } else {
-    m_image->bind();
+  const RenderTarget drawn = (m_msaa ? m_msaa : m_image)->renderTarget();
+  {
+    // The window is bound again after the draw, also when it throws.
+    const gl::ScopedTarget bound(drawn, RenderTarget::window(size.x, size.y));
+    renderer.draw(settings, drawn);
+    // Resolved once here, not on every frame that shows it.
+    if (m_msaa) m_msaa->blitTo(m_image->renderTarget().framebuffer);
   }
-  try {
-    renderer.draw(settings, size.x, size.y);
-  } catch (...) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    throw;
-  }
-  if (m_msaa) {
-    m_image->bind();
-    GLint image = 0;
-    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &image);
-    m_msaa->blitTo(GLuint(image));  // resolved once here, not on every frame that shows it
-  }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   m_drawn = settings;
   m_size = size;
   m_samples = samples;
@@ -71,6 +61,8 @@ ViewportSample ViewportView::sample(const Renderer& renderer, glm::ivec2 pixel) 
   if (!m_valid || !m_image || pixel.x < 0 || pixel.y < 0 || pixel.x >= m_size.x || pixel.y >= m_size.y)
     return s;
   const int glY = m_size.y - 1 - pixel.y;
+  // Both reads below go through the read binding; the window is bound again after them.
+  const gl::ScopedTarget bound(m_image->renderTarget(), RenderTarget::window(m_size.x, m_size.y));
   s.surface = renderer.sampleSurface(pixel.x, glY);
   if (s.surface.hit) {
     s.kind = ViewportSample::Surface;
@@ -84,9 +76,8 @@ ViewportSample ViewportView::sample(const Renderer& renderer, glm::ivec2 pixel) 
   // One depth texel of the view's own target tells the background (cleared to 1) from a surface the
   // renderer kept no targets for.
   float depth = 1.0f;
-  m_image->bind();
+  m_image->bind();  // sampleSurface bound the renderer's last target for reading
   glReadPixels(pixel.x, glY, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (depth >= 1.0f) return s;
   // Unprojected through the last draw's clip matrix, in double as the renderer composed it.
   const CameraMatrices& cam = renderer.camera();

@@ -29,7 +29,8 @@ class ViewportView {
  public:
   /// Redraws the scene into the view's target if `settings`, the size, the MSAA samples or the scene
   /// changed since the last draw, or after invalidate(). Returns true if it drew. Throws what the
-  /// renderer throws (the target stays marked stale, so the next frame tries again).
+  /// renderer throws (the target stays marked stale, so the next frame tries again). When it draws,
+  /// also when the draw throws, it leaves the window bound at viewport (0, 0, size).
   bool update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples);
   /// The image shows `settings` (the camera included) as it stands.
   bool current(const Settings& settings) const { return m_valid && settings == m_drawn; }
@@ -37,7 +38,8 @@ class ViewportView {
   void invalidate() { m_valid = false; }
   /// Clears the window's framebuffer (`windowSize` pixels) and copies the last image to its bottom left.
   void present(glm::ivec2 windowSize) const;
-  /// Pixel (x, y) of the image, rows top-down, in framebuffer pixels of the viewport.
+  /// Pixel (x, y) of the image, rows top-down, in framebuffer pixels of the viewport. When there
+  /// is an image to read, it leaves the window bound at the image's viewport.
   ViewportSample sample(const Renderer& renderer, glm::ivec2 pixel) const;
   /// The MSAA sample count in use (0 when off or refused), and why it was refused ("" if not).
   int samples() const { return m_msaa ? m_msaa->samples() : 0; }

@@ -53,9 +53,11 @@ class GlStateGuard {
 
 // ---- renders --------------------------------------------------------------------------------------
 
-// Reads the bound single-sample framebuffer's depth: 1 where something was drawn, rows top to bottom.
-Mask coverageMask(int w, int h) {
+// Reads a single-sample target's depth: 1 where something was drawn, rows top to bottom.
+Mask coverageMask(const OffscreenTarget& target) {
+  const int w = target.width(), h = target.height();
   std::vector<float> depth(std::size_t(w) * h);
+  target.bind();
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   Mask mask(depth.size());
@@ -65,8 +67,9 @@ Mask coverageMask(int w, int h) {
   return mask;
 }
 
-// Samples the bound draw framebuffer really has: drivers round requests (llvmpipe has only 4x).
-int boundSamples() {
+// Samples a target really has: drivers round requests (llvmpipe has only 4x).
+int samplesOf(const OffscreenTarget& target) {
+  target.bind();
   GLint s = 0;
   glGetIntegerv(GL_SAMPLES, &s);
   return s;
@@ -79,8 +82,7 @@ Pixels referenceRender(Renderer& renderer, const Settings& s, int w, int h, std:
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   if (maxSamples >= 16) {
     OffscreenTarget target(w, h, 16);
-    target.bind();
-    renderer.draw(s, w, h);
+    renderer.draw(s, target.renderTarget());
     what = "16x MSAA";
     return target.readRgba();
   }
@@ -90,9 +92,8 @@ Pixels referenceRender(Renderer& renderer, const Settings& s, int w, int h, std:
   const int limit = OffscreenTarget::maxSize();
   while (f > 1 && (w * f > limit || h * f > limit)) --f;
   OffscreenTarget target(w * f, h * f, perPixel);
-  target.bind();
-  renderer.draw(s, target.width(), target.height());
-  const int actual = std::max(1, boundSamples());
+  renderer.draw(s, target.renderTarget());
+  const int actual = std::max(1, samplesOf(target));
   const Pixels big = target.readRgba();
   what = std::to_string(f) + "x" + std::to_string(f) + " supersampled " + std::to_string(actual) +
          "x MSAA (" + std::to_string(f * f * actual) + " samples a pixel)";
@@ -133,8 +134,8 @@ std::vector<Frame> framesToTime(const Settings& base, const AccuracyOptions& opt
   int currentActual = 0;
   for (int samples : choices) {
     auto target = std::make_unique<OffscreenTarget>(w, h, samples);
-    target->bind();
-    const int actual = boundSamples() <= 1 ? 0 : boundSamples();
+    const int samplesRun = samplesOf(*target);
+    const int actual = samplesRun <= 1 ? 0 : samplesRun;
     if (samples == current) currentActual = actual;
     auto same =
         std::find_if(frames.begin(), frames.end(), [&](const Frame& f) { return f.actual == actual; });
@@ -198,18 +199,16 @@ void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
   const std::vector<Timing> times = timeAlternating(
       frames.size(),
       [&](std::size_t i) {
-        frames[i].target->bind();
-        renderer.draw(frames[i].settings, w, h);
+        renderer.draw(frames[i].settings, frames[i].target->renderTarget());
         frames[i].pixels = frames[i].target->readRgba();  // the resolve and the readback, for every row
       },
       options.frames, options.budgetMs, progress);
 
   OffscreenTarget single(w, h, 0);
-  single.bind();
   Settings plain = base;
   plain.output.msaa = 0;
-  renderer.draw(plain, w, h);
-  const Mask covered = coverageMask(w, h);
+  renderer.draw(plain, single.renderTarget());
+  const Mask covered = coverageMask(single);
   const Mask edges = edgeMask(covered, w, h, 1);
   std::string what;
   Settings ref = base;

@@ -18,12 +18,11 @@
 #include "accuracy_report_svg.hpp"
 #include "atomic_file.hpp"
 #include "gl.hpp"
+#include "lightlab_git_describe.hpp"
 #include "normal_matrix.hpp"
 #include "offscreen.hpp"
 #include "reference_surfaces.hpp"
 #include "renderer.hpp"
-
-#include "lightlab_git_describe.hpp"
 
 namespace lightlab {
 namespace {
@@ -159,8 +158,7 @@ std::vector<std::uint8_t> renderPixels(const Scene& scene, const Settings& s, in
   Renderer renderer(RendererOptions{false});
   renderer.setScene(&scene);
   OffscreenTarget target(w, h, 0);
-  target.bind();
-  renderer.draw(s, w, h);
+  renderer.draw(s, target.renderTarget());
   return target.readRgba();
 }
 

@@ -47,8 +47,6 @@ bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
   allocateTexture(m_depth, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, width, height);
   glBindTexture(GL_TEXTURE_2D, 0);
   m_fbo = gl::Framebuffer();
-  GLint previous = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_fbo.id());
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_normals.id(), 0);
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, m_surface.id(), 0);
@@ -58,7 +56,6 @@ bool RelightTargets::ensure(int width, int height, bool preciseSurface) {
   const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
                              GL_COLOR_ATTACHMENT3};
   glDrawBuffers(4, buffers);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous));
   return true;
 }
 
@@ -73,23 +70,17 @@ void RelightTargets::clear(const glm::vec4& background) const {
   glClearBufferfv(GL_DEPTH, 0, &far);
 }
 
-void RelightTargets::copyPictureTo(GLuint framebuffer) const {
-  GLint read = 0, draw = 0;
-  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+void RelightTargets::copyPictureTo(const RenderTarget& target) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo.id());
   glReadBuffer(GL_COLOR_ATTACHMENT3);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
   glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw));
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
 }
 
-RelightTargets::Texel RelightTargets::read(int x, int y, bool faceNormal) const {
+RelightTargets::Texel RelightTargets::read(int x, int y, bool faceNormal, GLuint readAfter) const {
   Texel t;
   if (m_fbo.id() == 0 || x < 0 || y < 0 || x >= m_width || y >= m_height) return t;
-  GLint previous = 0;
-  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   float surface[4] = {0, 0, 0, 0}, normal[4] = {0, 0, 0, 0};
@@ -98,7 +89,7 @@ RelightTargets::Texel RelightTargets::read(int x, int y, bool faceNormal) const 
   glReadBuffer(faceNormal ? GL_COLOR_ATTACHMENT2 : GL_COLOR_ATTACHMENT0);
   glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, normal);
   glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &t.depth);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, readAfter);
   t.covered = surface[3] > 0.5f;
   t.normal = glm::vec3(normal[0], normal[1], normal[2]);
   return t;
@@ -163,8 +154,9 @@ bool RelightPass::prepare(const Settings& settings, bool noNormals) {
   return compiled;
 }
 
-bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
-                       bool noNormals, bool faces, const glm::ivec4& rect) {
+bool RelightPass::draw(const RelightTargets& targets, const RenderTarget& target, const Settings& settings,
+                       const glm::vec3& direction, bool noNormals, bool faces, const glm::ivec4& rect) {
+  target.bind();
   const bool withDepth = overlaysNeedDepth(settings);
   bool compiled = false;
   ShaderProgram& p = program(settings, noNormals, compiled);

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "gl_objects.hpp"
+#include "render_target.hpp"
 #include "settings.hpp"
 
 namespace lightlab {
@@ -19,6 +20,7 @@ class RelightTargets {
  public:
   /// Makes the targets hold a width x height picture, (re)allocating when it no longer fits them (or
   /// fills under a quarter of them) or the surface precision changes; false if nothing was reallocated.
+  /// A reallocation leaves the new framebuffer bound for drawing.
   bool ensure(int width, int height, bool preciseSurface);
   /// Binds the framebuffer for drawing both colour attachments.
   void bind() const;
@@ -27,8 +29,8 @@ class RelightTargets {
   GLuint normals() const { return m_normals.id(); }
   GLuint faceNormals() const { return m_faceNormals.id(); }
   /// Copies the picture the last rasterisation shaded beside the targets (attachment 3) into the
-  /// bottom-left width x height pixels of `framebuffer`; leaves the bindings as it found them.
-  void copyPictureTo(GLuint framebuffer) const;
+  /// bottom-left width x height pixels of `target`; leaves `target` bound for drawing and reading.
+  void copyPictureTo(const RenderTarget& target) const;
   /// Clears every target for a rasterisation: nothing covered, the picture `background` (premultiplied).
   void clear(const glm::vec4& background) const;
   GLuint surface() const { return m_surface.id(); }
@@ -40,9 +42,9 @@ class RelightTargets {
     glm::vec3 normal{0.0f};
     bool covered = false;
   };
-  /// Pixel (x, y), rows bottom-up, with the face normal or the other; leaves the read framebuffer
-  /// binding as it found it.
-  Texel read(int x, int y, bool faceNormal) const;
+  /// Pixel (x, y), rows bottom-up, with the face normal or the other. When it reads, it binds its own
+  /// framebuffer for reading and `readAfter` after.
+  Texel read(int x, int y, bool faceNormal, GLuint readAfter) const;
 
  private:
   int m_width = 0, m_height = 0;            // the picture's
@@ -83,21 +85,23 @@ struct TargetsContent {
 
 /// The arrows and the wireframe are depth-tested against the scene: with either on, the relight pass
 /// reads the cached depth and writes it into the output.
-inline bool overlaysNeedDepth(const Settings& settings) { return settings.arrows.show || settings.wireframe; }
+inline bool overlaysNeedDepth(const Settings& settings) {
+  return settings.arrows.show || settings.wireframe;
+}
 
 /// The full-screen relight pass, one program per view / output encoding / normal use.
 class RelightPass {
  public:
   RelightPass();
   ~RelightPass();
-  /// Shades every covered pixel of `targets` into the bound framebuffer at viewport (0, 0, w, h),
+  /// Binds `target` and shades every covered pixel of `targets` into it at viewport (0, 0, w, h),
   /// writing colour, and depth only when the arrows or the wireframe will test against it; background
   /// pixels are left as they are. Returns true if it compiled a
   /// program on the way.
   /// `faces` shades with the face normals (flat shading from derivatives), otherwise the smooth ones;
   /// only the pixels in `rect` (x, y, width, height), where the scene can be, are shaded.
-  bool draw(const RelightTargets& targets, const Settings& settings, const glm::vec3& direction,
-            bool noNormals, bool faces, const glm::ivec4& rect);
+  bool draw(const RelightTargets& targets, const RenderTarget& target, const Settings& settings,
+            const glm::vec3& direction, bool noNormals, bool faces, const glm::ivec4& rect);
   /// Builds the program draw would use for `settings`, so the light changes after a rasterisation find
   /// it ready; true if it compiled one.
   bool prepare(const Settings& settings, bool noNormals);

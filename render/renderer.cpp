@@ -109,8 +109,8 @@ const ShadedMesh& Renderer::shadedMesh(int mesh, const NormalSettings& settings)
   return g.shaded;
 }
 
-void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs, int width,
-                       int height) {
+void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs,
+                       const RenderTarget& target) {
   setScene(nullptr);
   if (needs.empty()) return;
   // llvmpipe turns a program into machine code at its first draw under a given state (vertex layout,
@@ -148,7 +148,7 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
   // the first only, and the relit draw that follows it pays for its own programs and targets.
   const bool direct = m_directNext;
   try {
-    draw(s, width, height);
+    draw(s, target);
     m_directNext = direct;
   } catch (...) {
     setScene(nullptr);  // never left pointing at the stand-in
@@ -161,14 +161,16 @@ void Renderer::prepare(const Settings& settings, const std::vector<ShadingNeeds>
   m_stats.counters = before;
 }
 
-void Renderer::draw(const Settings& settings, int width, int height, const FrameWindow* window) {
+void Renderer::draw(const Settings& settings, const RenderTarget& target, const FrameWindow* window) {
   m_stats = {};
   const auto drawStart = Clock::now();
   Impl& impl = *m_impl;
   ++impl.counters.frames;
+  const int width = target.width, height = target.height;
+  m_target = target;
 
   const glm::vec4 bg = settings.output.background;
-  glViewport(0, 0, width, height);
+  target.bind();
   // Premultiplied, so a transparent background leaves anti-aliased edges correct after un-premultiplying.
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -208,7 +210,7 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
     impl.cached = {};
     rasterize(settings, direction, false);
   } else {
-    relight(settings, width, height, direction);
+    relight(settings, target, direction);
   }
   for (const MeshInstance& instance : m_scene->instances) {
     const Mesh& mesh = m_scene->meshes[std::size_t(instance.mesh)];
@@ -227,18 +229,12 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
 
 // The relit frame: when what the targets depend on changed, one rasterisation into them that shades the
 // picture too; otherwise one relight pass from them.
-void Renderer::relight(const Settings& settings, int width, int height, const glm::vec3& direction) {
+void Renderer::relight(const Settings& settings, const RenderTarget& target, const glm::vec3& direction) {
   Impl& impl = *m_impl;
-  TargetsKey key{m_camera.view,
-                 m_camera.proj,
-                 impl.toWindow,
-                 m_camera.viewProj,
-                 impl.viewport,
-                 width,
-                 height,
-                 settings.normalMatrix,
-                 settings.output.srgb,
-                 settings.output.background};
+  const int width = target.width, height = target.height;
+  TargetsKey key{
+      m_camera.view, m_camera.proj, impl.toWindow,         m_camera.viewProj,    impl.viewport,
+      width,         height,        settings.normalMatrix, settings.output.srgb, settings.output.background};
   const bool noNormals = readsNoNormals(settings);
   const bool faces = derivativeFaces(settings);
   impl.relitFaces = faces;
@@ -247,29 +243,27 @@ void Renderer::relight(const Settings& settings, int width, int height, const gl
     ++m_stats.programsBuilt;
   };
   if (!impl.cached.serves(key, settings.normals, faces, noNormals)) {
-    GLint output = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &output);
     impl.targets.ensure(width, height, settings.output.srgb);
     impl.targets.bind();
     glViewport(0, 0, width, height);
     const glm::vec4 bg = settings.output.background;
     impl.targets.clear(glm::vec4(glm::vec3(bg) * bg.a, bg.a));
     rasterize(settings, direction, true);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(output));
+    target.bind();
     impl.cached = TargetsContent::after(key, settings.normals, faces, noNormals);
     // The rasterisation shaded this frame's picture beside the targets: copied out, no relight pass
     // (whose program is built now, for the light changes to come). With the arrows or the wireframe
     // the relight pass draws it instead, since it also writes the depth they are tested against.
     if (!overlaysNeedDepth(settings)) {
-      impl.targets.copyPictureTo(GLuint(output));
+      impl.targets.copyPictureTo(target);
       if (impl.relightPass().prepare(settings, noNormals)) countCompile();
       return;
     }
   }
-  glViewport(0, 0, width, height);
-  const glm::ivec4 rect =
-      coveredRect(m_scene->bounds, glm::dmat4(impl.toWindow) * m_camera.viewProj, impl.viewport, width, height);
-  if (impl.relightPass().draw(impl.targets, settings, direction, noNormals, faces, rect)) countCompile();
+  const glm::ivec4 rect = coveredRect(m_scene->bounds, glm::dmat4(impl.toWindow) * m_camera.viewProj,
+                                      impl.viewport, width, height);
+  if (impl.relightPass().draw(impl.targets, target, settings, direction, noNormals, faces, rect))
+    countCompile();
   ++impl.counters.relightPasses;
 }
 
@@ -331,7 +325,7 @@ SurfaceSample Renderer::sampleSurface(int x, int y) const {
   const Impl& impl = *m_impl;
   SurfaceSample sample;
   if (!impl.cached.valid) return sample;  // the last draw drew in full and kept no targets
-  const RelightTargets::Texel t = impl.targets.read(x, y, impl.relitFaces);
+  const RelightTargets::Texel t = impl.targets.read(x, y, impl.relitFaces, m_target.framebuffer);
   if (!t.covered) return sample;
   // The pixel's centre and depth through the inverse of the scene pass's viewport and clip map.
   const glm::ivec4 vp = impl.viewport;

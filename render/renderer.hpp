@@ -1,6 +1,6 @@
 #pragma once
 // The renderer: draws a Scene under Settings with the seed's ambient + diffuse lighting into the
-// currently bound framebuffer. It uploads only what changed and picks the shader variant the scene needs;
+// render target it is given. It uploads only what changed and picks the shader variant the scene needs;
 // with per-fragment shading it keeps the last rasterisation's per-pixel targets and relights from them
 // while only the light or the view changes.
 #include <cstdint>
@@ -13,6 +13,7 @@
 #include "normal_matrix.hpp"
 #include "normals.hpp"
 #include "prepared_streams.hpp"
+#include "render_target.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
 
@@ -85,19 +86,22 @@ class Renderer {
   void setScene(const Scene* scene, PreparedStreams prepared);
   const Scene* scene() const { return m_scene; }
 
-  /// Builds the shaders that meshes with `needs` call for under `settings`, ready for a first draw at
-  /// width x height into the bound framebuffer, which it leaves to be cleared by that draw. Meant to run
-  /// while the scene still loads on another thread (see LoadOptions::onParsed). Drops the current scene.
-  /// After drawNextDirect() it warms the straight draw (and leaves the relit one to the draw after).
-  void prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs, int width, int height);
+  /// Builds the shaders that meshes with `needs` call for under `settings`, ready for a first draw into
+  /// `target` (at its size), by drawing into it once: that draw's picture is to be cleared by the next.
+  /// Meant to run while the scene still loads on another thread (see LoadOptions::onParsed). Drops the
+  /// current scene. After drawNextDirect() it warms the straight draw (and leaves the relit one to the
+  /// draw after). Leaves `target` bound, as draw does.
+  void prepare(const Settings& settings, const std::vector<ShadingNeeds>& needs, const RenderTarget& target);
 
-  /// Draws into the bound framebuffer at viewport (0, 0, width, height), clearing it first. With a
-  /// window, the width x height viewport shows that window of the larger picture (an off-axis
-  /// sub-frustum of its camera), so tiles put side by side make the picture drawn whole. With
-  /// per-fragment shading into a single-sample framebuffer it rasterises into its own targets only when
-  /// the camera, geometry, normal settings, normal matrix, size, sRGB or background changed, and
-  /// otherwise draws one full-screen relight pass; per-vertex shading and MSAA draw in full.
-  void draw(const Settings& settings, int width, int height, const FrameWindow* window = nullptr);
+  /// Binds `target` and draws into it at viewport (0, 0, target.width, target.height), clearing it
+  /// first; leaves `target` bound (for drawing and reading) when it returns. With a window, that
+  /// viewport shows the window of the larger picture (an off-axis sub-frustum of its camera), so tiles
+  /// put side by side make the picture drawn whole. With per-fragment shading into a single-sample
+  /// framebuffer it rasterises into its own targets only when the camera, geometry, normal settings,
+  /// normal matrix, size, sRGB or background changed, and otherwise draws one full-screen relight pass;
+  /// per-vertex shading and MSAA draw in full. Callers that must find their own target bound after it,
+  /// also when it throws, draw under a gl::ScopedTarget.
+  void draw(const Settings& settings, const RenderTarget& target, const FrameWindow* window = nullptr);
 
   /// The next draw draws the picture straight, as a one-shot render does, and skips the relight
   /// targets; targetsPending() then asks for one more draw, with nothing changed, to make them. A new
@@ -110,7 +114,8 @@ class Renderer {
   const RenderStats& stats() const { return m_stats; }
   /// Pixel (x, y) of the last draw, in its framebuffer's pixels with rows bottom-up as GL counts them:
   /// one pixel of the cached depth and normal, unprojected with the last camera. No hit on the
-  /// background, or after a draw that kept no targets (per-vertex shading, MSAA).
+  /// background, or after a draw that kept no targets (per-vertex shading, MSAA). When it reads the
+  /// targets it binds the last draw's target for reading again after.
   SurfaceSample sampleSurface(int x, int y) const;
   /// The camera of the last draw (for picking and gizmos).
   const CameraMatrices& camera() const { return m_camera; }
@@ -127,8 +132,8 @@ class Renderer {
   void drawWireframe(const Settings& settings);
   /// One pass over the scene's geometry, into the relight targets or as the finished picture.
   void rasterize(const Settings& settings, const glm::vec3& direction, bool targets);
-  /// Rasterises into the targets if their inputs changed, then draws the relight pass.
-  void relight(const Settings& settings, int width, int height, const glm::vec3& direction);
+  /// Rasterises into the targets if their inputs changed, then draws the relight pass into `target`.
+  void relight(const Settings& settings, const RenderTarget& target, const glm::vec3& direction);
   /// ensureUploaded, or with !withNormals any streams at all (the mesh's own, without normals).
   void ensureStreams(int mesh, const NormalSettings& settings, bool withNormals);
 
@@ -139,6 +144,7 @@ class Renderer {
   const Scene* m_scene = nullptr;
   RenderStats m_stats;
   CameraMatrices m_camera;
+  RenderTarget m_target;  ///< the last draw's
 };
 
 }  // namespace lightlab

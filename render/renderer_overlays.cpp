@@ -23,17 +23,16 @@ void Renderer::drawArrows(const Settings& settings, const glm::mat4& viewProj) {
     m_stats.uploadMs += msSince(start);
   }
   // Width 1 without heads keeps the plain GL lines (world space, uploaded once); anything else is
-  // triangles facing the screen, rebuilt when the view changes.
-  GLint vp[4] = {0, 0, 1, 1};
-  glGetIntegerv(GL_VIEWPORT, vp);
+  // triangles facing the screen, rebuilt when the view or the scene pass's viewport (draw() sets it
+  // for the overlays) changes.
+  const glm::ivec4 vp = impl.viewport;
   const bool lines = as.widthPx <= 1.0f && !as.heads;
-  const ArrowView view{lines ? glm::mat4(0.0f) : viewProj,
-                       lines ? glm::vec4(0.0f) : glm::vec4(vp[0], vp[1], vp[2], vp[3]), as.widthPx, as.heads,
-                       lines};
+  const ArrowView view{lines ? glm::mat4(0.0f) : viewProj, lines ? glm::vec4(0.0f) : glm::vec4(vp),
+                       as.widthPx, as.heads, lines};
   if (!(impl.arrowView == view)) {
     const std::vector<glm::vec3> points =
         lines ? arrowLinePoints(impl.arrows)
-              : arrowTriangles(impl.arrows, viewProj, glm::vec2(float(vp[2]), float(vp[3])), as.widthPx,
+              : arrowTriangles(impl.arrows, viewProj, glm::vec2(float(vp.z), float(vp.w)), as.widthPx,
                                as.heads);
     glBindVertexArray(impl.arrowVao.id());
     glBindBuffer(GL_ARRAY_BUFFER, impl.arrowBuffer.id());
@@ -78,7 +77,8 @@ void Renderer::drawWireframe(const Settings& settings) {
     if (!g.built || g.indexCount == 0) continue;
     const glm::mat4 wvp = impl.toWindow * clipMatrix(m_camera, instance.world);
     glUniformMatrix4fv(p.uniform("gViewProj"), 1, GL_FALSE, glm::value_ptr(wvp));
-    setFaceState(instance.world, materialOf(*m_scene, m_scene->meshes[std::size_t(instance.mesh)]).doubleSided);
+    setFaceState(instance.world,
+                 materialOf(*m_scene, m_scene->meshes[std::size_t(instance.mesh)]).doubleSided);
     glBindVertexArray(g.vao.id());
     glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
   }

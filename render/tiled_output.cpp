@@ -55,7 +55,10 @@ void TiledRender::ensureTarget(int width, int height) {
   if (m_target && m_target->width() == width && m_target->height() == height) return;
   m_target.reset();  // the old one goes first, so two never coexist
   m_target = std::make_unique<OffscreenTarget>(width, height, m_samples);
-  m_target->bind();
+}
+
+RenderTarget TiledRender::tileTarget() const {
+  return m_target->renderTarget();
 }
 
 TiledStats TiledRender::run(Renderer& renderer, const Settings& settings, const RowSink& sink) {
@@ -77,7 +80,7 @@ TiledStats TiledRender::run(Renderer& renderer, const Settings& settings, const 
       ensureTarget(drawnW, drawnH);
       auto start = Clock::now();
       const FrameWindow window{g.width, g.height, x - left, y - top, m_forceFrustum};
-      renderer.draw(settings, drawnW, drawnH, &window);
+      renderer.draw(settings, m_target->renderTarget(), &window);
       glFinish();  // the draw is asynchronous: wait so the time covers the rasterisation
       const RenderStats& rs = renderer.stats();
       stats.normalsMs += rs.normalsMs;

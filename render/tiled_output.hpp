@@ -49,7 +49,7 @@ class TiledRender {
   /// Receives `rows` full rows of RGBA8, the next ones down the picture.
   using RowSink = std::function<void(const std::uint8_t* rgba, int rows)>;
 
-  /// Creates the first tile's target and binds it (Renderer::prepare can draw into it). maxTileSide
+  /// Creates the first tile's target (Renderer::prepare can draw into it: tileTarget()). maxTileSide
   /// 0 is the context's GL_MAX_RENDERBUFFER_SIZE; tests pass less to get columns of tiles.
   explicit TiledRender(const Settings& settings, std::size_t tilePixels = kDefaultTilePixels,
                        int maxTileSide = 0);
@@ -58,7 +58,10 @@ class TiledRender {
   TiledRender& operator=(const TiledRender&) = delete;
 
   const TileGrid& grid() const { return m_grid; }
-  /// Renders every tile and feeds the sink; returns the summed costs. Throws Error from the GL side.
+  /// The target tiles are drawn into: the first tile's until run() sizes it for another.
+  RenderTarget tileTarget() const;
+  /// Renders every tile into tileTarget() and feeds the sink; returns the summed costs. Throws Error
+  /// from the GL side. Leaves the last tile's target bound.
   TiledStats run(Renderer& renderer, const Settings& settings, const RowSink& sink);
   /// Tests: place every tile with the off-axis frustum (FrameWindow::forceFrustum).
   void forceFrustum(bool on) { m_forceFrustum = on; }

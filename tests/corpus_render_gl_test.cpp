@@ -71,11 +71,10 @@ TEST_P(CorpusRender, LoadsAndDrawsWithoutBlackSpeckles) {
   const std::vector<std::uint8_t> direct = test::render(scene, s);
   Renderer renderer;
   OffscreenTarget target(s.output.width, s.output.height, s.output.msaa);
-  target.bind();
-  renderer.prepare(s, predicted, target.width(), target.height());
+  renderer.prepare(s, predicted, target.renderTarget());
   EXPECT_EQ(renderer.scene(), nullptr);
   renderer.setScene(&scene);
-  renderer.draw(s, target.width(), target.height());
+  renderer.draw(s, target.renderTarget());
   EXPECT_EQ(renderer.stats().programsBuilt, 0) << GetParam() << ": a shader the prediction missed";
   EXPECT_TRUE(target.readRgba() == direct) << GetParam() << ": the prepared frame differs";
 }

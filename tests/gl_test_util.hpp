@@ -28,8 +28,7 @@ inline std::vector<std::uint8_t> render(const Scene& scene, const Settings& sett
   Renderer renderer;
   renderer.setScene(&scene);
   OffscreenTarget target(settings.output.width, settings.output.height, settings.output.msaa);
-  target.bind();
-  renderer.draw(settings, target.width(), target.height());
+  renderer.draw(settings, target.renderTarget());
   return target.readRgba();
 }
 

@@ -13,13 +13,12 @@ std::vector<std::uint8_t> drawWith(const Scene& scene, const Settings& s, Prepar
                                    RenderCounters* counters, double* normalsMs) {
   test::ensureContext();
   OffscreenTarget target(s.output.width, s.output.height, 0);
-  target.bind();
   Renderer renderer;
   if (prepared)
     renderer.setScene(&scene, std::move(*prepared));
   else
     renderer.setScene(&scene);
-  renderer.draw(s, target.width(), target.height());
+  renderer.draw(s, target.renderTarget());
   *counters = renderer.stats().counters;
   *normalsMs = renderer.stats().normalsMs;
   return target.readRgba();

@@ -170,15 +170,10 @@ TEST(RelightPictures, SrgbAndTiledWindowsRelightAsTheyRedraw) {
   Viewport relit(scene, {}, 80, 120), full(scene, RendererOptions{true, false}, 80, 120);
   for (int x : {0, 80}) {
     const FrameWindow window{160, 120, x, 0, x == 80};  // the right half through the off-axis frustum
-    for (Viewport* vp : {&relit, &full}) {
-      vp->target.bind();
-      vp->renderer.draw(t, 80, 120, &window);
-    }
+    for (Viewport* vp : {&relit, &full}) vp->renderer.draw(t, vp->target.renderTarget(), &window);
     t.light.direction = {1.0f, -1.0f, -0.5f};
-    relit.target.bind();
-    relit.renderer.draw(t, 80, 120, &window);  // relit to the new light
-    full.target.bind();
-    full.renderer.draw(t, 80, 120, &window);
+    relit.renderer.draw(t, relit.target.renderTarget(), &window);  // relit to the new light
+    full.renderer.draw(t, full.target.renderTarget(), &window);
     EXPECT_LE(maxDifference(relit.target.readRgba(), full.target.readRgba()), 1) << x;
     t.light.direction = {1.0f, 0.0f, 0.0f};
   }

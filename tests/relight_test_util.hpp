@@ -30,8 +30,7 @@ struct Viewport {
     renderer.setScene(&scene);
   }
   Pixels draw(const Settings& s) {
-    target.bind();
-    renderer.draw(s, target.width(), target.height());
+    renderer.draw(s, target.renderTarget());
     return target.readRgba();
   }
   RenderCounters counters() const { return renderer.stats().counters; }

@@ -1,13 +1,17 @@
 // Explicit render targets: gl::ScopedTarget binds the previous target it was given (not the one bound
-// before it) when its scope ends, by return or by exception. The bindings are read back from GL here,
-// to check that contract.
+// before it) when its scope ends, by return or by exception; the renderer and the editor's views draw
+// into the target they are given and leave the binding they document. The bindings are read back from
+// GL here, to check that contract; product code never reads them.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
+#include "builtin_models.hpp"
 #include "gl.hpp"
 #include "gl_test_util.hpp"
 #include "render_target.hpp"
+#include "split_renderer.hpp"
+#include "viewport_view.hpp"
 
 namespace lightlab {
 namespace {
@@ -37,6 +41,21 @@ void expectBound(const RenderTarget& target, const char* what) {
 void bindElsewhere(const OffscreenTarget& elsewhere) {
   elsewhere.bind();
   glViewport(1, 2, 3, 4);
+}
+
+Settings small() {
+  Settings s;
+  s.output.width = 64;
+  s.output.height = 48;
+  s.output.background = {0.0f, 0.0f, 0.0f, 1.0f};
+  return s;
+}
+
+// Pixels brighter than black in any channel.
+std::size_t litPixels(const std::vector<std::uint8_t>& rgba) {
+  std::size_t lit = 0;
+  for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) lit += (rgba[i] | rgba[i + 1] | rgba[i + 2]) != 0;
+  return lit;
 }
 
 TEST(RenderTarget, WindowIsFramebufferZero) {
@@ -93,6 +112,118 @@ TEST(ScopedTarget, RestoresTheWindow) {
     expectBound(target.renderTarget(), "inside the scope");
   }
   expectBound(RenderTarget::window(40, 30), "after the scope");
+}
+
+// Each of the renderer's paths (full draw, the first relit frame that copies its picture out, a relight
+// pass, the overlays, MSAA) draws into the target given and leaves it bound, whatever was bound before.
+TEST(Renderer, DrawsIntoTheTargetGivenAndLeavesItBound) {
+  test::ensureContext();
+  const Scene scene = makeBuiltin("sphere");
+  Settings s = small();
+  for (const int samples : {0, 4}) {
+    for (const bool arrows : {false, true}) {
+      Renderer renderer;
+      renderer.setScene(&scene);
+      OffscreenTarget target(s.output.width, s.output.height, samples),
+          elsewhere(s.output.width, s.output.height, 0);
+      elsewhere.bind();
+      glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      s.arrows.show = arrows;
+      for (const glm::vec3 light : {glm::vec3(-1.0f, -1.0f, -1.0f), glm::vec3(1.0f, -1.0f, -1.0f)}) {
+        s.light.direction = light;
+        bindElsewhere(elsewhere);
+        renderer.draw(s, target.renderTarget());
+        expectBound(target.renderTarget(), arrows ? "after a draw with arrows" : "after a draw");
+      }
+      if (samples == 0) {
+        // The second draw relit; with the arrows the first drew its picture by a relight pass too.
+        EXPECT_EQ(renderer.stats().counters.relightPasses, arrows ? 2u : 1u);
+      }
+      EXPECT_GT(litPixels(target.readRgba()), 100u) << "the sphere is in the target";
+      EXPECT_EQ(litPixels(elsewhere.readRgba()), 0u) << "nothing was drawn into what was bound before";
+    }
+  }
+}
+
+TEST(Renderer, DrawUnderAGuardLeavesThePreviousTargetBound) {
+  test::ensureContext();
+  const Scene scene = makeBuiltin("cube");
+  Renderer renderer;
+  renderer.setScene(&scene);
+  OffscreenTarget target(64, 48, 0), previous(20, 10, 0);
+  {
+    const gl::ScopedTarget scope(target.renderTarget(), previous.renderTarget());
+    renderer.draw(small(), target.renderTarget());
+  }
+  expectBound(previous.renderTarget(), "after the guarded draw");
+}
+
+TEST(Renderer, PrepareDrawsIntoTheTargetGiven) {
+  test::ensureContext();
+  Renderer renderer;
+  OffscreenTarget target(64, 48, 0), elsewhere(8, 8, 0);
+  bindElsewhere(elsewhere);
+  renderer.prepare(small(), {ShadingNeeds{}}, target.renderTarget());
+  expectBound(target.renderTarget(), "after prepare");
+}
+
+TEST(Renderer, SampleSurfaceReadsBackAndRebindsTheLastTargetForReading) {
+  test::ensureContext();
+  const Scene scene = makeBuiltin("sphere");
+  Renderer renderer;
+  renderer.setScene(&scene);
+  OffscreenTarget target(64, 48, 0), elsewhere(8, 8, 0);
+  renderer.draw(small(), target.renderTarget());
+  bindElsewhere(elsewhere);
+  EXPECT_TRUE(renderer.sampleSurface(32, 24).hit);
+  EXPECT_EQ(bound().read, target.renderTarget().framebuffer);
+  EXPECT_EQ(bound().draw, elsewhere.renderTarget().framebuffer) << "the draw binding is left alone";
+}
+
+TEST(ViewportView, UpdateAndSampleLeaveTheWindowBound) {
+  test::ensureContext();
+  const Scene scene = makeBuiltin("sphere");
+  Renderer renderer;
+  renderer.setScene(&scene);
+  OffscreenTarget elsewhere(8, 8, 0);
+  for (const int samples : {0, 4}) {
+    ViewportView view;
+    bindElsewhere(elsewhere);
+    ASSERT_TRUE(view.update(renderer, small(), {64, 48}, samples));
+    expectBound(RenderTarget::window(64, 48), "after update");
+    bindElsewhere(elsewhere);
+    view.sample(renderer, {32, 24});
+    expectBound(RenderTarget::window(64, 48), "after sample");
+  }
+}
+
+// The split view's blits land in the target it is given (here an offscreen one standing in for the
+// window), which it leaves bound.
+TEST(SplitRenderer, DrawsIntoTheTargetGivenAndLeavesItBound) {
+  test::ensureContext();
+  const Scene scene = makeBuiltin("sphere");
+  Renderer a;
+  a.setScene(&scene);
+  for (const SplitMode mode : {SplitMode::SideBySide, SplitMode::Difference}) {
+    SplitRenderer split;
+    split.setScene(&scene);
+    SplitState state;
+    state.mode = mode;
+    OffscreenTarget into(64, 48, 0), elsewhere(64, 48, 0);
+    for (const OffscreenTarget* t : {&into, &elsewhere}) {
+      t->bind();
+      glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
+    Settings s = small();
+    s.light.direction = {1.0f, -0.5f, -1.0f};
+    bindElsewhere(elsewhere);
+    split.draw(a, state, s, into.renderTarget(), 4);
+    expectBound(into.renderTarget(), "after the split view's draw");
+    EXPECT_GT(litPixels(into.readRgba()), 100u) << int(mode);
+    EXPECT_EQ(litPixels(elsewhere.readRgba()), 0u) << int(mode);
+  }
 }
 
 }  // namespace

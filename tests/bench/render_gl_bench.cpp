@@ -144,10 +144,10 @@ void rendererFrame(benchmark::State& state, const Settings& settings) {
   OffscreenTarget target(kWidth, kHeight, settings.output.msaa);
   Renderer renderer(RendererOptions{true, false});
   renderer.setScene(&scene);
-  renderer.draw(settings, kWidth, kHeight);  // first frame builds normals, uploads, compiles
+  renderer.draw(settings, target.renderTarget());  // first frame builds normals, uploads, compiles
   glFinish();
   for (auto _ : state) {
-    renderer.draw(settings, kWidth, kHeight);
+    renderer.draw(settings, target.renderTarget());
     glFinish();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -241,8 +241,8 @@ void BM_RelightVsFullRedraw(benchmark::State& state) {
   relit.setScene(&scene);
   full.setScene(&scene);
   Settings s = frameSettings();
-  relit.draw(s, kWidth, kHeight);
-  full.draw(s, kWidth, kHeight);
+  relit.draw(s, target.renderTarget());
+  full.draw(s, target.renderTarget());
   glFinish();
   FloorPass floor;
   std::vector<double> relightMs, fullMs, ratios, floorRatios;
@@ -250,8 +250,8 @@ void BM_RelightVsFullRedraw(benchmark::State& state) {
   for (auto _ : state) {
     const float a = 0.05f * float(++frame);
     s.light.direction = {std::cos(a), -0.3f, std::sin(a)};
-    const double r = timedMs([&] { relit.draw(s, kWidth, kHeight); });
-    const double f = timedMs([&] { full.draw(s, kWidth, kHeight); });
+    const double r = timedMs([&] { relit.draw(s, target.renderTarget()); });
+    const double f = timedMs([&] { full.draw(s, target.renderTarget()); });
     relightMs.push_back(r);
     fullMs.push_back(f);
     ratios.push_back(r / f);
@@ -275,10 +275,10 @@ void BM_FaceVertexSwitch(benchmark::State& state) {
   steady.setScene(&scene);
   Settings s = frameSettings();
   s.normals.mode = NormalMode::Vertex;
-  switching.draw(s, kWidth, kHeight);
-  steady.draw(s, kWidth, kHeight);
+  switching.draw(s, target.renderTarget());
+  steady.draw(s, target.renderTarget());
   s.normals.mode = NormalMode::Face;
-  switching.draw(s, kWidth, kHeight);  // compiles the face variant
+  switching.draw(s, target.renderTarget());  // compiles the face variant
   glFinish();
   const std::uint64_t recomputes = switching.stats().counters.normalRecomputes;
   std::vector<double> switchMs, fullMs, ratios;
@@ -286,8 +286,8 @@ void BM_FaceVertexSwitch(benchmark::State& state) {
   v.normals.mode = NormalMode::Vertex;
   for (auto _ : state) {
     s.normals.mode = s.normals.mode == NormalMode::Face ? NormalMode::Vertex : NormalMode::Face;
-    const double sw = timedMs([&] { switching.draw(s, kWidth, kHeight); });
-    const double f = timedMs([&] { steady.draw(v, kWidth, kHeight); });
+    const double sw = timedMs([&] { switching.draw(s, target.renderTarget()); });
+    const double f = timedMs([&] { steady.draw(v, target.renderTarget()); });
     switchMs.push_back(sw);
     fullMs.push_back(f);
     ratios.push_back(sw / f);
@@ -310,16 +310,16 @@ void BM_OrbitRelitVsDirect(benchmark::State& state) {
   direct.setScene(&scene);
   Settings s = frameSettings();
   s.camera.automatic = false;
-  relit.draw(s, kWidth, kHeight);
-  direct.draw(s, kWidth, kHeight);
+  relit.draw(s, target.renderTarget());
+  direct.draw(s, target.renderTarget());
   glFinish();
   std::vector<double> relitMs, directMs, ratios;
   int frame = 0;
   for (auto _ : state) {
     const float a = 0.02f * float(++frame);
     s.camera.eye = {3.0f * std::sin(a), 0.5f, 3.0f * std::cos(a)};
-    relitMs.push_back(timedMs([&] { relit.draw(s, kWidth, kHeight); }));
-    directMs.push_back(timedMs([&] { direct.draw(s, kWidth, kHeight); }));
+    relitMs.push_back(timedMs([&] { relit.draw(s, target.renderTarget()); }));
+    directMs.push_back(timedMs([&] { direct.draw(s, target.renderTarget()); }));
     ratios.push_back(relitMs.back() / directMs.back());
   }
   if (relit.stats().counters.rasterizations < std::uint64_t(frame))
@@ -339,21 +339,21 @@ void BM_FirstDraw(benchmark::State& state) {
   const Settings s = frameSettings();
   {  // compiles and JIT-compiles both paths' programs first, as prepare() does before a load ends
     Renderer warm, warmFull(RendererOptions{false, false});
-    warm.prepare(s, {ShadingNeeds{}}, kWidth, kHeight);
-    warmFull.prepare(s, {ShadingNeeds{}}, kWidth, kHeight);
+    warm.prepare(s, {ShadingNeeds{}}, target.renderTarget());
+    warmFull.prepare(s, {ShadingNeeds{}}, target.renderTarget());
   }
   std::vector<double> relitMs, fullMs, ratios;
   for (auto _ : state) {
     const double r = timedMs([&] {
       Renderer renderer;
       renderer.setScene(&scene);
-      renderer.draw(s, kWidth, kHeight);
+      renderer.draw(s, target.renderTarget());
       glFinish();
     });
     const double f = timedMs([&] {
       Renderer renderer(RendererOptions{false, false});
       renderer.setScene(&scene);
-      renderer.draw(s, kWidth, kHeight);
+      renderer.draw(s, target.renderTarget());
       glFinish();
     });
     relitMs.push_back(r);
@@ -403,7 +403,7 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
   renderer.setScene(&scene);
   Settings s = frameSettings();
   s.view = view;
-  renderer.draw(s, kWidth, kHeight);
+  renderer.draw(s, target.renderTarget());
 
   const Mesh& mesh = scene.meshes[0];
   const ShadedMesh shaded = buildShadedMesh(mesh, NormalSettings{});
@@ -440,7 +440,7 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
   glUniform1i(program.uniform("gDoubleSided"), 0);
   std::vector<double> variantMs, branchingMs, ratios;
   for (auto _ : state) {
-    const double v = timedMs([&] { renderer.draw(s, kWidth, kHeight); });
+    const double v = timedMs([&] { renderer.draw(s, target.renderTarget()); });
     const double b = timedMs([&] {
       glViewport(0, 0, kWidth, kHeight);
       glEnable(GL_DEPTH_TEST);
