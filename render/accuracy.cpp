@@ -192,6 +192,9 @@ AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings, con
   report.width = options.width;
   report.height = options.height;
   report.glRenderer = Renderer::glRendererName();
+  // The measurement binds targets of its own: the caller's is bound again when it ends, by return or
+  // by exception (a cancel).
+  const gl::ScopedTarget bound(options.previous, options.previous);
 
   // Steps: two per timed group (warm-up, rounds) for normals, frames and normal matrices.
   Progress progress(options, 6);

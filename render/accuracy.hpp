@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render_target.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
 
@@ -82,6 +83,8 @@ struct AccuracyOptions {
   std::function<void(float fraction)> onProgress;
   /// Polled between measurements; once it reads true measureAccuracy throws MeasureCancelled.
   const std::atomic<bool>* cancel = nullptr;
+  /// The caller's target, bound again (with its viewport) when the measurement returns or throws.
+  RenderTarget previous;
 };
 
 /// What measureAccuracy throws when AccuracyOptions::cancel was set.
@@ -93,7 +96,7 @@ struct MeasureCancelled : std::runtime_error {
 glm::ivec2 accuracyRenderSize(int width, int height);
 
 /// Measures every option for `scene` under `settings`. Needs a current GL 3.3+ context; it draws only
-/// into framebuffers of its own and restores the framebuffer bindings, viewport and the state the
+/// into framebuffers of its own, binds options.previous when it ends and restores the state the
 /// renderer changes. Takes a moment (tens of frames on llvmpipe): call it on demand.
 AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings,
                                const AccuracyOptions& options = {});

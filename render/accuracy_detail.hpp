@@ -80,7 +80,7 @@ void measureNormals(const Scene& scene, const Settings& settings, const Accuracy
                     Progress& progress, AccuracyReport& report);
 
 /// Shading and MSAA: renders the scene with a renderer of its own (the caller's GL state and caches are
-/// left as they were) and appends their rows to the report.
+/// left as they were, apart from the framebuffer binding) and appends their rows to the report.
 void measureRenders(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
                     Progress& progress, AccuracyReport& report);
 

@@ -17,13 +17,11 @@
 namespace lightlab::accuracy_detail {
 namespace {
 
-// Everything the measurement changes, put back on destruction (also when a measurement throws).
+// The state the renderer changes, apart from the target (which measureAccuracy binds again), put
+// back on destruction (also when a measurement throws).
 class GlStateGuard {
  public:
   GlStateGuard() {
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_draw);
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &m_read);
-    glGetIntegerv(GL_VIEWPORT, m_viewport);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, m_clear);
     glGetIntegerv(GL_CURRENT_PROGRAM, &m_program);
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &m_vao);
@@ -32,9 +30,6 @@ class GlStateGuard {
     m_cull = glIsEnabled(GL_CULL_FACE);
   }
   ~GlStateGuard() {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(m_draw));
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(m_read));
-    glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
     glClearColor(m_clear[0], m_clear[1], m_clear[2], m_clear[3]);
     glUseProgram(GLuint(m_program));
     glBindVertexArray(GLuint(m_vao));
@@ -46,7 +41,7 @@ class GlStateGuard {
   GlStateGuard& operator=(const GlStateGuard&) = delete;
 
  private:
-  GLint m_draw = 0, m_read = 0, m_viewport[4] = {0, 0, 0, 0}, m_program = 0, m_vao = 0, m_pack = 4;
+  GLint m_program = 0, m_vao = 0, m_pack = 4;
   GLfloat m_clear[4] = {0, 0, 0, 0};
   GLboolean m_depthTest = GL_FALSE, m_cull = GL_FALSE;
 };

@@ -5,6 +5,7 @@
 // work in the same run (many times the triangles or instances, 4x the samples), never against a clock.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -301,20 +302,58 @@ TEST(Accuracy, CostsGrowWithTheWorkTheyTime) {
         << mode;
 }
 
-TEST(Accuracy, RestoresTheBoundFramebufferAndViewport) {
+// What is bound when the measurement ends, read back from GL: the draw and read framebuffers and the
+// viewport.
+struct Bound {
+  GLuint draw = 0, read = 0;
+  glm::ivec4 viewport{0};
+};
+Bound bound() {
+  GLint draw = 0, read = 0, vp[4] = {};
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  glGetIntegerv(GL_VIEWPORT, vp);
+  return {GLuint(draw), GLuint(read), glm::ivec4(vp[0], vp[1], vp[2], vp[3])};
+}
+
+// The caller's target, given in the options, is bound again at the end: that very framebuffer with its
+// viewport, not whatever was bound when the measurement started.
+TEST(Accuracy, BindsThePreviousTargetAgainWhenItEnds) {
+  test::ensureContext();
+  OffscreenTarget mine(32, 16, 0), other(8, 8, 0);
+  AccuracyOptions o = small();
+  o.previous = mine.renderTarget();
+  other.bind();
+  glViewport(3, 4, 5, 6);
+  measureAccuracy(makeBuiltin("cube"), Settings{}, o);
+  const Bound b = bound();
+  EXPECT_EQ(b.draw, mine.renderTarget().framebuffer);
+  EXPECT_EQ(b.read, mine.renderTarget().framebuffer);
+  EXPECT_EQ(b.viewport, glm::ivec4(0, 0, 32, 16));
+}
+
+// Also when it throws: a cancel once the frames' warm-up was drawn.
+TEST(Accuracy, BindsThePreviousTargetAgainWhenCancelled) {
   test::ensureContext();
   OffscreenTarget mine(32, 16, 0);
-  mine.bind();
-  glViewport(3, 4, 20, 10);
-  measureAccuracy(makeBuiltin("cube"), Settings{}, small());
-  GLint fbo = 0, vp[4] = {};
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
-  glGetIntegerv(GL_VIEWPORT, vp);
-  EXPECT_NE(fbo, 0);
-  EXPECT_EQ(vp[0], 3);
-  EXPECT_EQ(vp[1], 4);
-  EXPECT_EQ(vp[2], 20);
-  EXPECT_EQ(vp[3], 10);
+  std::atomic<bool> cancel{false};
+  AccuracyOptions o = small();
+  o.previous = mine.renderTarget();
+  o.cancel = &cancel;
+  float cancelledAt = 0.0f;
+  o.onProgress = [&](float f) {
+    // Half way: the normals are measured, the frames' warm-up drawn into the measurement's targets.
+    if (f >= 0.5f && !cancel) {
+      cancelledAt = f;
+      cancel = true;
+    }
+  };
+  EXPECT_THROW(measureAccuracy(makeBuiltin("cube"), Settings{}, o), MeasureCancelled);
+  EXPECT_GE(cancelledAt, 0.5f);
+  const Bound b = bound();
+  EXPECT_EQ(b.draw, mine.renderTarget().framebuffer);
+  EXPECT_EQ(b.read, mine.renderTarget().framebuffer);
+  EXPECT_EQ(b.viewport, glm::ivec4(0, 0, 32, 16));
 }
 
 TEST(Accuracy, RenderSizeFitsWithin720p) {
