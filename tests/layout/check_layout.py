@@ -3,6 +3,9 @@
   - render/ includes nothing of editor/, ui/ or app/, nor GLFW or ImGui;
   - editor/ includes nothing of ui/ or app/, nor GLFW or ImGui;
   - ui/ includes nothing of app/ and makes no GL call;
+  - no product source (render/, editor/, ui/, app/) reads a framebuffer binding or the viewport back
+    from GL (glGet*v of GL_*FRAMEBUFFER_BINDING or GL_VIEWPORT): targets are passed explicitly and
+    gl::ScopedTarget binds the previous one it is given; tests/ may read them to check that;
   - no include cycle among the project's own headers;
   - no source file over 500 lines, and no function over 80 lines, unless a comment right above it
     says why ("Long function: ..." or "Over 80 lines: ...", and "Long file: ..." in the file's first
@@ -19,6 +22,8 @@ MAX_FILE_LINES = 500
 MAX_FUNCTION_LINES = 80
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 GL_CALL = re.compile(r'\bgl[A-Z]\w*\s*\(')
+BINDING_READ = re.compile(r'\bglGet(?:Integer|Integer64|Float|Double|Boolean)(?:i_)?v\s*\(\s*'
+                          r'(GL_\w*FRAMEBUFFER_BINDING|GL_VIEWPORT)\b')
 FUNC_START = re.compile(r'^[A-Za-z_][\w:<>,\s\*&~]*\([^;]*$')
 
 
@@ -98,6 +103,14 @@ def main():
         for n, line in enumerate(strip_comments(text).splitlines(), 1):
             if GL_CALL.search(line):
                 problems.append("%s:%d makes a GL call: %s" % (p.relative_to(root), n, line.strip()))
+
+    for p in sources(root, ["render", "editor", "ui", "app"]):
+        checks += 1
+        text = strip_comments(p.read_text())
+        for m in BINDING_READ.finditer(text):
+            problems.append("%s:%d reads %s back from GL (pass the target explicitly; a "
+                            "gl::ScopedTarget binds the previous one it is given)" %
+                            (p.relative_to(root), text.count("\n", 0, m.start()) + 1, m.group(1)))
 
     # Include cycles among the project's headers, resolved by path relative to the including file or to
     # one of the module folders.
