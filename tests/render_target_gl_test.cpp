@@ -4,6 +4,7 @@
 // GL here, to check that contract; product code never reads them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "builtin_models.hpp"
@@ -56,6 +57,25 @@ std::size_t litPixels(const std::vector<std::uint8_t>& rgba) {
   std::size_t lit = 0;
   for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) lit += (rgba[i] | rgba[i + 1] | rgba[i + 2]) != 0;
   return lit;
+}
+
+// A colour no draw here leaves: a framebuffer cleared to it shows whether anything was drawn or
+// cleared into it since.
+constexpr std::uint8_t kMarker[4] = {51, 102, 153, 255};
+
+void clearToMarker(const OffscreenTarget& t) {
+  t.bind();
+  glClearColor(kMarker[0] / 255.0f, kMarker[1] / 255.0f, kMarker[2] / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+// Pixels of `t` that are not the marker any more.
+std::size_t touchedPixels(const OffscreenTarget& t) {
+  const std::vector<std::uint8_t> rgba = t.readRgba();
+  std::size_t touched = 0;
+  for (std::size_t i = 0; i + 3 < rgba.size(); i += 4)
+    touched += !std::equal(kMarker, kMarker + 4, rgba.begin() + std::ptrdiff_t(i));
+  return touched;
 }
 
 TEST(RenderTarget, WindowIsFramebufferZero) {
@@ -126,9 +146,7 @@ TEST(Renderer, DrawsIntoTheTargetGivenAndLeavesItBound) {
       renderer.setScene(&scene);
       OffscreenTarget target(s.output.width, s.output.height, samples),
           elsewhere(s.output.width, s.output.height, 0);
-      elsewhere.bind();
-      glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
+      clearToMarker(elsewhere);
       s.arrows.show = arrows;
       for (const glm::vec3 light : {glm::vec3(-1.0f, -1.0f, -1.0f), glm::vec3(1.0f, -1.0f, -1.0f)}) {
         s.light.direction = light;
@@ -136,12 +154,11 @@ TEST(Renderer, DrawsIntoTheTargetGivenAndLeavesItBound) {
         renderer.draw(s, target.renderTarget());
         expectBound(target.renderTarget(), arrows ? "after a draw with arrows" : "after a draw");
       }
-      if (samples == 0) {
-        // The second draw relit; with the arrows the first drew its picture by a relight pass too.
-        EXPECT_EQ(renderer.stats().counters.relightPasses, arrows ? 2u : 1u);
-      }
+      // Without MSAA the second draw relit (with the arrows the first drew its picture by a relight pass
+      // too); the multisampled target, as the target's own sample count says, drew both in full.
+      EXPECT_EQ(renderer.stats().counters.relightPasses, samples ? 0u : arrows ? 2u : 1u) << samples;
       EXPECT_GT(litPixels(target.readRgba()), 100u) << "the sphere is in the target";
-      EXPECT_EQ(litPixels(elsewhere.readRgba()), 0u) << "nothing was drawn into what was bound before";
+      EXPECT_EQ(touchedPixels(elsewhere), 0u) << "nothing was drawn into what was bound before";
     }
   }
 }
@@ -163,9 +180,11 @@ TEST(Renderer, PrepareDrawsIntoTheTargetGiven) {
   test::ensureContext();
   Renderer renderer;
   OffscreenTarget target(64, 48, 0), elsewhere(8, 8, 0);
+  clearToMarker(elsewhere);
   bindElsewhere(elsewhere);
   renderer.prepare(small(), {ShadingNeeds{}}, target.renderTarget());
   expectBound(target.renderTarget(), "after prepare");
+  EXPECT_EQ(touchedPixels(elsewhere), 0u);
 }
 
 TEST(Renderer, SampleSurfaceReadsBackAndRebindsTheLastTargetForReading) {
@@ -187,6 +206,7 @@ TEST(ViewportView, UpdateAndSampleLeaveTheWindowBound) {
   Renderer renderer;
   renderer.setScene(&scene);
   OffscreenTarget elsewhere(8, 8, 0);
+  clearToMarker(elsewhere);
   for (const int samples : {0, 4}) {
     ViewportView view;
     bindElsewhere(elsewhere);
@@ -196,6 +216,7 @@ TEST(ViewportView, UpdateAndSampleLeaveTheWindowBound) {
     view.sample(renderer, {32, 24});
     expectBound(RenderTarget::window(64, 48), "after sample");
   }
+  EXPECT_EQ(touchedPixels(elsewhere), 0u);
 }
 
 // The split view's blits land in the target it is given (here an offscreen one standing in for the
@@ -211,18 +232,17 @@ TEST(SplitRenderer, DrawsIntoTheTargetGivenAndLeavesItBound) {
     SplitState state;
     state.mode = mode;
     OffscreenTarget into(64, 48, 0), elsewhere(64, 48, 0);
-    for (const OffscreenTarget* t : {&into, &elsewhere}) {
-      t->bind();
-      glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-    }
+    into.bind();
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    clearToMarker(elsewhere);
     Settings s = small();
     s.light.direction = {1.0f, -0.5f, -1.0f};
     bindElsewhere(elsewhere);
     split.draw(a, state, s, into.renderTarget(), 4);
     expectBound(into.renderTarget(), "after the split view's draw");
     EXPECT_GT(litPixels(into.readRgba()), 100u) << int(mode);
-    EXPECT_EQ(litPixels(elsewhere.readRgba()), 0u) << int(mode);
+    EXPECT_EQ(touchedPixels(elsewhere), 0u) << int(mode);
   }
 }
 
