@@ -83,7 +83,8 @@ struct AccuracyOptions {
   std::function<void(float fraction)> onProgress;
   /// Polled between measurements; once it reads true measureAccuracy throws MeasureCancelled.
   const std::atomic<bool>* cancel = nullptr;
-  /// The caller's target, bound again (with its viewport) when the measurement returns or throws.
+  /// The caller's target, bound again (with its viewport) when the measurement returns or throws. The
+  /// default, the window at size 0, suits a context that draws nothing else (the editor's worker).
   RenderTarget previous;
 };
 
