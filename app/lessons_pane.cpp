@@ -13,6 +13,7 @@
 #include "legends.hpp"
 #include "panels.hpp"
 #include "presets.hpp"
+#include "render_target.hpp"
 #include "split_pane.hpp"
 #include "sweep.hpp"
 #include "ui_map.hpp"
@@ -126,17 +127,17 @@ void LessonsPane::exportSweep() {
     fs::create_directories(folder, ec);
     const std::string out = (folder / (modelStem(scene->source) + "_sweep.png")).string();
     TiledRender tiles(s);
+    const glm::ivec2 window = m_ctx.window.framebufferSize();
+    const gl::ScopedTarget bound(tiles.tileTarget(), RenderTarget::window(window.x, window.y));
     m_viewport.invalidate();  // the sweep's draws replace the renderer's cached targets
     const SweepResult r = renderSweep(m_viewport.renderer(), s, tiles,
                                       {m_sweep.fromDeg, m_sweep.toDeg, m_sweep.exportFrames}, out);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     std::cout << "lightlab: wrote " << r.files.size() - 1 << " frames and " << r.files.back() << "\n"
               << std::flush;
     m_ctx.say("Saved the sweep: " + r.files.front() + " .. " + r.files[r.files.size() - 2] + " and " +
                   r.files.back(),
               false);
   } catch (const std::exception& e) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     m_ctx.say(e.what(), true);
   }
 }

@@ -129,7 +129,7 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     BackgroundLoad loading(job.model, loadOptions, settings, nullptr);
     auto start = Clock::now();
     HeadlessContext context;
-    TiledRender tiles(settings, job.tilePixels);  // binds the first tile's target
+    TiledRender tiles(settings, job.tilePixels);  // makes the first tile's target
     const TileGrid& grid = tiles.grid();
     ms["context"] = msSince(start);
     RendererOptions options;
@@ -141,7 +141,7 @@ int renderJob(const Job& job, Settings settings, Clock::time_point processStart)
     std::vector<ShadingNeeds> needs;  // none for a built-in or a file that fails before it is parsed
     loading.waitForShadingNeeds(needs);
     start = Clock::now();
-    renderer.prepare(settings, needs, grid.tileWidth, grid.tileHeight);
+    renderer.prepare(settings, needs, tiles.tileTarget());
     ms["shaders"] = msSince(start);
     start = Clock::now();
     if (loading.wait() != BackgroundLoad::State::Done) return fail(loading.error(), 1);

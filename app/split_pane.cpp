@@ -9,6 +9,7 @@
 #include "editor_window.hpp"
 #include "gl.hpp"
 #include "legends.hpp"
+#include "render_target.hpp"
 #include "ui_map.hpp"
 
 namespace lightlab {
@@ -29,13 +30,12 @@ bool SplitPane::takesEvent(const InputEvent& e) {
 
 bool SplitPane::draw(Renderer& a, const Settings& s, glm::ivec2 size, int maxSamples) {
   const glm::ivec2 window = m_ctx.window.framebufferSize();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(0, 0, window.x, window.y);
+  RenderTarget::window(window.x, window.y).bind();
   glClearColor(0.09f, 0.09f, 0.11f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   SplitRenderer& r = sides();
   const SplitRenderer::Counts before = r.counts();
-  r.draw(a, m_state, s, size.x, size.y, maxSamples);
+  r.draw(a, m_state, s, RenderTarget::window(size.x, size.y), maxSamples);
   // The legend was laid out before this draw: one more (UI-only) frame shows the new statistics.
   if (r.counts().heatMaps != before.heatMaps) m_ctx.window.requestFrames(1);
   return r.counts().aRenders + r.counts().bRenders != before.aRenders + before.bRenders;

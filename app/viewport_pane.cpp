@@ -16,6 +16,7 @@
 #include "offscreen.hpp"
 #include "png_io.hpp"
 #include "probe_panel.hpp"
+#include "render_target.hpp"
 #include "split_pane.hpp"
 #include "ui_map.hpp"
 
@@ -28,7 +29,6 @@ ViewportPane::ViewportPane(EditorContext& context) : m_ctx(context) {
   m_glRenderer = Renderer::glRendererName();
   m_maxShotSize = OffscreenTarget::maxSize();
   glGetIntegerv(GL_MAX_SAMPLES, &m_maxSamples);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 RenderCounters ViewportPane::renderCounters() const {
@@ -56,15 +56,15 @@ void ViewportPane::onLoad(LoadNews& news) {
       // The stand-in's picture is thrown away: one pixel holds it (GL clips the viewport to it), while
       // the renderer's own targets are made at the viewport's size.
       OffscreenTarget scratch(1, 1, 0);
-      scratch.bind();
+      const RenderTarget stretched{scratch.renderTarget().framebuffer, size.x, size.y};
+      const gl::ScopedTarget bound(stretched, windowTarget());
       if (!m_nextRenderer) m_nextRenderer = std::make_unique<Renderer>();
       m_nextRenderer->drawNextDirect();  // as the adopted scene will ask
-      m_nextRenderer->prepare(m_ctx.doc.toDraw(), news.needs, size.x, size.y);
+      m_nextRenderer->prepare(m_ctx.doc.toDraw(), news.needs, stretched);
     } catch (const std::exception& e) {
       m_nextRenderer.reset();  // the first draw builds them instead
       std::cerr << "lightlab: warning: shaders not prepared: " << e.what() << "\n";
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   if (news.adopted) m_streams = std::move(news.streams);
   syncScene();
@@ -326,11 +326,10 @@ void ViewportPane::takeScreenshot(SplitPane& split) {
       pixels = split.screenshot(*m_renderer, s, m_maxSamples);  // the split view as shown
     } else {
       OffscreenTarget target(s.output.width, s.output.height, s.output.msaa);
-      target.bind();
-      m_renderer->draw(s, target.width(), target.height());
+      const gl::ScopedTarget bound(target.renderTarget(), windowTarget());
+      m_renderer->draw(s, target.renderTarget());
       pixels = target.readRgba();
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (s.output.background.a < 1.0f) unpremultiplyAlpha(pixels);
     if (m_shot.annotated) annotateShot(pixels, s.output.width, s.output.height, s);
     writePng(path.string(), s.output.width, s.output.height, pixels, settingsToJson(s),
@@ -340,9 +339,13 @@ void ViewportPane::takeScreenshot(SplitPane& split) {
                   std::to_string(s.output.height) + ")",
               false);
   } catch (const std::exception& e) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     m_ctx.say(e.what(), true);
   }
+}
+
+RenderTarget ViewportPane::windowTarget() const {
+  const glm::ivec2 window = m_ctx.window.framebufferSize();
+  return RenderTarget::window(window.x, window.y);
 }
 
 }  // namespace lightlab

@@ -13,6 +13,7 @@
 #include "probe.hpp"
 #include "probe_locator.hpp"
 #include "probe_pins.hpp"
+#include "render_target.hpp"
 #include "renderer.hpp"
 #include "viewport_view.hpp"
 
@@ -62,6 +63,8 @@ class ViewportPane {
  private:
   ProbeSample probeAt(const SurfaceHit& hit);
   void reportFallbackNormals(std::size_t count);
+  /// The window's framebuffer, which a draw elsewhere binds again when it ends.
+  RenderTarget windowTarget() const;
   void annotateShot(std::vector<std::uint8_t>& pixels, int width, int height, const Settings& settings);
 
   /// What the probe last cast for, so the light alone only re-evaluates the shading.

@@ -23,8 +23,8 @@ class ErrorMapView {
   ErrorMapView& operator=(const ErrorMapView&) = delete;
 
   /// Brings the picture up to date for `scene` (the document's `generation` of it, which the meshes are
-  /// keyed on) as `renderer` shades it under `settings`, seen by `camera` at size pixels. Leaves
-  /// framebuffer 0 bound.
+  /// keyed on) as `renderer` shades it under `settings`, seen by `camera` at size pixels. Leaves the
+  /// window bound, at viewport (0, 0, size).
   void update(const Scene& scene, std::uint64_t generation, Renderer& renderer, const Settings& settings,
               const CameraMatrices& camera, glm::ivec2 size);
   unsigned texture() const;  ///< RGBA8, rows bottom-up as GL stores them

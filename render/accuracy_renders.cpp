@@ -17,13 +17,11 @@
 namespace lightlab::accuracy_detail {
 namespace {
 
-// Everything the measurement changes, put back on destruction (also when a measurement throws).
+// The state the renderer changes, apart from the target (which measureAccuracy binds again), put
+// back on destruction (also when a measurement throws).
 class GlStateGuard {
  public:
   GlStateGuard() {
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_draw);
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &m_read);
-    glGetIntegerv(GL_VIEWPORT, m_viewport);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, m_clear);
     glGetIntegerv(GL_CURRENT_PROGRAM, &m_program);
     glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &m_vao);
@@ -32,9 +30,6 @@ class GlStateGuard {
     m_cull = glIsEnabled(GL_CULL_FACE);
   }
   ~GlStateGuard() {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(m_draw));
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(m_read));
-    glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
     glClearColor(m_clear[0], m_clear[1], m_clear[2], m_clear[3]);
     glUseProgram(GLuint(m_program));
     glBindVertexArray(GLuint(m_vao));
@@ -46,16 +41,18 @@ class GlStateGuard {
   GlStateGuard& operator=(const GlStateGuard&) = delete;
 
  private:
-  GLint m_draw = 0, m_read = 0, m_viewport[4] = {0, 0, 0, 0}, m_program = 0, m_vao = 0, m_pack = 4;
+  GLint m_program = 0, m_vao = 0, m_pack = 4;
   GLfloat m_clear[4] = {0, 0, 0, 0};
   GLboolean m_depthTest = GL_FALSE, m_cull = GL_FALSE;
 };
 
 // ---- renders --------------------------------------------------------------------------------------
 
-// Reads the bound single-sample framebuffer's depth: 1 where something was drawn, rows top to bottom.
-Mask coverageMask(int w, int h) {
+// Reads a single-sample target's depth: 1 where something was drawn, rows top to bottom.
+Mask coverageMask(const OffscreenTarget& target) {
+  const int w = target.width(), h = target.height();
   std::vector<float> depth(std::size_t(w) * h);
+  target.bind();
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   Mask mask(depth.size());
@@ -65,8 +62,9 @@ Mask coverageMask(int w, int h) {
   return mask;
 }
 
-// Samples the bound draw framebuffer really has: drivers round requests (llvmpipe has only 4x).
-int boundSamples() {
+// Samples a target really has: drivers round requests (llvmpipe has only 4x).
+int samplesOf(const OffscreenTarget& target) {
+  target.bind();
   GLint s = 0;
   glGetIntegerv(GL_SAMPLES, &s);
   return s;
@@ -79,8 +77,7 @@ Pixels referenceRender(Renderer& renderer, const Settings& s, int w, int h, std:
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   if (maxSamples >= 16) {
     OffscreenTarget target(w, h, 16);
-    target.bind();
-    renderer.draw(s, w, h);
+    renderer.draw(s, target.renderTarget());
     what = "16x MSAA";
     return target.readRgba();
   }
@@ -90,9 +87,8 @@ Pixels referenceRender(Renderer& renderer, const Settings& s, int w, int h, std:
   const int limit = OffscreenTarget::maxSize();
   while (f > 1 && (w * f > limit || h * f > limit)) --f;
   OffscreenTarget target(w * f, h * f, perPixel);
-  target.bind();
-  renderer.draw(s, target.width(), target.height());
-  const int actual = std::max(1, boundSamples());
+  renderer.draw(s, target.renderTarget());
+  const int actual = std::max(1, samplesOf(target));
   const Pixels big = target.readRgba();
   what = std::to_string(f) + "x" + std::to_string(f) + " supersampled " + std::to_string(actual) +
          "x MSAA (" + std::to_string(f * f * actual) + " samples a pixel)";
@@ -133,8 +129,8 @@ std::vector<Frame> framesToTime(const Settings& base, const AccuracyOptions& opt
   int currentActual = 0;
   for (int samples : choices) {
     auto target = std::make_unique<OffscreenTarget>(w, h, samples);
-    target->bind();
-    const int actual = boundSamples() <= 1 ? 0 : boundSamples();
+    const int samplesRun = samplesOf(*target);
+    const int actual = samplesRun <= 1 ? 0 : samplesRun;
     if (samples == current) currentActual = actual;
     auto same =
         std::find_if(frames.begin(), frames.end(), [&](const Frame& f) { return f.actual == actual; });
@@ -198,18 +194,16 @@ void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
   const std::vector<Timing> times = timeAlternating(
       frames.size(),
       [&](std::size_t i) {
-        frames[i].target->bind();
-        renderer.draw(frames[i].settings, w, h);
+        renderer.draw(frames[i].settings, frames[i].target->renderTarget());
         frames[i].pixels = frames[i].target->readRgba();  // the resolve and the readback, for every row
       },
       options.frames, options.budgetMs, progress);
 
   OffscreenTarget single(w, h, 0);
-  single.bind();
   Settings plain = base;
   plain.output.msaa = 0;
-  renderer.draw(plain, w, h);
-  const Mask covered = coverageMask(w, h);
+  renderer.draw(plain, single.renderTarget());
+  const Mask covered = coverageMask(single);
   const Mask edges = edgeMask(covered, w, h, 1);
   std::string what;
   Settings ref = base;

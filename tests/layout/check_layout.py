@@ -3,6 +3,9 @@
   - render/ includes nothing of editor/, ui/ or app/, nor GLFW or ImGui;
   - editor/ includes nothing of ui/ or app/, nor GLFW or ImGui;
   - ui/ includes nothing of app/ and makes no GL call;
+  - no product source (render/, editor/, ui/, app/) reads a framebuffer binding or the viewport back
+    from GL (glGet*v of GL_*FRAMEBUFFER_BINDING or GL_VIEWPORT): targets are passed explicitly and
+    gl::ScopedTarget binds the previous one it is given; tests/ may read them to check that;
   - no include cycle among the project's own headers;
   - app/ files at most 400 lines: the programs hold only what a program itself does;
   - no class or struct with more than 25 data members (counted as the m_ names declared in its body);
@@ -25,6 +28,8 @@ CLASS_START = re.compile(r'^\s*(?:class|struct)\s+(\w+)[^;()]*\{\s*$')
 MEMBER_NAME = re.compile(r'\bm_\w+(?=\s*(?:[;={\[,]|$))')
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 GL_CALL = re.compile(r'\bgl[A-Z]\w*\s*\(')
+BINDING_READ = re.compile(r'\bglGet(?:Integer|Integer64|Float|Double|Boolean)(?:i_)?v\s*\(\s*'
+                          r'(GL_\w*FRAMEBUFFER_BINDING|GL_VIEWPORT)\b')
 FUNC_START = re.compile(r'^[A-Za-z_][\w:<>,\s\*&~]*\([^;]*$')
 
 
@@ -123,6 +128,14 @@ def main():
         for n, line in enumerate(strip_comments(text).splitlines(), 1):
             if GL_CALL.search(line):
                 problems.append("%s:%d makes a GL call: %s" % (p.relative_to(root), n, line.strip()))
+
+    for p in sources(root, ["render", "editor", "ui", "app"]):
+        checks += 1
+        text = strip_comments(p.read_text())
+        for m in BINDING_READ.finditer(text):
+            problems.append("%s:%d reads %s back from GL (pass the target explicitly; a "
+                            "gl::ScopedTarget binds the previous one it is given)" %
+                            (p.relative_to(root), text.count("\n", 0, m.start()) + 1, m.group(1)))
 
     # Include cycles among the project's headers, resolved by path relative to the including file or to
     # one of the module folders.
