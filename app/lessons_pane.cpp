@@ -129,7 +129,6 @@ void LessonsPane::exportSweep() {
     TiledRender tiles(s);
     const glm::ivec2 window = m_ctx.window.framebufferSize();
     const gl::ScopedTarget bound(tiles.tileTarget(), RenderTarget::window(window.x, window.y));
-    m_viewport.invalidate();  // the sweep's draws replace the renderer's cached targets
     const SweepResult r = renderSweep(m_viewport.renderer(), s, tiles,
                                       {m_sweep.fromDeg, m_sweep.toDeg, m_sweep.exportFrames}, out);
     std::cout << "lightlab: wrote " << r.files.size() - 1 << " frames and " << r.files.back() << "\n"

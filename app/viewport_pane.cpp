@@ -82,7 +82,6 @@ void ViewportPane::syncScene() {
   m_renderer->setScene(m_ctx.doc.scene(), std::move(m_streams));
   m_streams = {};
   m_renderer->drawNextDirect();
-  m_view.invalidate();
   m_hit = {};
   m_probe = {};
   m_pins.clear();  // they were points of the old scene
@@ -125,8 +124,7 @@ void ViewportPane::draw(SplitPane& split) {
   try {
     if (split.active() && m_ctx.doc.scene()) {
       // Both sides draw through the renderers into the split view's own targets, replacing the cached
-      // targets the single view's image was drawn with.
-      m_view.invalidate();
+      // targets the single view's image was drawn with (the view notices by itself).
       m_sceneDrawn = split.draw(*m_renderer, s, size, m_maxSamples);
       if (m_sceneDrawn) ++m_counters.sceneDraws;
       return;
@@ -173,7 +171,7 @@ SurfaceHit ViewportPane::pickAt(glm::vec2 mouse, bool needTriangle) {
   const glm::vec2 local = mouse - rect.origin;
   const Ray ray = pixelRay(cam.view, cam.proj, local + glm::vec2(0.5f), rect.size);
   // The image answers only for the camera it was drawn with; a drag earlier in this frame moved it.
-  if (m_view.current(m_ctx.doc.toDraw())) {
+  if (m_view.current(*m_renderer, m_ctx.doc.toDraw())) {
     const glm::vec2 scale = m_ctx.window.pixelScale();
     const ViewportSample sample = m_view.sample(*m_renderer, glm::ivec2(glm::floor(local * scale)));
     if (sample.kind == ViewportSample::Background) return {};
@@ -320,7 +318,6 @@ void ViewportPane::takeScreenshot(SplitPane& split) {
     } else {
       path = m_shot.path;
     }
-    m_view.invalidate();  // the draw below replaces the renderer's cached targets
     std::vector<std::uint8_t> pixels;
     if (split.active()) {
       pixels = split.screenshot(*m_renderer, s, m_maxSamples);  // the split view as shown

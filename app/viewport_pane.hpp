@@ -49,8 +49,6 @@ class ViewportPane {
   bool sceneDrawn() const { return m_sceneDrawn; }
   /// After the frame is shown: counts it, and times the first picture of a new scene.
   void afterPresent();
-  /// The image the viewport shows is out of date (a draw through the renderer replaced its targets).
-  void invalidate() { m_view.invalidate(); }
 
   // The ImGui parts: the gizmo and the probe's marks over the picture (the drag's label in azimuth near
   // the panel's `azimuthHintDeg` at the poles), the probe window.

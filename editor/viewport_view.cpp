@@ -28,7 +28,7 @@ void ViewportView::ensureTargets(glm::ivec2 size, int samples) {
 
 bool ViewportView::update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples,
                           std::uint64_t generation) {
-  if (m_valid && size == m_size && samples == m_samples && generation == m_generation && settings == m_drawn)
+  if (size == m_size && samples == m_samples && generation == m_generation && current(renderer, settings))
     return false;
   m_valid = false;
   ensureTargets(size, samples);
@@ -44,6 +44,7 @@ bool ViewportView::update(Renderer& renderer, const Settings& settings, glm::ive
   m_size = size;
   m_samples = samples;
   m_generation = generation;
+  m_rendererFrames = renderer.stats().counters.frames;
   m_valid = true;
   return true;
 }

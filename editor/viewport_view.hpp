@@ -35,9 +35,13 @@ class ViewportView {
   /// leaves the window bound at viewport (0, 0, size).
   bool update(Renderer& renderer, const Settings& settings, glm::ivec2 size, int samples,
               std::uint64_t generation);
-  /// The image shows `settings` (the camera included) as it stands.
-  bool current(const Settings& settings) const { return m_valid && settings == m_drawn; }
-  /// The next update redraws (another draw through the renderer replaced its cached targets).
+  /// The image shows `settings` (the camera included) as it stands, and `renderer`'s cached targets are
+  /// still the ones its draw left: no other draw through the renderer (a screenshot, a sweep, the split
+  /// view) has replaced them since, which update() notices by itself too.
+  bool current(const Renderer& renderer, const Settings& settings) const {
+    return m_valid && settings == m_drawn && renderer.stats().counters.frames == m_rendererFrames;
+  }
+  /// The next update redraws (the picture was drawn straight and the relight targets are still to make).
   void invalidate() { m_valid = false; }
   /// Clears the window's framebuffer (`windowSize` pixels) and copies the last image to its bottom left.
   void present(glm::ivec2 windowSize) const;
@@ -59,6 +63,7 @@ class ViewportView {
   glm::ivec2 m_size{0};
   int m_samples = -1;
   std::uint64_t m_generation = 0;
+  std::uint64_t m_rendererFrames = 0;  ///< the renderer's draw count after this view's own draw
 };
 
 }  // namespace lightlab

@@ -53,13 +53,21 @@ TEST(ViewportView, RedrawsOnlyWhenThePictureWouldChange) {
   EXPECT_TRUE(view.update(renderer, s, {kW, kH}, 0, 1));  // the camera
   EXPECT_FALSE(view.update(renderer, s, {kW, kH}, 0, 1));
   EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 1));  // the size
-  EXPECT_TRUE(view.current(s));
+  EXPECT_TRUE(view.current(renderer, s));
   const Scene other = upperQuad();
   renderer.setScene(&other);
   EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));  // the scene: its generation
+  EXPECT_FALSE(view.update(renderer, s, {kW + 2, kH}, 0, 2));
   view.invalidate();
-  EXPECT_FALSE(view.current(s));
-  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));  // another draw replaced the targets
+  EXPECT_FALSE(view.current(renderer, s));
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));  // asked to redraw
+  // A draw elsewhere through the same renderer (a screenshot) replaces the cached targets the image's
+  // probe reads: the view sees it without being told.
+  OffscreenTarget shot(32, 24, 0);
+  renderer.draw(s, shot.renderTarget());
+  EXPECT_FALSE(view.current(renderer, s));
+  EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));
+  EXPECT_TRUE(view.current(renderer, s));
   s.arrows.show = true;
   EXPECT_TRUE(view.update(renderer, s, {kW + 2, kH}, 0, 2));  // an overlay
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
