@@ -142,13 +142,15 @@ def main():
     folders = ["render", "editor", "ui", "app", "headless", "tests"]
     all_files = list(sources(root, folders))
     by_path = {p.resolve(): p for p in all_files}
+    # render/'s headers are included by their bare names from each stage's folder.
+    render_stages = sorted(d for d in (root / "render").iterdir() if d.is_dir())
     graph = {}
     for p in all_files:
         deps = []
         for kind, inc in INCLUDE.findall(p.read_text()):
             if kind != '"':
                 continue
-            for base in [p.parent] + [root / f for f in folders]:
+            for base in [p.parent] + [root / f for f in folders] + render_stages:
                 cand = (base / inc).resolve()
                 if cand in by_path:
                     deps.append(cand)
