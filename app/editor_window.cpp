@@ -1,6 +1,6 @@
 #include "editor_window.hpp"
 
-// GLFW must not pull in its own GL header: render/gl.hpp provides the core-profile prototypes.
+// GLFW must not pull in its own GL header: render/gl/gl.hpp provides the core-profile prototypes.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>

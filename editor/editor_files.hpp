@@ -1,6 +1,6 @@
 #pragma once
 // The editor's file conventions: screenshot names, the recent-files list, the per-user config folder.
-// (Model names and sizes, shared with lightlab-render, are in render/scene_source.hpp.)
+// (Model names and sizes, shared with lightlab-render, are in render/scene/scene_source.hpp.)
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// The light a model opens with (render/default_light.hpp) and the file light it can come from
+// The light a model opens with (render/scene/default_light.hpp) and the file light it can come from
 // (KHR_lights_punctual, read by the loader): the seed's pyramid keeps its light, a face-on model gets a
 // key light that lights its front, a file's light wins, and a malformed light is a warning.
 #include "default_light.hpp"

@@ -1,4 +1,4 @@
-// The executables' operator new puts big blocks on transparent huge pages (render/huge_pages.cpp).
+// The executables' operator new puts big blocks on transparent huge pages (render/base/huge_pages.cpp).
 // Checked from the kernel's side: /proc/self/smaps counts the huge pages backing the block's mapping.
 #include <gtest/gtest.h>
 
