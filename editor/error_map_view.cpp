@@ -66,7 +66,7 @@ void ErrorMapView::buildMeshes(const Scene& scene, Renderer& renderer, const Nor
     const Mesh& mesh = scene.meshes[m];
     const ShadedMesh& shaded = renderer.shadedMesh(int(m), normals);
     Gl::MeshGl g;
-    g.disagreement = mesh.normals.size() != mesh.positions.size();
+    g.disagreement = !mesh.hasNormals();
     const std::vector<float> dis =
         g.disagreement ? weightingDisagreement(mesh, normals.weld) : std::vector<float>{};
     std::vector<Corner> corners;

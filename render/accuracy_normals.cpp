@@ -28,10 +28,6 @@ std::size_t rowOf(Weighting w) {
   return std::size_t(std::find(std::begin(kWeightings), std::end(kWeightings), w) - std::begin(kWeightings));
 }
 
-bool hasOwnNormals(const Mesh& m) {
-  return !m.normals.empty() && m.normals.size() == m.positions.size();
-}
-
 // Per used vertex of every mesh, the angle between `a`'s normal and `b`'s (b = nullptr: the NORMAL).
 std::vector<double> anglesOver(const Scene& scene, const std::vector<ShadedMesh>& a,
                                const std::vector<ShadedMesh>* b) {
@@ -39,7 +35,7 @@ std::vector<double> anglesOver(const Scene& scene, const std::vector<ShadedMesh>
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const Mesh& mesh = scene.meshes[m];
     if (a[m].vertices.size() != mesh.positions.size()) continue;
-    if (b ? (*b)[m].vertices.size() != mesh.positions.size() : !hasOwnNormals(mesh)) continue;
+    if (b ? (*b)[m].vertices.size() != mesh.positions.size() : !mesh.hasNormals()) continue;
     const std::vector<bool> used = usedVertices(mesh);
     for (std::size_t v = 0; v < used.size(); ++v) {
       const glm::vec3 ref = b ? (*b)[m].vertices[v].m_normal : mesh.normals[v];
@@ -67,11 +63,12 @@ std::vector<double> farthest(const Scene& scene, const std::vector<std::vector<S
 
 void measureNormals(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
                     Progress& progress, AccuracyReport& report) {
-  const bool inUse = settings.normals.mode == NormalMode::Vertex ||
-                     (settings.normals.mode == NormalMode::File &&
-                      std::any_of(scene.meshes.begin(), scene.meshes.end(),
-                                  [](const Mesh& m) { return !hasOwnNormals(m); }));
-  const bool anyOwn = std::any_of(scene.meshes.begin(), scene.meshes.end(), hasOwnNormals);
+  const bool inUse =
+      settings.normals.mode == NormalMode::Vertex ||
+      (settings.normals.mode == NormalMode::File &&
+       std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return !m.hasNormals(); }));
+  const bool anyOwn =
+      std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasNormals(); });
   using Measure = AccuracyOptionReport::Measure;
   const Measure measure = !anyOwn                  ? Measure::Disagreement
                           : hasExactNormals(scene) ? Measure::Error
@@ -152,7 +149,7 @@ namespace lightlab {
 bool hasExactNormals(const Scene& scene) {
   if (!surfaceForSource(scene.source)) return false;
   return std::all_of(scene.meshes.begin(), scene.meshes.end(),
-                     [](const Mesh& m) { return m.normals.size() == m.positions.size(); });
+                     [](const Mesh& m) { return m.hasNormals(); });
 }
 
 std::vector<float> weightingDisagreementDeg(const Mesh& mesh, bool weld) {
@@ -174,7 +171,7 @@ std::vector<float> weightingDisagreementDeg(const Mesh& mesh, bool weld) {
 }
 
 std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals) {
-  if (!accuracy_detail::hasOwnNormals(mesh)) return {};
+  if (!mesh.hasNormals()) return {};
   const ShadedMesh s = buildShadedMesh(mesh, accuracy_detail::comparable(normals.weighting, normals.weld));
   std::vector<float> out(mesh.positions.size(), 0.0f);
   const std::vector<bool> used = accuracy_detail::usedVertices(mesh);

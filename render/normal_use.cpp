@@ -3,7 +3,7 @@
 namespace lightlab::detail {
 
 NormalSettings effectiveNormalSettings(const Mesh& mesh, NormalSettings s) {
-  if (s.mode == NormalMode::File && mesh.normals.empty()) s.mode = NormalMode::Vertex;
+  if (s.mode == NormalMode::File && !mesh.hasNormals()) s.mode = NormalMode::Vertex;
   if (s.mode == NormalMode::File || s.mode == NormalMode::Face) {
     s.weighting = Weighting::Uniform;
     s.weld = false;

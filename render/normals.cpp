@@ -246,7 +246,7 @@ std::vector<glm::vec3> weldedVertexNormals(const std::vector<glm::vec3>& positio
 ShadedMesh buildShadedMesh(const Mesh& mesh, const NormalSettings& settings) {
   ShadedMesh out;
   NormalMode mode = settings.mode;
-  if (mode == NormalMode::File && mesh.normals.size() != mesh.positions.size()) mode = NormalMode::Vertex;
+  if (mode == NormalMode::File && !mesh.hasNormals()) mode = NormalMode::Vertex;
   out.mode = mode;
   if (mode == NormalMode::File) {
     normals_detail::fileStreams(mesh, settings.weighting, out);

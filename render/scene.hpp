@@ -54,6 +54,9 @@ struct Mesh {
   std::vector<std::uint32_t> indices;
   int material = -1;  ///< index into Scene::materials, -1 for the default white material
   std::size_t triangleCount() const { return indices.size() / 3; }
+  /// Whether the mesh has normals of its own (the file's NORMAL, a built-in's analytic ones): one per
+  /// position. Without them File mode smooths instead, and there is nothing to compare smoothing with.
+  bool hasNormals() const { return !normals.empty() && normals.size() == positions.size(); }
 };
 
 /// A mesh placed in the world by its node's matrix.

@@ -17,6 +17,20 @@ TEST(Bounds, EmptyUntilExtended) {
   EXPECT_FLOAT_EQ(b.radius(), 0.5f * std::sqrt(8.0f));
 }
 
+// One normal per position, or none: an empty mesh has none, and a count that does not match is none
+// (the mesh smooths instead of reading past its normals).
+TEST(Mesh, HasNormalsOnlyWithOnePerPosition) {
+  Mesh m;
+  EXPECT_FALSE(m.hasNormals());
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.indices = {0, 1, 2};
+  EXPECT_FALSE(m.hasNormals());
+  m.normals = {{0, 0, 1}, {0, 0, 1}};
+  EXPECT_FALSE(m.hasNormals());
+  m.normals.emplace_back(0, 0, 1);
+  EXPECT_TRUE(m.hasNormals());
+}
+
 TEST(Bounds, WorldBoundsHoldTheTightSphere) {
   // Points of the unit sphere, the six axis points among them so the box is exactly [-1, 1]^3, placed at
   // (5, 0, 0) and scaled by 2: the tight radius is 2, where the box's half diagonal would be 2 sqrt 3.
