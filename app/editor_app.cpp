@@ -197,7 +197,7 @@ glm::ivec2 Editor::viewportPixels() const {
 // the last image, and ImGui draws over it.
 void Editor::drawViewport() {
   const glm::ivec2 size = viewportPixels();
-  const int samples = m_settings.output.msaa <= 1 ? 0 : std::min(m_settings.output.msaa, m_maxSamples);
+  const int samples = outputSamples(m_settings.output, m_maxSamples);
   m_sceneDrawn = false;
   if (!m_split.active()) m_splitRenderer.reset();
   try {

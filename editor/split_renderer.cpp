@@ -15,7 +15,7 @@ GLuint boundDrawFramebuffer() {
 }
 
 int samplesFor(const Settings& s, int maxSamples) {
-  return s.output.msaa <= 1 ? 0 : std::min(s.output.msaa, maxSamples);
+  return outputSamples(s.output, maxSamples);
 }
 
 // Renders `s` at width x height with `r` into fresh targets and reads it back, top-down RGBA8.
@@ -61,7 +61,7 @@ bool SplitRenderer::renderSide(Renderer& r, Side& side, const Settings& s, int w
     side.target.reset();
     side.resolved.reset();
     side.target = std::make_unique<OffscreenTarget>(width, height, samples);
-    if (samples > 1) side.resolved = std::make_unique<OffscreenTarget>(width, height, 0);
+    if (multisampled(samples)) side.resolved = std::make_unique<OffscreenTarget>(width, height, 0);
   }
   side.target->bind();
   r.draw(s, width, height);

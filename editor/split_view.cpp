@@ -63,7 +63,7 @@ SplitPair splitPair(const Settings& current, SplitDifference difference) {
       break;
     case SplitDifference::Msaa:
       p.b = p.a;
-      p.b.output.msaa = p.a.output.msaa > 1 ? 0 : 4;
+      p.b.output.msaa = multisampled(p.a.output) ? 0 : 4;
       break;
   }
   auto describe = [difference](const Settings& s) -> std::string {
@@ -77,7 +77,7 @@ SplitPair splitPair(const Settings& current, SplitDifference difference) {
       case SplitDifference::NormalMatrix:
         return toString(s.normalMatrix);
       case SplitDifference::Msaa:
-        return s.output.msaa > 1 ? std::to_string(s.output.msaa) + "x MSAA" : "no MSAA";
+        return multisampled(s.output) ? std::to_string(outputSamples(s.output)) + "x MSAA" : "no MSAA";
     }
     return "";
   };

@@ -11,7 +11,7 @@ void ViewportView::ensureTargets(glm::ivec2 size, int samples) {
     m_image.reset();
     m_image = std::make_unique<OffscreenTarget>(size.x, size.y, 0);
   }
-  if (samples <= 1) {
+  if (!multisampled(samples)) {
     m_msaa.reset();
     m_msaaError.clear();
   } else if (!m_msaa || m_msaa->width() != size.x || m_msaa->height() != size.y ||

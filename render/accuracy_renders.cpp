@@ -125,7 +125,7 @@ struct Frame {
 // current shading; then the other shading at the current MSAA. No two share their settings.
 std::vector<Frame> framesToTime(const Settings& base, const AccuracyOptions& options, int w, int h) {
   std::vector<int> choices = options.msaaChoices;
-  const int current = base.output.msaa <= 1 ? 0 : base.output.msaa;
+  const int current = outputSamples(base.output);
   if (std::find(choices.begin(), choices.end(), current) == choices.end()) choices.push_back(current);
   std::sort(choices.begin(), choices.end());
   std::vector<Frame> frames;
@@ -183,8 +183,8 @@ AccuracyChoice choiceOf(const Frame& f, const Settings& base, const Timing& t) {
   c.name = f.name;
   c.note = f.note;
   c.settings = f.settings;
-  c.current = f.option == AccuracyOption::Msaa &&
-              std::max(1, f.settings.output.msaa) == std::max(1, base.output.msaa);
+  c.current =
+      f.option == AccuracyOption::Msaa && outputSamples(f.settings.output) == outputSamples(base.output);
   c.costMs = t.median;
   c.costMinMs = t.min;
   c.costMaxMs = t.max;
@@ -223,8 +223,7 @@ void measureFrames(Renderer& renderer, const Scene& scene, const Settings& base,
   }
   const Pixels* currentPixels = nullptr;
   for (const Frame& f : frames)
-    if (f.option == AccuracyOption::Msaa &&
-        f.settings.output.msaa == (base.output.msaa <= 1 ? 0 : base.output.msaa))
+    if (f.option == AccuracyOption::Msaa && f.settings.output.msaa == outputSamples(base.output))
       currentPixels = &f.pixels;
   if (!currentPixels) currentPixels = &frames.front().pixels;
 

@@ -6,13 +6,14 @@
 #include <string>
 
 #include "error.hpp"
+#include "samples.hpp"
 
 namespace lightlab {
 namespace {
 
 void allocate(const gl::Renderbuffer& rb, int samples, GLenum format, int w, int h) {
   glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
-  if (samples > 1)
+  if (multisampled(samples))
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
   else
     glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
@@ -44,7 +45,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
                                  " (this GL's GL_MAX_RENDERBUFFER_SIZE)");
   GLint maxSamples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-  m_samples = samples <= 1 ? 0 : std::min(samples, int(maxSamples));
+  m_samples = effectiveSamples(samples, int(maxSamples));
 
   allocate(m_color, m_samples, GL_RGBA8, width, height);
   allocate(m_depth, m_samples, GL_DEPTH_COMPONENT24, width, height);
@@ -52,7 +53,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_color.id());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_depth.id());
   checkComplete("render");
-  if (m_samples > 1) {  // glReadPixels cannot read a multisampled buffer: resolve into this one
+  if (multisampled(m_samples)) {  // glReadPixels cannot read a multisampled buffer: resolve into this one
     allocate(m_resolveColor, 0, GL_RGBA8, width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, m_resolveFbo.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_resolveColor.id());
@@ -66,7 +67,7 @@ void OffscreenTarget::bind() const {
 }
 
 GLuint OffscreenTarget::resolve() const {
-  if (m_samples <= 1) return m_fbo.id();
+  if (!multisampled(m_samples)) return m_fbo.id();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_fbo.id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolveFbo.id());
   glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -200,7 +200,8 @@ void Renderer::draw(const Settings& settings, int width, int height, const Frame
   // reproduce; multisampled targets would need a per-sample pass: both draw in full (see README).
   GLint samples = 0;
   glGetIntegerv(GL_SAMPLES, &samples);
-  const bool relightable = m_options.relight && settings.shading == Shading::Fragment && samples <= 1;
+  const bool relightable =
+      m_options.relight && settings.shading == Shading::Fragment && !multisampled(samples);
   const bool relit = relightable && !m_directNext;
   m_targetsPending = relightable && m_directNext;
   m_directNext = false;

@@ -6,6 +6,7 @@
 
 #include "load_budget.hpp"
 #include "normal_settings.hpp"
+#include "samples.hpp"
 
 namespace lightlab {
 
@@ -68,6 +69,16 @@ struct OutputSettings {
            srgb == o.srgb && pngCompression == o.pngCompression;
   }
 };
+
+/// The output's sample count: 0 when it does not multisample (msaa 0 or 1), otherwise msaa, at most
+/// `maxSamples` (samples.hpp).
+inline int outputSamples(const OutputSettings& output, int maxSamples = 1 << 30) {
+  return effectiveSamples(output.msaa, maxSamples);
+}
+/// Whether the output multisamples (msaa 2 or more).
+inline bool multisampled(const OutputSettings& output) {
+  return outputSamples(output) != 0;
+}
 
 /// Everything that decides a picture. The app owns it, the UI edits it, the renderer reads it.
 struct Settings {

@@ -42,7 +42,7 @@ TileGrid tileGrid(int width, int height, int samples, std::size_t tilePixels, in
 }
 
 TiledRender::TiledRender(const Settings& settings, std::size_t tilePixels, int maxTileSide)
-    : m_samples(settings.output.msaa > 1 ? settings.output.msaa : 1) {
+    : m_samples(std::max(outputSamples(settings.output), 1)) {
   const int limit = OffscreenTarget::maxSize();
   m_grid = tileGrid(settings.output.width, settings.output.height, m_samples, tilePixels,
                     maxTileSide > 0 ? std::min(maxTileSide, limit) : limit);

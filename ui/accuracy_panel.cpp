@@ -79,7 +79,7 @@ bool isCurrentChoice(AccuracyOption option, const std::string& choice, const Set
     case AccuracyOption::Shading:
       return choice == toString(settings.shading);
     case AccuracyOption::Msaa:
-      return choice == std::to_string(settings.output.msaa <= 1 ? 0 : settings.output.msaa);
+      return choice == std::to_string(outputSamples(settings.output));
     case AccuracyOption::NormalMatrix:
       return choice == toString(settings.normalMatrix);
   }

@@ -357,7 +357,7 @@ bool shadingPanel(Settings& settings) {
   UiMap::item("Wireframe overlay");
   // 16 is only reachable from a settings file; it is listed when in use so the combo shows it.
   static const int samples[] = {0, 2, 4, 8, 16};
-  const int msaa = settings.output.msaa <= 1 ? 0 : settings.output.msaa;
+  const int msaa = outputSamples(settings.output);
   const int shown = msaa == 16 ? 5 : 4;
   auto name = [](int n) { return n == 0 ? std::string("off") : std::to_string(n) + "x"; };
   if (ImGui::BeginCombo("MSAA", name(msaa).c_str())) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "accuracy_panel.hpp"
 #include "ui_map.hpp"
@@ -151,7 +152,7 @@ std::string choiceLabel(AccuracyOption option, const std::string& choice) {
       if (choice == "vertex") return "lighting per corner, blended across";
       break;
     case AccuracyOption::Msaa:
-      return choice == "0" || choice == "1" ? "no edge smoothing" : "edge smoothing " + choice + "x";
+      return multisampled(std::atoi(choice.c_str())) ? "edge smoothing " + choice + "x" : "no edge smoothing";
     case AccuracyOption::NormalMatrix:
       if (choice == "inverse-transpose") return "normals bent correctly under stretching";
       if (choice == "world") return "normals stretched with the model (seed's shortcut)";
