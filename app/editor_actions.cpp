@@ -17,6 +17,7 @@
 #include "gltf_export.hpp"
 #include "gltf_loader.hpp"
 #include "png_io.hpp"
+#include "timing.hpp"
 #include "ui_map.hpp"
 
 namespace lightlab {
@@ -244,8 +245,7 @@ void Editor::loadProgressWindow() {
   const std::string stage = m_load->stage();
   ImGui::TextUnformatted(("Loading " + m_load->source()).c_str());
   // The seconds so far, so a stage that reports no fraction still shows the load is alive.
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - m_loadStart).count();
+  const double seconds = secondsSince(m_loadStart);
   char overlay[96];
   std::snprintf(overlay, sizeof overlay, "%s  %.0f%%  %.1f s", stage.c_str(), m_load->fraction() * 100.0f,
                 seconds);

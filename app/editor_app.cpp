@@ -17,6 +17,7 @@
 #include "gl.hpp"
 #include "probe_panel.hpp"
 #include "quote.hpp"
+#include "timing.hpp"
 #include "ui_map.hpp"
 #include "ui_scale.hpp"
 
@@ -87,8 +88,7 @@ void Editor::afterPresent() {
   if (!m_sceneDrawn) ++m_counters.uiOnlyFrames;
   if (m_sceneDrawn && m_timeFirstPicture) {
     m_timeFirstPicture = false;
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_loadStart).count();
+    const double ms = msSince(m_loadStart);
     const RenderStats& st = m_renderer->stats();
     char text[200];
     std::snprintf(text, sizeof text,
@@ -106,8 +106,7 @@ void Editor::afterPresent() {
                            m_sweep.playing() || m_split.drag.dragging()))
     autosave();
   UiMap::endFrame();
-  m_frameMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_frameStart).count();
+  m_frameMs = msSince(m_frameStart);
 }
 
 CameraMatrices Editor::camera() const {
@@ -415,8 +414,7 @@ void Editor::dialogs() {
 
 void Editor::messageOverlay() {
   if (m_message.empty()) return;
-  const double shown =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - m_messageShown).count();
+  const double shown = secondsSince(m_messageShown);
   const double lifetime = messageLifetime(m_messageError, m_message.size());
   if (shown >= lifetime) {
     m_message.clear();

@@ -36,16 +36,11 @@
 #include "settings_schema.hpp"
 #include "sweep.hpp"
 #include "tiled_output.hpp"
+#include "timing.hpp"
 
 namespace {
 
 using namespace lightlab;
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 // A model loading on a second thread. `needs` becomes ready as soon as the file is parsed, with what its
 // meshes need from the shader (empty for a built-in or a file that fails before that), so the main
 // thread can set GL up and build those shaders while the geometry is still validated and converted.

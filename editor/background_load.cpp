@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "timing.hpp"
+
 namespace lightlab {
 
 namespace {
@@ -107,7 +109,7 @@ void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions opti
   }
   {
     std::lock_guard<std::mutex> lock(s.mutex);
-    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    s.seconds = secondsSince(start);
   }
   // A cancel that came too late for the loader to notice still wins.
   State running = State::Running;

@@ -2,7 +2,6 @@
 // Private to lightlab_render (render/accuracy*): what the normals measurements (accuracy.cpp) and the
 // rendered ones (accuracy_renders.cpp) share.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -10,16 +9,12 @@
 
 #include "accuracy.hpp"
 #include "internal.hpp"
+#include "timing.hpp"
 
 namespace lightlab::accuracy_detail {
 
-using Clock = std::chrono::steady_clock;
 using Pixels = std::vector<std::uint8_t>;
 using Mask = std::vector<std::uint8_t>;
-
-inline double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 inline double median(std::vector<double> v) {
   if (v.empty()) return 0.0;

@@ -22,6 +22,7 @@
 #include "offscreen.hpp"
 #include "reference_surfaces.hpp"
 #include "renderer.hpp"
+#include "timing.hpp"
 
 #include "lightlab_git_describe.hpp"
 
@@ -29,7 +30,6 @@ namespace lightlab {
 namespace {
 
 namespace svg = report_svg;
-using Clock = std::chrono::steady_clock;
 constexpr Weighting kWeightings[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
 
 std::string fmt(double v, int digits = 3) {
@@ -81,7 +81,7 @@ struct Out {
   void progress(const std::string& what) {
     ++step;
     if (!options->onProgress) return;
-    const double s = std::chrono::duration<double>(Clock::now() - start).count();
+    const double s = secondsSince(start);
     options->onProgress("[" + std::to_string(step) + "/" + std::to_string(steps) + "] " + what + " (" +
                         fmt(s, 3) + " s)");
   }
@@ -441,7 +441,7 @@ std::vector<std::string> writeAccuracyReport(const std::string& dir, const Accur
   normalMatrixSection(out);
   costSection(out);
   machine.loadEnd = firstLine("/proc/loadavg", "");
-  const double seconds = std::chrono::duration<double>(Clock::now() - out.start).count();
+  const double seconds = secondsSince(out.start);
 
   std::ostringstream md;
   md << "# LightLab accuracy report\n\n"

@@ -2,7 +2,6 @@
 // The renderer's state (private to renderer*.cpp): its GPU meshes, programs, cached targets and the
 // overlays' caches, shared by renderer.cpp (the scene and its relighting) and renderer_overlays.cpp
 // (the normal arrows and the wireframe drawn over it).
-#include <chrono>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -12,14 +11,11 @@
 #include "renderer.hpp"
 #include "renderer_gpu.hpp"
 #include "shader_program.hpp"
+#include "timing.hpp"
 
 namespace lightlab {
 namespace detail {
 
-using Clock = std::chrono::steady_clock;
-inline double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 constexpr glm::vec3 kWireframeColor{0.1f, 0.8f, 1.0f};
 
 struct ArrowKey {

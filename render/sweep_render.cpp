@@ -1,14 +1,14 @@
 // The sweep's GL half, apart from sweep.cpp so the pure parts link without a GL provider.
-#include <chrono>
 
 #include "png_io.hpp"
 #include "sweep.hpp"
+#include "timing.hpp"
 
 namespace lightlab {
 
 SweepResult renderSweep(Renderer& renderer, const Settings& settings, TiledRender& tiles,
                         const SweepSpec& spec, const std::string& output) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   const std::vector<float> angles = sweepAngles(spec);
   const int w = settings.output.width, h = settings.output.height;
   ContactSheet sheet(int(angles.size()), w, h);
@@ -31,8 +31,7 @@ SweepResult renderSweep(Renderer& renderer, const Settings& settings, TiledRende
   writePng(sheetPath, sheet.layout().width, sheet.layout().height, sheet.pixels(), "",
            settings.output.pngCompression);
   result.files.push_back(sheetPath);
-  result.totalMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.totalMs = msSince(start);
   return result;
 }
 

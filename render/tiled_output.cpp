@@ -1,13 +1,13 @@
 #include "tiled_output.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <vector>
 
 #include "error.hpp"
 #include "offscreen.hpp"
 #include "png_io.hpp"
+#include "timing.hpp"
 
 namespace lightlab {
 namespace {
@@ -16,11 +16,6 @@ namespace {
 // arrows) clipped at a tile's edge would be rasterised from a new end point there and could gain or lose
 // a pixel; clipped this far out, the pixels kept are those of the unclipped line.
 constexpr int kOverlap = 8;
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 }  // namespace
 

@@ -21,13 +21,13 @@
 #include "gltf_export.hpp"
 #include "scene_source.hpp"
 #include "settings.hpp"
+#include "timing.hpp"
 
 namespace lightlab {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
 const fs::path kOut = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "load_progress";
 
@@ -142,7 +142,7 @@ TEST(LoadCancel, ALargeLoadStopsSoonAfterTheFlag) {
   const std::string path = sphereFile(1000000);
   const auto whole = Clock::now();
   loadScene(path);
-  const double wholeMs = std::chrono::duration<double, std::milli>(Clock::now() - whole).count();
+  const double wholeMs = msSince(whole);
   // From another thread, as the editor's Cancel button would: set at the start of validation.
   double bestMs = 1e9;
   for (int attempt = 0; attempt < 3; ++attempt) {
@@ -157,7 +157,7 @@ TEST(LoadCancel, ALargeLoadStopsSoonAfterTheFlag) {
       }
     };
     EXPECT_THROW(loadScene(path, options), LoadCancelled);
-    bestMs = std::min(bestMs, std::chrono::duration<double, std::milli>(Clock::now() - set).count());
+    bestMs = std::min(bestMs, msSince(set));
   }
   std::printf("1M triangles: whole load %.1f ms, stopped %.2f ms after the flag\n", wholeMs, bestMs);
   // Validation and conversion are half the load; a cancel seen only between stages waits for one.

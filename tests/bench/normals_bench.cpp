@@ -3,7 +3,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
 #include <condition_variable>
 #include <cmath>
 #include <functional>
@@ -17,6 +16,7 @@
 #include "builtin_models.hpp"
 #include "hard_mesh.hpp"
 #include "normals.hpp"
+#include "timing.hpp"
 
 namespace {
 
@@ -155,7 +155,7 @@ void BM_FaceNormals(benchmark::State& state, int triangles) {
 // Ratios measured in alternation: each iteration times the peer and ours back to back, so a change in
 // the machine's speed (shared host, other load) hits both; the counters are ratios of the summed times.
 // speed_vs_seed > 1: ours is faster than the seed's loop; speedup: one thread's time over two threads'.
-using Clock = std::chrono::steady_clock;
+using lightlab::Clock;
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
@@ -165,7 +165,7 @@ double median(std::vector<double> v) {
 double secondsOf(const std::function<void()>& f) {
   const auto t0 = Clock::now();
   f();
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+  return lightlab::secondsSince(t0);
 }
 
 void BM_RatioToSeed(benchmark::State& state, Weighting w, bool weld, int triangles) {

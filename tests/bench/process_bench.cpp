@@ -9,7 +9,6 @@
 #include <sys/wait.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "scene_source.hpp"
+#include "timing.hpp"
 
 extern char** environ;
 
@@ -35,7 +35,7 @@ Run runProcess(const std::vector<std::string>& args) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = lightlab::Clock::now();
   pid_t pid = 0;
   if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0)
     throw std::runtime_error("cannot start " + args[0]);
@@ -43,7 +43,7 @@ Run runProcess(const std::vector<std::string>& args) {
   rusage usage{};
   wait4(pid, &status, 0, &usage);
   Run r;
-  r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  r.ms = lightlab::msSince(start);
   r.peakMb = double(usage.ru_maxrss) / 1024.0;
   posix_spawn_file_actions_destroy(&actions);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error(args[0] + " failed");
@@ -114,9 +114,9 @@ void BM_LoadThreads(benchmark::State& state) {
   const auto timed = [&](unsigned threads) {
     lightlab::LoadOptions options;
     options.threads = threads;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = lightlab::Clock::now();
     benchmark::DoNotOptimize(lightlab::loadScene(model, options));
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return lightlab::msSince(start);
   };
   std::vector<double> one, two, ratio;
   for (auto _ : state) {

@@ -10,7 +10,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
@@ -25,6 +24,7 @@
 #include "offscreen.hpp"
 #include "renderer.hpp"
 #include "shader_program.hpp"
+#include "timing.hpp"
 
 namespace lightlab {
 namespace {
@@ -192,10 +192,10 @@ double median(std::vector<double> v) {
 }
 
 double timedMs(const std::function<void()>& f) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   f();
   glFinish();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return msSince(start);
 }
 
 constexpr const char* kFloorFrag = R"(
