@@ -14,6 +14,7 @@ add_library(lightlab_render STATIC
   gltf_export.cpp
   gltf_loader.cpp
   image_diff.cpp
+  light_uniforms.cpp
   gltf/accessors.cpp
   gltf/budget.cpp
   gltf/common.cpp

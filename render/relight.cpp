@@ -132,14 +132,15 @@ TargetsContent TargetsContent::after(const TargetsKey& k, const NormalSettings& 
 RelightPass::RelightPass() = default;
 RelightPass::~RelightPass() = default;
 
-ShaderProgram& RelightPass::program(const Settings& settings, bool noNormals, bool& compiled) {
+RelightPass::Program& RelightPass::program(const Settings& settings, bool noNormals, bool& compiled) {
   const bool srgb = settings.output.srgb;
   // Only the arrows and the wireframe test against depth: without them the pass neither reads the
   // depth target nor writes gl_FragDepth, which on llvmpipe costs about a quarter of the pass.
   const bool withDepth = overlaysNeedDepth(settings);
   const unsigned key =
       unsigned(settings.view) | unsigned(srgb) << 4 | unsigned(noNormals) << 5 | unsigned(withDepth) << 6;
-  std::unique_ptr<ShaderProgram>& slot = m_programs[key];
+  Program& entry = m_programs[key];
+  std::unique_ptr<ShaderProgram>& slot = entry.program;
   compiled = !slot;
   if (!slot) {
     std::string defines = "#define VIEW_MODE " + std::to_string(int(settings.view)) + "\n";
@@ -153,8 +154,9 @@ ShaderProgram& RelightPass::program(const Settings& settings, bool noNormals, bo
     glUniform1i(slot->uniform("gNormals"), 0);
     glUniform1i(slot->uniform("gSurface"), 1);
     glUniform1i(slot->uniform("gDepth"), 2);
+    entry.light = lightUniforms(*slot);
   }
-  return *slot;
+  return entry;
 }
 
 bool RelightPass::prepare(const Settings& settings, bool noNormals) {
@@ -167,13 +169,9 @@ bool RelightPass::draw(const RelightTargets& targets, const Settings& settings, 
                        bool noNormals, bool faces, const glm::ivec4& rect) {
   const bool withDepth = overlaysNeedDepth(settings);
   bool compiled = false;
-  ShaderProgram& p = program(settings, noNormals, compiled);
-  p.use();
-  const DirectionalLight& light = settings.light;
-  glUniform3fv(p.uniform("gDirectionalLight.Color"), 1, &light.color[0]);
-  glUniform1f(p.uniform("gDirectionalLight.AmbientIntensity"), light.ambientIntensity);
-  glUniform1f(p.uniform("gDirectionalLight.DiffuseIntensity"), light.diffuseIntensity);
-  glUniform3fv(p.uniform("gDirectionalLight.Direction"), 1, &direction[0]);
+  const Program& p = program(settings, noNormals, compiled);
+  p.program->use();
+  setLight(p.light, settings.light, direction);
   const GLuint textures[3] = {faces ? targets.faceNormals() : targets.normals(), targets.surface(),
                               targets.depth()};
   const int textureCount = withDepth ? 3 : 2;

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "gl_objects.hpp"
+#include "light_uniforms.hpp"
 #include "settings.hpp"
 
 namespace lightlab {
@@ -103,8 +104,12 @@ class RelightPass {
   bool prepare(const Settings& settings, bool noNormals);
 
  private:
-  ShaderProgram& program(const Settings& settings, bool noNormals, bool& compiled);
-  std::unordered_map<unsigned, std::unique_ptr<ShaderProgram>> m_programs;
+  struct Program {
+    std::unique_ptr<ShaderProgram> program;
+    LightUniforms light;
+  };
+  Program& program(const Settings& settings, bool noNormals, bool& compiled);
+  std::unordered_map<unsigned, Program> m_programs;
   gl::VertexArray m_emptyVao;
 };
 

@@ -282,7 +282,6 @@ void Renderer::rasterize(const Settings& settings, const glm::vec3& direction, b
   glViewport(vp.x, vp.y, vp.z, vp.w);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  const DirectionalLight& light = settings.light;
   // Normals are read only by variants that need them; flat faces come from the position's derivatives.
   const bool withNormals = !readsNoNormals(settings) && !derivativeFaces(settings);
   for (const MeshInstance& instance : m_scene->instances) {
@@ -313,10 +312,7 @@ void Renderer::rasterize(const Settings& settings, const glm::vec3& direction, b
     glUniformMatrix4fv(p.wvp, 1, GL_FALSE, glm::value_ptr(wvp));
     glUniformMatrix3fv(p.normalMatrix, 1, GL_FALSE, glm::value_ptr(nm));
     glUniform4fv(p.baseColor, 1, glm::value_ptr(material.baseColorFactor));
-    glUniform3fv(p.lightColor, 1, glm::value_ptr(light.color));
-    glUniform1f(p.ambient, light.ambientIntensity);
-    glUniform1f(p.diffuse, light.diffuseIntensity);
-    glUniform3fv(p.direction, 1, glm::value_ptr(direction));
+    setLight(p.light, settings.light, direction);
 
     const bool mirrored = setFaceState(instance.world, material.doubleSided);
     glUniform1f(p.mirror, mirrored ? -1.0f : 1.0f);

@@ -81,10 +81,7 @@ void buildLightingProgram(LightingProgram& slot, const Variant& v) {
   slot.wvp = p.uniform("gWVP");
   slot.normalMatrix = p.uniform("gNormalMatrix");
   slot.baseColor = p.uniform("gBaseColorFactor");
-  slot.lightColor = p.uniform("gDirectionalLight.Color");
-  slot.ambient = p.uniform("gDirectionalLight.AmbientIntensity");
-  slot.diffuse = p.uniform("gDirectionalLight.DiffuseIntensity");
-  slot.direction = p.uniform("gDirectionalLight.Direction");
+  slot.light = lightUniforms(p);
   slot.mirror = p.uniform("gMirror");
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gl_objects.hpp"
+#include "light_uniforms.hpp"
 #include "normal_use.hpp"
 #include "normals.hpp"
 #include "scene.hpp"
@@ -68,8 +69,8 @@ struct GpuTexture {
 /// A lighting variant with its uniform locations, looked up once when it is built (not per draw).
 struct LightingProgram {
   std::unique_ptr<ShaderProgram> program;
-  GLint wvp = -1, normalMatrix = -1, baseColor = -1, lightColor = -1, ambient = -1, diffuse = -1,
-        direction = -1, mirror = -1;
+  GLint wvp = -1, normalMatrix = -1, baseColor = -1, mirror = -1;
+  LightUniforms light;
 };
 
 /// Builds the variant `v` into `slot`.
