@@ -3,6 +3,7 @@
 add_library(lightlab_render STATIC
   accuracy.cpp
   accuracy_exact.cpp
+  accuracy_names.cpp
   accuracy_normals.cpp
   accuracy_renders.cpp
   accuracy_report.cpp

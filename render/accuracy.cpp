@@ -132,46 +132,6 @@ void measureNormalMatrix(const Scene& scene, const Settings& settings, const Acc
 
 }  // namespace
 
-const char* toString(AccuracyOption option) {
-  switch (option) {
-    case AccuracyOption::Weighting:
-      return "weighting";
-    case AccuracyOption::Weld:
-      return "weld";
-    case AccuracyOption::Shading:
-      return "shading";
-    case AccuracyOption::Msaa:
-      return "msaa";
-    case AccuracyOption::NormalMatrix:
-      return "normal-matrix";
-  }
-  return "?";
-}
-
-const char* toString(AccuracyOptionReport::Measure measure) {
-  switch (measure) {
-    case AccuracyOptionReport::Measure::Error:
-      return "error";
-    case AccuracyOptionReport::Measure::DifferenceFromFile:
-      return "difference-from-file";
-    case AccuracyOptionReport::Measure::Disagreement:
-      return "disagreement";
-  }
-  return "?";
-}
-
-const char* measureLabel(AccuracyOptionReport::Measure measure) {
-  switch (measure) {
-    case AccuracyOptionReport::Measure::Error:
-      return "error";
-    case AccuracyOptionReport::Measure::DifferenceFromFile:
-      return "difference from the file's normals";
-    case AccuracyOptionReport::Measure::Disagreement:
-      return "disagreement between the weightings";
-  }
-  return "?";
-}
-
 const AccuracyOptionReport* AccuracyReport::find(AccuracyOption option) const {
   for (const AccuracyOptionReport& o : options)
     if (o.option == option) return &o;

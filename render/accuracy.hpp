@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "enum_names.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
 
@@ -100,6 +101,11 @@ AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings,
 
 /// The report as pretty-printed JSON (what `lightlab-render --accuracy` prints).
 std::string accuracyToJson(const AccuracyReport& report);
+
+/// The options' and the measures' tables (enum_names.hpp): names as in the JSON report, labels as the
+/// editor shows them ("normal weighting", "difference from the file's normals").
+EnumTable<AccuracyOption> enumNames(AccuracyOption);
+EnumTable<AccuracyOptionReport::Measure> enumNames(AccuracyOptionReport::Measure);
 
 /// "weighting", "weld", "shading", "msaa", "normal-matrix".
 const char* toString(AccuracyOption option);

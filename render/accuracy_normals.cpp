@@ -11,7 +11,7 @@
 namespace lightlab::accuracy_detail {
 namespace {
 
-constexpr Weighting kWeightings[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
+const std::vector<Weighting> kWeightings = enumValues<Weighting>();  // the table's order
 
 std::vector<bool> usedVertices(const Mesh& mesh) {
   std::vector<bool> used(mesh.positions.size(), false);

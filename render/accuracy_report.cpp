@@ -30,7 +30,7 @@ namespace lightlab {
 namespace {
 
 namespace svg = report_svg;
-constexpr Weighting kWeightings[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
+const std::vector<Weighting> kWeightings = enumValues<Weighting>();  // the table's order
 
 std::string fmt(double v, int digits = 3) {
   char buf[48];

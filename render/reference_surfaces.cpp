@@ -259,29 +259,23 @@ Mesh makeGridSurface(const SurfaceSpec& spec, Rng* rng) {
 
 }  // namespace
 
+EnumTable<SurfaceKind> enumNames(SurfaceKind) {
+  static constexpr EnumName<SurfaceKind> kKinds[] = {{SurfaceKind::UvSphere, "uvsphere", "uvsphere"},
+                                                     {SurfaceKind::Icosphere, "icosphere", "icosphere"},
+                                                     {SurfaceKind::Torus, "torus", "torus"},
+                                                     {SurfaceKind::Ellipsoid, "ellipsoid", "ellipsoid"},
+                                                     {SurfaceKind::HeightField, "heightfield", "heightfield"},
+                                                     {SurfaceKind::Cylinder, "cylinder", "cylinder"}};
+  return enumTable(kKinds);
+}
+
 const std::vector<SurfaceKind>& surfaceKinds() {
-  static const std::vector<SurfaceKind> kinds = {SurfaceKind::UvSphere,    SurfaceKind::Icosphere,
-                                                 SurfaceKind::Torus,       SurfaceKind::Ellipsoid,
-                                                 SurfaceKind::HeightField, SurfaceKind::Cylinder};
+  static const std::vector<SurfaceKind> kinds = enumValues<SurfaceKind>();
   return kinds;
 }
 
 const char* toString(SurfaceKind kind) {
-  switch (kind) {
-    case SurfaceKind::UvSphere:
-      return "uvsphere";
-    case SurfaceKind::Icosphere:
-      return "icosphere";
-    case SurfaceKind::Torus:
-      return "torus";
-    case SurfaceKind::Ellipsoid:
-      return "ellipsoid";
-    case SurfaceKind::HeightField:
-      return "heightfield";
-    case SurfaceKind::Cylinder:
-      return "cylinder";
-  }
-  return "?";
+  return enumName(kind);
 }
 
 Mesh makeSurfaceMesh(const SurfaceSpec& spec) {
@@ -312,9 +306,8 @@ Scene makeSurfaceScene(const SurfaceSpec& spec) {
 }
 
 bool isSurfaceName(const std::string& name) {
-  for (SurfaceKind k : surfaceKinds())
-    if (name == toString(k)) return true;
-  return false;
+  SurfaceKind kind{};
+  return enumFromName(name, kind);
 }
 
 SurfaceSpec parseSurfaceSpec(const std::string& spec) {
@@ -329,9 +322,7 @@ SurfaceSpec parseSurfaceSpec(const std::string& spec) {
   SurfaceSpec s;
   const std::string where = "builtin:" + spec;
   if (parts[0] == "sphere") parts[0] = "uvsphere";
-  if (!isSurfaceName(parts[0])) throw Error(where, "not a reference surface");
-  for (SurfaceKind k : surfaceKinds())
-    if (parts[0] == toString(k)) s.kind = k;
+  if (!enumFromName(parts[0], s.kind)) throw Error(where, "not a reference surface");
   if (parts.size() > 3) throw Error(where, "expected NAME[:TRIANGLES][:irregular]");
   if (parts.size() >= 2) {
     char* end = nullptr;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "enum_names.hpp"
 #include "scene.hpp"
 
 namespace lightlab {
@@ -29,7 +30,9 @@ struct SurfaceHit {
   glm::dvec3 normal{0.0, 0.0, 1.0};  ///< unit, the exact outward normal
 };
 
-/// Every kind, in the order the report lists them.
+/// The kinds' table (enum_names.hpp): names as after "builtin:", in the order the report lists them.
+EnumTable<SurfaceKind> enumNames(SurfaceKind);
+/// Every kind, in the table's order.
 const std::vector<SurfaceKind>& surfaceKinds();
 /// "uvsphere", "icosphere", "torus", "ellipsoid", "heightfield", "cylinder".
 const char* toString(SurfaceKind kind);

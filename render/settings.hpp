@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 #include <string>
 
+#include "enum_names.hpp"
 #include "load_budget.hpp"
 #include "normal_settings.hpp"
 #include "samples.hpp"
@@ -118,8 +119,16 @@ Settings loadSettingsFile(const std::string& path, const Settings& base = {});
 /// Throws Error(source, ...) if the light direction is zero or non-finite, or a value is out of range.
 void validateSettings(const Settings& settings, const std::string& source);
 
-/// Enum names as used in JSON and on the command line ("fragment", "inverse-transpose", ...); the tables
-/// live with the schema (settings_schema.cpp).
+/// The settings' enum tables (enum_names.hpp), defined with the schema (settings_schema.cpp): names as
+/// in JSON and on the command line, labels as the editor shows them.
+EnumTable<NormalMode> enumNames(NormalMode);
+EnumTable<Weighting> enumNames(Weighting);
+EnumTable<Shading> enumNames(Shading);
+EnumTable<NormalMatrixMode> enumNames(NormalMatrixMode);
+EnumTable<ViewMode> enumNames(ViewMode);
+
+/// Enum names as used in JSON and on the command line ("fragment", "inverse-transpose", ...): the
+/// tables' names.
 const char* toString(NormalMode v);
 const char* toString(Weighting v);
 const char* toString(Shading v);

@@ -9,38 +9,27 @@ namespace {
 constexpr double kMaxIntensity = 10.0;       // far past white; larger values are typos, not looks
 constexpr double kMaxBudget = 2147483647.0;  // the budget's fields are ints
 
-// Enum tables: one place for the names used in JSON, on the command line and in the UI.
-constexpr std::pair<NormalMode, const char*> kNormalModes[] = {
-    {NormalMode::File, "file"}, {NormalMode::Face, "face"}, {NormalMode::Vertex, "vertex"}};
-constexpr std::pair<Weighting, const char*> kWeightings[] = {{Weighting::Uniform, "uniform"},
-                                                             {Weighting::Area, "area"},
-                                                             {Weighting::Angle, "angle"},
-                                                             {Weighting::Max, "max"}};
-constexpr std::pair<Shading, const char*> kShadings[] = {{Shading::Fragment, "fragment"},
-                                                         {Shading::Vertex, "vertex"}};
-constexpr std::pair<NormalMatrixMode, const char*> kNormalMatrixModes[] = {
-    {NormalMatrixMode::InverseTranspose, "inverse-transpose"}, {NormalMatrixMode::World, "world"}};
-constexpr std::pair<ViewMode, const char*> kViewModes[] = {
-    {ViewMode::Combined, "combined"}, {ViewMode::Ambient, "ambient"}, {ViewMode::Diffuse, "diffuse"},
-    {ViewMode::Cosine, "cosine"},     {ViewMode::Normals, "normals"}, {ViewMode::Bands, "bands"}};
-
-template <typename E, std::size_t N>
-const char* nameOf(const std::pair<E, const char*> (&table)[N], E v) {
-  for (const auto& [value, name] : table)
-    if (value == v) return name;
-  return "?";
-}
-
-template <typename E, std::size_t N>
-bool parseName(const std::pair<E, const char*> (&table)[N], const std::string& name, E& out) {
-  for (const auto& [value, n] : table) {
-    if (name == n) {
-      out = value;
-      return true;
-    }
-  }
-  return false;
-}
+// Enum tables: the one place for the names used in JSON and on the command line, and for the labels the
+// editor shows (enum_names.hpp).
+constexpr EnumName<NormalMode> kNormalModes[] = {{NormalMode::File, "file", "file"},
+                                                 {NormalMode::Face, "face", "face (flat)"},
+                                                 {NormalMode::Vertex, "vertex", "vertex (smooth)"}};
+constexpr EnumName<Weighting> kWeightings[] = {{Weighting::Uniform, "uniform", "uniform (seed)"},
+                                               {Weighting::Area, "area", "area"},
+                                               {Weighting::Angle, "angle", "angle"},
+                                               {Weighting::Max, "max", "Max (1999)"}};
+constexpr EnumName<Shading> kShadings[] = {{Shading::Fragment, "fragment", "per fragment"},
+                                           {Shading::Vertex, "vertex", "per vertex"}};
+constexpr EnumName<NormalMatrixMode> kNormalMatrixModes[] = {
+    {NormalMatrixMode::InverseTranspose, "inverse-transpose", "inverse transpose"},
+    {NormalMatrixMode::World, "world", "world matrix (seed)"}};
+// The labels' digits are the keys that choose the view.
+constexpr EnumName<ViewMode> kViewModes[] = {{ViewMode::Combined, "combined", "1 combined"},
+                                             {ViewMode::Ambient, "ambient", "2 ambient term"},
+                                             {ViewMode::Diffuse, "diffuse", "3 diffuse term"},
+                                             {ViewMode::Cosine, "cosine", "4 max(0, N.L)"},
+                                             {ViewMode::Normals, "normals", "5 normals as colours"},
+                                             {ViewMode::Bands, "bands", "N.L in bands of 0.1"}};
 
 // A member of one of Settings' groups, or of Settings itself.
 template <typename G, typename T>
@@ -52,13 +41,13 @@ FieldRef<T> at(T Settings::*member) {
   return [member](Settings& s) -> T& { return s.*member; };
 }
 
-template <typename E, std::size_t N>
-EnumRef named(FieldRef<E> ref, const std::pair<E, const char*> (&table)[N]) {
+template <typename E>
+EnumRef named(FieldRef<E> ref) {
   EnumRef e;
-  for (const auto& entry : table) e.names.emplace_back(entry.second);
+  for (const EnumName<E>& row : enumNames(E{})) e.names.emplace_back(row.name);
   // Reading through a non-const reference only: the accessor has one signature for both uses.
-  e.name = [ref, &table](const Settings& s) { return nameOf(table, ref(const_cast<Settings&>(s))); };
-  e.set = [ref, &table](Settings& s, const std::string& name) { return parseName(table, name, ref(s)); };
+  e.name = [ref](const Settings& s) { return enumName(ref(const_cast<Settings&>(s))); };
+  e.set = [ref](Settings& s, const std::string& name) { return enumFromName(name, ref(s)); };
   return e;
 }
 
@@ -88,10 +77,10 @@ std::vector<SettingField> makeSchema() {
       F("light.diffuseIntensity", at(&S::light, &L::diffuseIntensity))
           .between(0.0, kMaxIntensity)
           .cli("--diffuse", "diffuse intensity"),
-      F("normals.mode", named(at(&S::normals, &NormalSettings::mode), kNormalModes))
+      F("normals.mode", named(at(&S::normals, &NormalSettings::mode)))
           .cli("--normals", "file | face | vertex")
           .shownDefault("file, or vertex when the model has no normals"),
-      F("normals.weighting", named(at(&S::normals, &NormalSettings::weighting), kWeightings))
+      F("normals.weighting", named(at(&S::normals, &NormalSettings::weighting)))
           .cli("--weighting", "vertex normal weights: uniform (the seed's) | area | angle | max"),
       F("normals.weld", at(&S::normals, &NormalSettings::weld))
           .cli("--weld", "merge vertices at the same position before smoothing"),
@@ -99,11 +88,11 @@ std::vector<SettingField> makeSchema() {
           .between(0.0, 180.0)
           .cli("--crease", "keep edges sharper than this many degrees sharp")
           .shownDefault("180: off"),
-      F("shading", named(at(&S::shading), kShadings))
+      F("shading", named(at(&S::shading)))
           .cli("--shading", "fragment (per pixel, the seed's) | vertex (Gouraud)"),
-      F("normalMatrix", named(at(&S::normalMatrix), kNormalMatrixModes))
+      F("normalMatrix", named(at(&S::normalMatrix)))
           .cli("--normal-matrix", "inverse-transpose (right under any scale) | world (the seed's shortcut)"),
-      F("view", named(at(&S::view), kViewModes))
+      F("view", named(at(&S::view)))
           .cli("--view", "combined | ambient | diffuse | cosine | normals | bands (N.L in steps of 0.1)"),
       F("wireframe", at(&S::wireframe))
           .omittedWhenDefault()  // older files and shots keep their text byte for byte
@@ -231,35 +220,51 @@ void copyField(const SettingField& field, const Settings& from, Settings& to) {
       field.value);
 }
 
+EnumTable<NormalMode> enumNames(NormalMode) {
+  return enumTable(kNormalModes);
+}
+EnumTable<Weighting> enumNames(Weighting) {
+  return enumTable(kWeightings);
+}
+EnumTable<Shading> enumNames(Shading) {
+  return enumTable(kShadings);
+}
+EnumTable<NormalMatrixMode> enumNames(NormalMatrixMode) {
+  return enumTable(kNormalMatrixModes);
+}
+EnumTable<ViewMode> enumNames(ViewMode) {
+  return enumTable(kViewModes);
+}
+
 const char* toString(NormalMode v) {
-  return nameOf(kNormalModes, v);
+  return enumName(v);
 }
 const char* toString(Weighting v) {
-  return nameOf(kWeightings, v);
+  return enumName(v);
 }
 const char* toString(Shading v) {
-  return nameOf(kShadings, v);
+  return enumName(v);
 }
 const char* toString(NormalMatrixMode v) {
-  return nameOf(kNormalMatrixModes, v);
+  return enumName(v);
 }
 const char* toString(ViewMode v) {
-  return nameOf(kViewModes, v);
+  return enumName(v);
 }
 bool fromString(const std::string& name, NormalMode& out) {
-  return parseName(kNormalModes, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, Weighting& out) {
-  return parseName(kWeightings, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, Shading& out) {
-  return parseName(kShadings, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, NormalMatrixMode& out) {
-  return parseName(kNormalMatrixModes, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, ViewMode& out) {
-  return parseName(kViewModes, name, out);
+  return enumFromName(name, out);
 }
 
 }  // namespace lightlab

@@ -21,19 +21,7 @@ std::string formatAccuracyError(const ErrorStat& error, const std::string& unit)
 }
 
 const char* accuracyOptionLabel(AccuracyOption option) {
-  switch (option) {
-    case AccuracyOption::Weighting:
-      return "normal weighting";
-    case AccuracyOption::Weld:
-      return "weld";
-    case AccuracyOption::Shading:
-      return "shading";
-    case AccuracyOption::Msaa:
-      return "MSAA";
-    case AccuracyOption::NormalMatrix:
-      return "normal matrix";
-  }
-  return "?";
+  return enumLabel(option);
 }
 
 std::string measuredAgainst(const AccuracyOptionReport& o) {

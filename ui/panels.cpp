@@ -33,17 +33,15 @@ void helpMarker(const char* text) {
   }
 }
 
-template <typename Enum, std::size_t N>
-bool enumCombo(const char* label, Enum& value, const Enum (&values)[N], const char* const (&names)[N]) {
+// A combo over the enum's table (enum_names.hpp): its rows' labels, in the table's order.
+template <typename Enum>
+bool enumCombo(const char* label, Enum& value) {
   bool changed = false;
-  std::size_t current = 0;
-  for (std::size_t i = 0; i < N; ++i)
-    if (values[i] == value) current = i;
-  if (ImGui::BeginCombo(label, names[current])) {
-    for (std::size_t i = 0; i < N; ++i) {
-      const bool selected = i == current;
-      if (ImGui::Selectable(names[i], selected) && !selected) {
-        value = values[i];
+  if (ImGui::BeginCombo(label, enumLabel(value))) {
+    for (const EnumName<Enum>& row : enumNames(Enum{})) {
+      const bool selected = row.value == value;
+      if (ImGui::Selectable(row.label, selected) && !selected) {
+        value = row.value;
         changed = true;
       }
       if (selected) ImGui::SetItemDefaultFocus();
@@ -270,17 +268,13 @@ bool normalsPanel(Settings& settings) {
   bool changed = false;
   NormalSettings& n = settings.normals;
   ImGui::PushItemWidth(-panelLabelWidth());
-  static const NormalMode modes[] = {NormalMode::File, NormalMode::Face, NormalMode::Vertex};
-  static const char* const modeNames[] = {"file", "face (flat)", "vertex (smooth)"};
   // "##mode": the section header above is "Normals" too, and one ID for both kept the combo shut.
-  changed |= enumCombo("Normals##mode", n.mode, modes, modeNames);
+  changed |= enumCombo("Normals##mode", n.mode);
   helpMarker(
       "file: the model's NORMAL attribute (vertex normals when it has none). face: one normal per "
       "triangle. vertex: smoothed from the faces around each vertex. Key: N toggles face/vertex.");
   ImGui::BeginDisabled(n.mode == NormalMode::Face);
-  static const Weighting weights[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
-  static const char* const weightNames[] = {"uniform (seed)", "area", "angle", "Max (1999)"};
-  changed |= enumCombo("Weighting", n.weighting, weights, weightNames);
+  changed |= enumCombo("Weighting", n.weighting);
   helpMarker("How face normals are averaged at a vertex. uniform is the seed's CalcNormals.");
   changed |= ImGui::Checkbox("Weld", &n.weld);
   helpMarker("Merge vertices at the same position (UV seams) before smoothing.");
@@ -325,30 +319,24 @@ bool shadingPanel(Settings& settings) {
   bool changed = false;
   ImGui::TextUnformatted("Shading");
   ImGui::SameLine(ImGui::CalcTextSize("Shading").x + 2.0f * ImGui::GetStyle().ItemSpacing.x);
-  if (ImGui::RadioButton("per fragment", settings.shading == Shading::Fragment)) {
-    changed |= settings.shading != Shading::Fragment;
-    settings.shading = Shading::Fragment;
-  }
-  ImGui::SameLine();
-  if (ImGui::RadioButton("per vertex", settings.shading == Shading::Vertex)) {
-    changed |= settings.shading != Shading::Vertex;
-    settings.shading = Shading::Vertex;
+  bool first = true;
+  for (const EnumName<Shading>& row : enumNames(Shading{})) {
+    if (!first) ImGui::SameLine();
+    first = false;
+    if (ImGui::RadioButton(row.label, settings.shading == row.value)) {
+      changed |= settings.shading != row.value;
+      settings.shading = row.value;
+    }
   }
   helpMarker(
       "Per fragment: the normal is interpolated and renormalized per pixel (the seed, Phong "
       "shading). Per vertex: the lighting is computed at the vertices and interpolated (Gouraud). Key: G");
   ImGui::PushItemWidth(-panelLabelWidth());
-  static const NormalMatrixMode nms[] = {NormalMatrixMode::InverseTranspose, NormalMatrixMode::World};
-  static const char* const nmNames[] = {"inverse transpose", "world matrix (seed)"};
-  changed |= enumCombo("Normal matrix", settings.normalMatrix, nms, nmNames);
+  changed |= enumCombo("Normal matrix", settings.normalMatrix);
   helpMarker(
       "How normals reach world space. The seed uses the world matrix itself, which is wrong under "
       "non-uniform scale; the inverse transpose is right.");
-  static const ViewMode views[] = {ViewMode::Combined, ViewMode::Ambient, ViewMode::Diffuse,
-                                   ViewMode::Cosine,   ViewMode::Normals, ViewMode::Bands};
-  static const char* const viewNames[] = {"1 combined",    "2 ambient term",       "3 diffuse term",
-                                          "4 max(0, N.L)", "5 normals as colours", "N.L in bands of 0.1"};
-  changed |= enumCombo("View", settings.view, views, viewNames);
+  changed |= enumCombo("View", settings.view);
   helpMarker(
       "What the pixels show: the seed's sum, one of its two terms, the raw cosine as grey, or the "
       "normal as a colour, or the cosine in bands of 0.1 with the terminator (N.L = 0) as a red line. "

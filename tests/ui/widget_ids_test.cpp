@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "settings.hpp"
+
 namespace lightlab {
 namespace {
 
@@ -92,6 +94,8 @@ TEST(WidgetIds, TheSidebarsWidgetsAllHaveTheirOwnIds) {
     ASSERT_FALSE(more.empty()) << panel;
     ids.insert(ids.end(), more.begin(), more.end());
   }
+  // The shading radio buttons take their labels from the enum's table.
+  for (const EnumName<Shading>& row : enumNames(Shading{})) ids.emplace_back(row.label);
   EXPECT_GE(ids.size(), 25u);  // the scan finds the widgets it checks
   EXPECT_TRUE(duplicates(ids).empty()) << describe(duplicates(ids));
 }
