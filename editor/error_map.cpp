@@ -4,33 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "normals.hpp"
-
 namespace lightlab {
-
-std::vector<float> weightingDisagreement(const Mesh& mesh, bool weld) {
-  const Weighting all[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
-  std::vector<std::vector<glm::vec3>> n;
-  for (Weighting w : all)
-    n.push_back(weld ? weldedVertexNormals(mesh.positions, mesh.indices, w)
-                     : vertexNormals(mesh.positions, mesh.indices, w));
-  std::vector<bool> used(mesh.positions.size(), false);
-  for (std::uint32_t i : mesh.indices)
-    if (i < used.size()) used[i] = true;
-  std::vector<float> out(mesh.positions.size(), 0.0f);
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    if (!used[v]) continue;
-    double worst = 0.0;
-    for (std::size_t a = 0; a < n.size(); ++a)
-      for (std::size_t b = a + 1; b < n.size(); ++b) {
-        // atan2 keeps the small angles that matter here exact (acos near 1 does not).
-        const glm::dvec3 p(n[a][v]), q(n[b][v]);
-        worst = std::max(worst, std::atan2(glm::length(glm::cross(p, q)), glm::dot(p, q)));
-      }
-    out[v] = float(glm::degrees(worst));
-  }
-  return out;
-}
 
 float errorMapScale(float value) {
   static const float steps[] = {0.1f, 0.2f, 0.5f, 1.0f, 2.0f, 5.0f, 10.0f, 20.0f, 45.0f, 90.0f, 180.0f};

@@ -1,6 +1,6 @@
 #pragma once
-// The error map view's logic: per vertex, how far the smoothing methods disagree (for models with no
-// reference normals), the legend's scale, and the colour ramp. No GL calls.
+// The error map view's logic: what a pixel measures, the legend's scale, and the colour ramp (how far
+// the smoothing methods disagree is render's weightingDisagreementDeg). No GL calls.
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <string>
@@ -14,12 +14,8 @@ namespace lightlab {
 enum class ErrorMapMeasure {
   Exact,        ///< the angle from exact (analytic) normals: the built-ins
   FileNormals,  ///< the angle from the file's NORMAL, which is not exact: a difference, not an error
-  Disagreement  ///< no reference: the largest angle between any two weightings at the vertex
+  Disagreement  ///< no reference: weightingDisagreementDeg (normal_disagreement.hpp)
 };
-
-/// Per vertex of `mesh`, the largest angle in degrees between its normals under uniform, area, angle
-/// and Max weighting (welded first when `weld`). 0 at a vertex no triangle uses.
-std::vector<float> weightingDisagreement(const Mesh& mesh, bool weld);
 
 /// The legend's top: the smallest of 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 45, 90, 180 degrees at or above
 /// `value` (typically the 99th percentile of the pixels), so maps of similar error share a scale.

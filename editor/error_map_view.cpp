@@ -4,6 +4,7 @@
 
 #include "gl.hpp"
 #include "gl_objects.hpp"
+#include "normal_disagreement.hpp"
 #include "normal_matrix.hpp"
 #include "shader_program.hpp"
 
@@ -68,7 +69,7 @@ void ErrorMapView::buildMeshes(const Scene& scene, Renderer& renderer, const Nor
     Gl::MeshGl g;
     g.disagreement = !mesh.hasNormals();
     const std::vector<float> dis =
-        g.disagreement ? weightingDisagreement(mesh, normals.weld) : std::vector<float>{};
+        g.disagreement ? weightingDisagreementDeg(mesh, normals.weld) : std::vector<float>{};
     std::vector<Corner> corners;
     if (shaded.indices.size() == mesh.indices.size()) {
       corners.resize(mesh.indices.size());

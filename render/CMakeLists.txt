@@ -33,6 +33,7 @@ add_library(lightlab_render STATIC
   gltf/load_context.cpp
   gltf/two_threads.cpp
   gltf/validation_structure.cpp
+  normal_disagreement.cpp
   normal_use.cpp
   normals.cpp
   normals/accumulate.cpp

@@ -119,12 +119,9 @@ const char* measureLabel(AccuracyOptionReport::Measure measure);
 /// ...), so differences from them are errors; a file's NORMAL is only what its exporter computed.
 bool hasExactNormals(const Scene& scene);
 
-/// Per vertex of `mesh` (vertex normals, `weld`, crease off), the largest angle in degrees between the
-/// normals any two weightings give it; 0 at vertices no triangle uses. For the disagreement view.
-std::vector<float> weightingDisagreementDeg(const Mesh& mesh, bool weld);
-
 /// Per vertex, the angle in degrees between the vertex normal `normals` gives (crease ignored) and the
 /// mesh's own NORMAL; empty when the mesh has none. An error where hasExactNormals, else a difference.
+/// The weightings' disagreement is in normal_disagreement.hpp.
 std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals);
 
 }  // namespace lightlab

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "accuracy_detail.hpp"
+#include "normal_disagreement.hpp"
 #include "normals.hpp"
 #include "reference_surfaces.hpp"
 
@@ -12,12 +13,6 @@ namespace lightlab::accuracy_detail {
 namespace {
 
 const std::vector<Weighting> kWeightings = enumValues<Weighting>();  // the table's order
-
-std::vector<bool> usedVertices(const Mesh& mesh) {
-  std::vector<bool> used(mesh.positions.size(), false);
-  for (std::uint32_t i : mesh.indices) used[i] = true;
-  return used;
-}
 
 // Vertex mode without crease keeps the mesh's vertex order, so normals compare vertex for vertex.
 NormalSettings comparable(Weighting w, bool weld) {
@@ -57,6 +52,25 @@ std::vector<double> farthest(const Scene& scene, const std::vector<std::vector<S
     for (std::size_t k = 0; k < a.size() && k < worst.size(); ++k) worst[k] = std::max(worst[k], a[k]);
   }
   return worst;
+}
+
+// Per used vertex of every mesh, the weighting rows' disagreement (largestAngleDeg).
+std::vector<double> disagreementOver(const Scene& scene, const std::vector<std::vector<ShadedMesh>>& rows) {
+  std::vector<double> out;
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
+    std::vector<std::vector<glm::vec3>> normals(4);
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (rows[i][m].vertices.size() != mesh.positions.size()) continue;
+      for (const Vertex& v : rows[i][m].vertices) normals[i].push_back(v.m_normal);
+    }
+    if (std::any_of(normals.begin(), normals.end(), [](const auto& n) { return n.empty(); })) continue;
+    const std::vector<bool> used = usedVertices(mesh);
+    const std::vector<float> angles = largestAngleDeg(normals, used);
+    for (std::size_t v = 0; v < used.size(); ++v)
+      if (used[v]) out.push_back(angles[v]);
+  }
+  return out;
 }
 
 }  // namespace
@@ -124,12 +138,7 @@ void measureNormals(const Scene& scene, const Settings& settings, const Accuracy
   for (std::size_t i = 0; i < 4; ++i)
     w.choices.push_back(
         row(i, toString(configs[i].weighting), configs[i].weighting == settings.normals.weighting));
-  std::vector<double> spread(0);
-  for (std::size_t i = 0; i < 4; ++i) {
-    std::vector<double> f = farthest(scene, shaded, i, weightingRows);
-    if (spread.empty()) spread.assign(f.size(), 0.0);
-    for (std::size_t k = 0; k < f.size() && k < spread.size(); ++k) spread[k] = std::max(spread[k], f[k]);
-  }
+  std::vector<double> spread = disagreementOver(scene, shaded);
   w.disagreement = statOf(spread);
   report.options.push_back(w);
 
@@ -152,29 +161,11 @@ bool hasExactNormals(const Scene& scene) {
                      [](const Mesh& m) { return m.hasNormals(); });
 }
 
-std::vector<float> weightingDisagreementDeg(const Mesh& mesh, bool weld) {
-  std::vector<ShadedMesh> rows;
-  for (Weighting w : accuracy_detail::kWeightings)
-    rows.push_back(buildShadedMesh(mesh, accuracy_detail::comparable(w, weld)));
-  std::vector<float> out(mesh.positions.size(), 0.0f);
-  const std::vector<bool> used = accuracy_detail::usedVertices(mesh);
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    if (!used[v]) continue;
-    double worst = 0.0;
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      for (std::size_t j = i + 1; j < rows.size(); ++j)
-        worst = std::max(worst, accuracy_detail::angleDeg(glm::dvec3(rows[i].vertices[v].m_normal),
-                                                          glm::dvec3(rows[j].vertices[v].m_normal)));
-    out[v] = float(worst);
-  }
-  return out;
-}
-
 std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals) {
   if (!mesh.hasNormals()) return {};
   const ShadedMesh s = buildShadedMesh(mesh, accuracy_detail::comparable(normals.weighting, normals.weld));
   std::vector<float> out(mesh.positions.size(), 0.0f);
-  const std::vector<bool> used = accuracy_detail::usedVertices(mesh);
+  const std::vector<bool> used = usedVertices(mesh);
   for (std::size_t v = 0; v < out.size(); ++v)
     if (used[v] && accuracy_detail::usable(mesh.normals[v]))
       out[v] =

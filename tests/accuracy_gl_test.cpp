@@ -12,6 +12,7 @@
 #include "accuracy.hpp"
 #include "builtin_models.hpp"
 #include "gl_test_util.hpp"
+#include "normal_disagreement.hpp"
 
 namespace lightlab {
 namespace {
@@ -111,7 +112,8 @@ TEST(Accuracy, PyramidReportsDisagreementNotError) {
   const std::vector<float> perVertex = weightingDisagreementDeg(m, false);
   ASSERT_EQ(perVertex.size(), 4u);
   EXPECT_GE(perVertex[3], apex - 1e-3);
-  EXPECT_NEAR(*std::max_element(perVertex.begin(), perVertex.end()), w->disagreement.max, 1e-4);
+  // One answer: the report's disagreement is the per-vertex one the error map shows.
+  EXPECT_EQ(double(*std::max_element(perVertex.begin(), perVertex.end())), w->disagreement.max);
   const auto j = nlohmann::json::parse(accuracyToJson(r));
   EXPECT_EQ(j["options"][0]["measure"], "disagreement");
   EXPECT_EQ(j["options"][0]["measure_label"], "disagreement between the weightings");

@@ -1,5 +1,4 @@
-// The error map's logic: the methods' disagreement against hand-computed weights, the legend's scale,
-// the percentile and the colour ramp.
+// The error map's logic: the legend's scale, the percentile and the colour ramp.
 #include "error_map.hpp"
 
 #include <gtest/gtest.h>
@@ -8,28 +7,6 @@
 
 namespace lightlab {
 namespace {
-
-TEST(ErrorMap, DisagreementIsTheLargestAngleBetweenAnyTwoWeightings) {
-  // Vertex 0 joins a right-angled triangle in z = 0 (normal +z, |cross| 1, Max weight 1) and a
-  // 45-degree one in x = 0 (normal +x, |cross| 2, Max weight 2 / (4 * 2)). From +z the normals lean
-  // towards +x by: uniform 45, area atan(2), angle atan(0.5), Max atan(0.25) degrees.
-  Mesh m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, 0}, {0, 1, 1}};
-  m.indices = {0, 1, 2, 0, 3, 4};
-  const std::vector<float> d = weightingDisagreement(m, false);
-  ASSERT_EQ(d.size(), 5u);
-  const double expected = glm::degrees(std::atan(2.0) - std::atan(0.25));  // area against Max
-  EXPECT_NEAR(d[0], expected, 1e-3);
-  EXPECT_NEAR(d[1], 0.0, 1e-4);  // one face: every method agrees
-  EXPECT_NEAR(d[4], 0.0, 1e-4);
-}
-
-TEST(ErrorMap, AFlatGridHasNoDisagreementAndUnusedVerticesStayZero) {
-  Mesh m;
-  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.3f, 0.7f, 0}, {5, 5, 5}};
-  m.indices = {0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
-  for (float v : weightingDisagreement(m, true)) EXPECT_NEAR(v, 0.0f, 1e-4f);
-}
 
 TEST(ErrorMap, TheScaleIsTheNextRoundStepAndThePercentileIgnoresTheBackground) {
   EXPECT_EQ(errorMapScale(0.0f), 0.1f);
