@@ -12,7 +12,7 @@ namespace lightlab {
 
 /// What an error map pixel measures.
 enum class ErrorMapMeasure {
-  Exact,        ///< the angle from exact (analytic) normals: the built-ins
+  Exact,        ///< the angle from exact (analytic) normals: the built-ins, hasExactNormals
   FileNormals,  ///< the angle from the file's NORMAL, which is not exact: a difference, not an error
   Disagreement  ///< no reference: weightingDisagreementDeg (normal_disagreement.hpp)
 };

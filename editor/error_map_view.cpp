@@ -2,6 +2,7 @@
 
 #include <lightlab/lightlab_shaders.hpp>
 
+#include "builtin_models.hpp"
 #include "gl.hpp"
 #include "gl_objects.hpp"
 #include "normal_disagreement.hpp"
@@ -100,10 +101,10 @@ void ErrorMapView::buildMeshes(const Scene& scene, Renderer& renderer, const Nor
     m_gl->meshes.push_back(std::move(g));
   }
   glBindVertexArray(0);
-  // The built-ins' normals are analytic; a file's are only what its exporter computed.
-  const bool builtin = scene.source.rfind("builtin:", 0) == 0;
+  // The same answer as the accuracy report's: a built-in's analytic normals are exact, a file's are only
+  // what its exporter computed.
   m_measure = anyDisagreement && !anyFile ? ErrorMapMeasure::Disagreement
-              : builtin                   ? ErrorMapMeasure::Exact
+              : hasExactNormals(scene)    ? ErrorMapMeasure::Exact
                                           : ErrorMapMeasure::FileNormals;
 }
 

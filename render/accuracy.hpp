@@ -115,13 +115,9 @@ const char* toString(AccuracyOptionReport::Measure measure);
 /// "disagreement between the weightings".
 const char* measureLabel(AccuracyOptionReport::Measure measure);
 
-/// Whether the scene's own NORMALs are exact (a reference surface: builtin:sphere, torus, ellipsoid,
-/// ...), so differences from them are errors; a file's NORMAL is only what its exporter computed.
-bool hasExactNormals(const Scene& scene);
-
 /// Per vertex, the angle in degrees between the vertex normal `normals` gives (crease ignored) and the
-/// mesh's own NORMAL; empty when the mesh has none. An error where hasExactNormals, else a difference.
-/// The weightings' disagreement is in normal_disagreement.hpp.
+/// mesh's own NORMAL; empty when the mesh has none. An error where hasExactNormals (builtin_models.hpp),
+/// else a difference. The weightings' disagreement is in normal_disagreement.hpp.
 std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals);
 
 }  // namespace lightlab

@@ -1,13 +1,13 @@
 // The normals measurements: each weighting (and the other weld choice) against the exact normals of a
-// reference surface, the file's normals (a difference, not an error), or, with neither, against each
+// built-in (hasExactNormals), the file's normals (a difference, not an error), or, with neither, against each
 // other (their disagreement). Builds are timed in alternating rounds.
 #include <algorithm>
 #include <cmath>
 
 #include "accuracy_detail.hpp"
+#include "builtin_models.hpp"
 #include "normal_disagreement.hpp"
 #include "normals.hpp"
-#include "reference_surfaces.hpp"
 
 namespace lightlab::accuracy_detail {
 namespace {
@@ -88,7 +88,7 @@ void measureNormals(const Scene& scene, const Settings& settings, const Accuracy
                           : hasExactNormals(scene) ? Measure::Error
                                                    : Measure::DifferenceFromFile;
   const std::string reference =
-      measure == Measure::Error ? "the surface's exact normals (an analytic reference surface)"
+      measure == Measure::Error ? "the model's exact normals (a built-in with analytic normals)"
       : measure == Measure::DifferenceFromFile
           ? "the file's own normals (what its exporter computed, not exact): a difference, not an error"
           : "no reference (the model has no normals of its own): each weighting's largest angle to the "
@@ -154,12 +154,6 @@ void measureNormals(const Scene& scene, const Settings& settings, const Accuracy
 }  // namespace lightlab::accuracy_detail
 
 namespace lightlab {
-
-bool hasExactNormals(const Scene& scene) {
-  if (!surfaceForSource(scene.source)) return false;
-  return std::all_of(scene.meshes.begin(), scene.meshes.end(),
-                     [](const Mesh& m) { return m.hasNormals(); });
-}
 
 std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals) {
   if (!mesh.hasNormals()) return {};

@@ -18,6 +18,16 @@ namespace {
 // Upper bound for builtin:NAME:TRIANGLES, so a typo cannot ask for gigabytes.
 constexpr long kMaxBuiltinTriangles = 20'000'000;
 
+// The built-ins, and whether the normals each carries are its surface's analytic ones: the cube's and
+// the plane's flat normals are, like the curved surfaces'; the seed's pyramid carries none.
+struct Builtin {
+  const char* name;
+  bool analyticNormals;
+};
+constexpr Builtin kBuiltins[] = {
+    {"pyramid", false}, {"cube", true},      {"sphere", true},    {"torus", true},       {"plane", true},
+    {"uvsphere", true}, {"icosphere", true}, {"ellipsoid", true}, {"heightfield", true}, {"cylinder", true}};
+
 Image pyramidTexture() {
   const std::string_view png = embedded::k_pyramid_texture_png;
   int w = 0, h = 0, channels = 0;
@@ -117,10 +127,23 @@ int sideFor(long triangles, int fallback) {
 }  // namespace
 
 const std::vector<std::string>& builtinNames() {
-  static const std::vector<std::string> names = {"pyramid",     "cube",     "sphere",    "torus",
-                                                 "plane",       "uvsphere", "icosphere", "ellipsoid",
-                                                 "heightfield", "cylinder"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const Builtin& b : kBuiltins) all.emplace_back(b.name);
+    return all;
+  }();
   return names;
+}
+
+bool hasExactNormals(const Scene& scene) {
+  const std::string prefix = "builtin:";
+  if (scene.source.compare(0, prefix.size(), prefix) != 0) return false;
+  const std::string name =
+      scene.source.substr(prefix.size(), scene.source.find(':', prefix.size()) - prefix.size());
+  const auto analytic = std::find_if(std::begin(kBuiltins), std::end(kBuiltins),
+                                     [&](const Builtin& b) { return name == b.name && b.analyticNormals; });
+  if (analytic == std::end(kBuiltins) || scene.meshes.empty()) return false;
+  return std::all_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasNormals(); });
 }
 
 Mesh makeUvSphere(int rings, int segments) {

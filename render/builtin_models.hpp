@@ -10,6 +10,12 @@ namespace lightlab {
 /// Names accepted after "builtin:".
 const std::vector<std::string>& builtinNames();
 
+/// Whether the scene's own normals are exact, so that differences from them are errors: a built-in
+/// whose normals are its surface's analytic ones (every built-in but the pyramid, which has none: the
+/// cube's and the plane's flat normals are exact), every mesh with its normals. A file's NORMAL is only
+/// what its exporter computed. The accuracy report and the error map both ask this.
+bool hasExactNormals(const Scene& scene);
+
 /// Makes builtin:NAME or builtin:NAME:TRIANGLES (the procedural shapes at about that many triangles).
 /// Throws Error for an unknown name or an unreasonable triangle count.
 Scene makeBuiltin(const std::string& spec);

@@ -70,5 +70,25 @@ TEST(BuiltinModels, TriangleCountSuffix) {
   EXPECT_THROW(makeBuiltin("teapot"), Error);
 }
 
+// Exact normals: every built-in carries its surface's analytic normals except the seed's pyramid, which
+// has none; the cube's and the plane's flat normals are exact too. A file's normals never are, whatever
+// they hold, nor a built-in's once a mesh has lost them.
+TEST(BuiltinModels, ExactNormalsAreTheBuiltInsAnalyticOnes) {
+  for (const std::string& name : builtinNames()) {
+    const Scene s = makeBuiltin(name);
+    EXPECT_EQ(hasExactNormals(s), name != "pyramid") << name;
+  }
+  for (const char* spec : {"cube", "plane:200", "sphere:300", "torus:500", "icosphere:400:irregular",
+                           "cylinder:300", "heightfield:500:regular"})
+    EXPECT_TRUE(hasExactNormals(makeBuiltin(spec))) << spec;
+  Scene file = makeBuiltin("cube");
+  file.source = "cube.gltf";
+  EXPECT_FALSE(hasExactNormals(file));
+  Scene stripped = makeBuiltin("sphere");
+  stripped.meshes[0].normals.clear();
+  EXPECT_FALSE(hasExactNormals(stripped));
+  EXPECT_FALSE(hasExactNormals(Scene{}));
+}
+
 }  // namespace
 }  // namespace lightlab
