@@ -1,6 +1,9 @@
 #include "settings_schema.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace lightlab {
@@ -66,62 +69,80 @@ std::vector<SettingField> makeSchema() {
   return {
       F("light.color", at(&S::light, &L::color))
           .checked(Check::Colour)
+          .control("Colour")
           .cli("--light-color", "light colour, 0..1", "R,G,B"),
       F("light.ambientIntensity", at(&S::light, &L::ambientIntensity))
           .between(0.0, kMaxIntensity)
-          .cli("--ambient", "ambient intensity"),
+          .cli("--ambient", "ambient intensity")
+          .slider("Ambient", 0.0, 1.0, "%.3f")  // past 1 the ambient alone saturates a white surface
+          .keyStep(0.05),
       F("light.direction", at(&S::light, &L::direction))
           .checked(Check::Direction)
           .cli("--light-dir", "the way the light travels, world space", "X,Y,Z")
           .shownDefault("1,0,0: left to right"),
       F("light.diffuseIntensity", at(&S::light, &L::diffuseIntensity))
           .between(0.0, kMaxIntensity)
-          .cli("--diffuse", "diffuse intensity"),
+          .cli("--diffuse", "diffuse intensity")
+          .slider("Diffuse", 0.0, 2.0, "%.3f")
+          .keyStep(0.05),
       F("normals.mode", named(at(&S::normals, &NormalSettings::mode)))
           .cli("--normals", "file | face | vertex")
-          .shownDefault("file, or vertex when the model has no normals"),
+          .shownDefault("file, or vertex when the model has no normals")
+          .control("Normals"),
       F("normals.weighting", named(at(&S::normals, &NormalSettings::weighting)))
-          .cli("--weighting", "vertex normal weights: uniform (the seed's) | area | angle | max"),
+          .cli("--weighting", "vertex normal weights: uniform (the seed's) | area | angle | max")
+          .control("Weighting"),
       F("normals.weld", at(&S::normals, &NormalSettings::weld))
-          .cli("--weld", "merge vertices at the same position before smoothing"),
+          .cli("--weld", "merge vertices at the same position before smoothing")
+          .control("Weld"),
       F("normals.creaseDeg", at(&S::normals, &NormalSettings::creaseDeg))
           .between(0.0, 180.0)
           .cli("--crease", "keep edges sharper than this many degrees sharp")
-          .shownDefault("180: off"),
+          .shownDefault("180: off")
+          .slider("Crease", 0.0, 180.0, "%.0f deg"),
       F("shading", named(at(&S::shading)))
-          .cli("--shading", "fragment (per pixel, the seed's) | vertex (Gouraud)"),
+          .cli("--shading", "fragment (per pixel, the seed's) | vertex (Gouraud)")
+          .control("Shading"),
       F("normalMatrix", named(at(&S::normalMatrix)))
-          .cli("--normal-matrix", "inverse-transpose (right under any scale) | world (the seed's shortcut)"),
+          .cli("--normal-matrix", "inverse-transpose (right under any scale) | world (the seed's shortcut)")
+          .control("Normal matrix"),
       F("view", named(at(&S::view)))
-          .cli("--view", "combined | ambient | diffuse | cosine | normals | bands (N.L in steps of 0.1)"),
+          .cli("--view", "combined | ambient | diffuse | cosine | normals | bands (N.L in steps of 0.1)")
+          .control("View"),
       F("wireframe", at(&S::wireframe))
           .omittedWhenDefault()  // older files and shots keep their text byte for byte
-          .cli("--wireframe", "draw the triangles' edges over the picture"),
+          .cli("--wireframe", "draw the triangles' edges over the picture")
+          .control("Wireframe overlay"),
       // No option: --show-normals turns the arrows on.
-      F("arrows.show", at(&S::arrows, &ArrowSettings::show)),
+      F("arrows.show", at(&S::arrows, &ArrowSettings::show)).control("Normal arrows"),
       F("arrows.length", at(&S::arrows, &ArrowSettings::length))
           .between(0.0, 100.0)
           .cli("--show-normals",
                "draw normal arrows this long, as a fraction of the scene's bounding radius (0: 1.5 mean edge "
                "lengths between the drawn arrows)")
           .shownDefault("")
-          .alsoSets([](Settings& s) { s.arrows.show = true; }),
+          .alsoSets([](Settings& s) { s.arrows.show = true; })
+          .slider("Length", 0.005, 1.0, "%.3f", true),  // 0 (automatic) has a checkbox of its own
       // Omitted at their defaults, so setups and PNG chunks written before these rows read back unchanged.
       F("arrows.maxArrows", at(&S::arrows, &ArrowSettings::maxArrows))
           .between(0.0, 100000000.0)
           .cli("--normals-max", "at most this many normal arrows, every k-th vertex or face (0: all)")
-          .omittedWhenDefault(),
+          .omittedWhenDefault()
+          .slider("Max arrows", 0.0, 20000.0, "%d", true),
       F("arrows.widthPx", at(&S::arrows, &ArrowSettings::widthPx))
           .between(1.0, 32.0)
           .cli("--normals-width", "normal arrow width in pixels")
-          .omittedWhenDefault(),
+          .omittedWhenDefault()
+          .slider("Arrow width", 1.0, 8.0, "%.1f px"),
       F("arrows.heads", at(&S::arrows, &ArrowSettings::heads))
           .cli("--normals-no-heads", "normal arrows without heads (with width 1: plain lines)")
           .alsoSets([](Settings& s) { s.arrows.heads = false; })
-          .omittedWhenDefault(),
+          .omittedWhenDefault()
+          .control("Arrow heads"),
       F("arrows.color", at(&S::arrows, &ArrowSettings::color))
           .checked(Check::Colour)
-          .cli("--normals-color", "normal arrow colour", "R,G,B"),
+          .cli("--normals-color", "normal arrow colour", "R,G,B")
+          .control("Arrow colour"),
       // No option: giving an eye, target or up turns it off.
       F("camera.automatic", at(&S::camera, &C::automatic)),
       F("camera.eye", at(&S::camera, &C::eye))
@@ -145,10 +166,12 @@ std::vector<SettingField> makeSchema() {
       F("output.height", at(&S::output, &O::height)).side(kMaxOutputSide),
       F("output.msaa", at(&S::output, &O::msaa))
           .oneOf({0, 1, 2, 4, 8, 16})
-          .cli("--msaa", "multisample count: 0 (off), 2, 4, 8 or 16"),
+          .cli("--msaa", "multisample count: 0 (off), 2, 4, 8 or 16")
+          .listed("MSAA", {0, 2, 4, 8}),  // 16 (slow, and llvmpipe runs 4) only from a settings file
       F("output.background", at(&S::output, &O::background))
           .checked(Check::ColourAlpha)
-          .cli("--background", "background colour, 0..1 (alpha 0 = transparent)", "R,G,B[,A]"),
+          .cli("--background", "background colour, 0..1 (alpha 0 = transparent)", "R,G,B[,A]")
+          .control("Background"),
       F("output.srgb", at(&S::output, &O::srgb)).cli("--srgb", "decode sRGB textures and encode the output"),
       F("output.pngCompression", at(&S::output, &O::pngCompression))
           .between(0, 9)
@@ -186,6 +209,19 @@ std::string vecText(const glm::vec<N, float>& v) {
 const std::vector<SettingField>& settingsSchema() {
   static const std::vector<SettingField> schema = makeSchema();
   return schema;
+}
+
+const SettingField& settingField(const std::string& path) {
+  for (const SettingField& f : settingsSchema())
+    if (f.path == path) return f;
+  throw std::logic_error("no setting " + path);
+}
+
+double clampToRow(const SettingField& field, double v) {
+  if (field.check == Check::Between) return std::clamp(v, field.min, field.max);
+  if (field.check == Check::Open)
+    return std::clamp(v, std::nextafter(field.min, field.max), std::nextafter(field.max, field.min));
+  return v;
 }
 
 std::string shortestText(float v) {

@@ -1,7 +1,8 @@
 #pragma once
-// The settings schema: one row per setting (JSON path, type, check, CLI flag, help, accessor) that drives
-// the JSON reader and writer, validation and lightlab-render's options. Adding a setting is one row here
-// plus its use. No CLI library here: the program turns the rows into its options.
+// The settings schema: one row per setting (JSON path, type, check, CLI flag, help, accessor, UI domain)
+// that drives the JSON reader and writer, validation, lightlab-render's options and the editor's
+// controls. Adding a setting is one row here plus its use. No CLI or UI library here: the program turns
+// the rows into its options, the editor into its sliders, combos and key steps.
 #include <functional>
 #include <string>
 #include <variant>
@@ -39,6 +40,20 @@ enum class Check {
   Side,         ///< an output side, 1..max; the message gives the whole size
 };
 
+/// How the editor shows a setting. A slider spans the soft range [min, max], which lies inside the
+/// row's hard range (SettingField::min/max, what validation accepts): dragging stays in the soft range,
+/// Ctrl+click types any value the hard range allows. Its keys step by `step` within the soft range (a
+/// value typed beyond it is kept, not pulled back). A OneOf row lists `choices`, a subset of what it
+/// accepts, plus its current value when a file chose another.
+struct UiDomain {
+  const char* label = nullptr;   ///< the control's label; nullptr: the editor has no control for it
+  double min = 0.0, max = 0.0;   ///< the soft range, for sliders
+  double step = 0.0;             ///< what a key press adds or takes; 0: no key steps it
+  const char* format = nullptr;  ///< printf format of a slider's value: "%.3f", "%.0f deg"
+  bool logarithmic = false;      ///< the slider moves in ratios, not in steps
+  std::vector<int> choices;      ///< OneOf rows: the values the editor lists
+};
+
 /// One setting. Built with the chained setters below so a row reads as one expression.
 struct SettingField {
   std::string path;  ///< dotted JSON path: "light.ambientIntensity"
@@ -53,6 +68,7 @@ struct SettingField {
   const char* defaultNote = nullptr;          ///< overrides the default shown in help ("" shows none)
   std::function<void(Settings&)> alsoOnFlag;  ///< what giving the option also sets
   bool writtenWhenDefault = true;             ///< false: the JSON leaves it out at its default
+  UiDomain ui;                                ///< how the editor shows it
 
   SettingField(std::string p, FieldValue v) : path(std::move(p)), value(std::move(v)) {}
   SettingField& between(double lo, double hi, const char* u = "") {
@@ -87,6 +103,31 @@ struct SettingField {
     writtenWhenDefault = false;
     return *this;
   }
+  /// A control without a range: checkbox, colour, combo or radio buttons.
+  SettingField& control(const char* label) {
+    ui.label = label;
+    return *this;
+  }
+  /// A slider over the soft range [lo, hi].
+  SettingField& slider(const char* label, double lo, double hi, const char* format,
+                       bool logarithmic = false) {
+    ui.label = label;
+    ui.min = lo;
+    ui.max = hi;
+    ui.format = format;
+    ui.logarithmic = logarithmic;
+    return *this;
+  }
+  SettingField& keyStep(double step) {
+    ui.step = step;
+    return *this;
+  }
+  /// A combo of `values` (OneOf rows).
+  SettingField& listed(const char* label, std::vector<int> values) {
+    ui.label = label;
+    ui.choices = std::move(values);
+    return *this;
+  }
 
  private:
   SettingField& bounds(Check c, double lo, double hi, const char* u) {
@@ -100,6 +141,13 @@ struct SettingField {
 
 /// Every setting, in the order the JSON writes them.
 const std::vector<SettingField>& settingsSchema();
+
+/// The row at `path` ("light.ambientIntensity"); throws std::logic_error for a path no row has (a bug).
+const SettingField& settingField(const std::string& path);
+
+/// `v` within the row's hard range (Between: [min, max]; Open: just inside (min, max)); other checks
+/// leave it.
+double clampToRow(const SettingField& field, double v);
 
 /// The field's value in `s` as a person types it: "0.1", "1,0,0", "fragment", "true".
 std::string fieldText(const SettingField& field, const Settings& s);
