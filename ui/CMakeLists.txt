@@ -15,6 +15,7 @@ add_library(lightlab_ui STATIC
   input_trickle.cpp
   legends.cpp
   panels.cpp
+  setting_controls.cpp
   probe_panel.cpp
   ui_map.cpp
   ui_scale.cpp

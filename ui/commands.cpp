@@ -9,6 +9,7 @@
 #include "arcball.hpp"
 #include "builtin_models.hpp"
 #include "orbit_camera.hpp"
+#include "setting_controls.hpp"
 #include "ui_map.hpp"
 
 namespace lightlab {
@@ -27,14 +28,13 @@ void stepLight(Ctx& c, int mods, float azimuth, float elevation) {
   c.light.azimuthDeg = a.azimuthDeg;
 }
 
-void stepAmbient(Ctx& c, float delta) {
-  float& v = c.settings.light.ambientIntensity;
-  v = stepIntensity(v, delta, kAmbientMax);
+// The intensity keys step by the schema's step within its soft range, as the sliders do.
+void stepAmbient(Ctx& c, int direction) {
+  stepSetting(c.settings, "light.ambientIntensity", direction);
 }
 
-void stepDiffuse(Ctx& c, float delta) {
-  float& v = c.settings.light.diffuseIntensity;
-  v = stepIntensity(v, delta, kDiffuseMax);
+void stepDiffuse(Ctx& c, int direction) {
+  stepSetting(c.settings, "light.diffuseIntensity", direction);
 }
 
 void toggleNormals(Ctx& c) {
@@ -117,13 +117,13 @@ std::vector<Command> makeCommands() {
      ACT(c.windows.help = !c.windows.help), [](const Ctx& c) { return c.windows.help; }, nullptr},
 
     {"ambient-up",    "ambient +0.05",                          {{kKeyA, 0}, no},     nullptr, false, rep,
-     ACT(stepAmbient(c, kIntensityStep)), nullptr, nullptr},
+     ACT(stepAmbient(c, 1)), nullptr, nullptr},
     {"ambient-down",  "ambient -0.05",                          {{kKeyS, 0}, no},     nullptr, false, rep,
-     ACT(stepAmbient(c, -kIntensityStep)), nullptr, nullptr},
+     ACT(stepAmbient(c, -1)), nullptr, nullptr},
     {"diffuse-up",    "diffuse +0.05",                          {{kKeyZ, 0}, no},     nullptr, false, rep,
-     ACT(stepDiffuse(c, kIntensityStep)), nullptr, nullptr},
+     ACT(stepDiffuse(c, 1)), nullptr, nullptr},
     {"diffuse-down",  "diffuse -0.05",                          {{kKeyX, 0}, no},     nullptr, false, rep,
-     ACT(stepDiffuse(c, -kIntensityStep)), nullptr, nullptr},
+     ACT(stepDiffuse(c, -1)), nullptr, nullptr},
     {"light-left",    "light comes from: azimuth -15 deg (Shift: 1)", {{kKeyLeft, 0}, no},  nullptr, false, rep,
      ACT(stepLight(c, mods, -1.0f, 0.0f)), nullptr, nullptr},
     {"light-right",   "light comes from: azimuth +15 deg (Shift: 1)", {{kKeyRight, 0}, no}, nullptr, false, rep,

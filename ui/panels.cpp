@@ -8,6 +8,7 @@
 #include <string>
 
 #include "arcball.hpp"
+#include "setting_controls.hpp"
 #include "ui_map.hpp"
 
 namespace lightlab {
@@ -33,35 +34,11 @@ void helpMarker(const char* text) {
   }
 }
 
-// A combo over the enum's table (enum_names.hpp): its rows' labels, in the table's order.
-template <typename Enum>
-bool enumCombo(const char* label, Enum& value) {
-  bool changed = false;
-  if (ImGui::BeginCombo(label, enumLabel(value))) {
-    for (const EnumName<Enum>& row : enumNames(Enum{})) {
-      const bool selected = row.value == value;
-      if (ImGui::Selectable(row.label, selected) && !selected) {
-        value = row.value;
-        changed = true;
-      }
-      if (selected) ImGui::SetItemDefaultFocus();
-    }
-    ImGui::EndCombo();  // restores the combo as the last item
-  }
-  UiMap::item(label);
-  return changed;
-}
-
 }  // namespace
 
 float panelLabelWidth() {
   // The widest label with its help marker, in the current font: nothing is cut at any UI scale.
   return ImGui::CalcTextSize("From elevation (?)").x + 2.0f * ImGui::GetStyle().ItemInnerSpacing.x;
-}
-
-float stepIntensity(float value, float delta, float max) {
-  const float v = std::clamp(value + delta, 0.0f, max);
-  return std::round(v * 1e4f) / 1e4f;
 }
 
 // The near half of the light sphere, lit by the current light as the seed's equation would light a
@@ -253,13 +230,11 @@ bool lightPanel(Settings& settings, LightPanelState& st, const glm::mat3& viewRo
       "when it points along the view). Off: it stays fixed in the world. Key: L");
 
   ImGui::PushItemWidth(-panelLabelWidth());
-  changed |= ImGui::ColorEdit3("Colour", &light.color.x, ImGuiColorEditFlags_Float);
-  changed |= ImGui::SliderFloat("Ambient", &light.ambientIntensity, 0.0f, kAmbientMax, "%.3f",
-                                ImGuiSliderFlags_AlwaysClamp);
-  helpMarker("Ambient intensity (keys A / S: +/- 0.05). Ctrl+click to type a value.");
-  changed |= ImGui::SliderFloat("Diffuse", &light.diffuseIntensity, 0.0f, kDiffuseMax, "%.3f",
-                                ImGuiSliderFlags_AlwaysClamp);
-  helpMarker("Diffuse intensity (keys Z / X: +/- 0.05). Ctrl+click to type a value.");
+  changed |= settingColour(settings, "light.color", ImGuiColorEditFlags_Float);
+  changed |= settingSlider(settings, "light.ambientIntensity");
+  helpMarker(keyStepHelp("Ambient intensity", "A / S", "light.ambientIntensity").c_str());
+  changed |= settingSlider(settings, "light.diffuseIntensity");
+  helpMarker(keyStepHelp("Diffuse intensity", "Z / X", "light.diffuseIntensity").c_str());
   ImGui::PopItemWidth();
   return changed;
 }
@@ -269,23 +244,22 @@ bool normalsPanel(Settings& settings) {
   NormalSettings& n = settings.normals;
   ImGui::PushItemWidth(-panelLabelWidth());
   // "##mode": the section header above is "Normals" too, and one ID for both kept the combo shut.
-  changed |= enumCombo("Normals##mode", n.mode);
+  changed |= settingCombo<NormalMode>(settings, "normals.mode", "##mode");
   helpMarker(
       "file: the model's NORMAL attribute (vertex normals when it has none). face: one normal per "
       "triangle. vertex: smoothed from the faces around each vertex. Key: N toggles face/vertex.");
   ImGui::BeginDisabled(n.mode == NormalMode::Face);
-  changed |= enumCombo("Weighting", n.weighting);
+  changed |= settingCombo<Weighting>(settings, "normals.weighting");
   helpMarker("How face normals are averaged at a vertex. uniform is the seed's CalcNormals.");
-  changed |= ImGui::Checkbox("Weld", &n.weld);
+  changed |= settingCheckbox(settings, "normals.weld");
   helpMarker("Merge vertices at the same position (UV seams) before smoothing.");
-  changed |= ImGui::SliderFloat("Crease", &n.creaseDeg, 0.0f, 180.0f,
-                                n.creaseDeg >= 180.0f ? "off" : "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+  changed |= settingSlider(settings, "normals.creaseDeg", n.creaseDeg >= 180.0f ? "off" : nullptr);
   helpMarker("Edges whose faces meet at more than this angle stay sharp. 180 = off.");
   ImGui::EndDisabled();
 
   ImGui::Separator();
   ArrowSettings& a = settings.arrows;
-  changed |= ImGui::Checkbox("Normal arrows", &a.show);
+  changed |= settingCheckbox(settings, "arrows.show");
   helpMarker(
       "Show the normals as arrows (per vertex, or per triangle for face normals). Max arrows: at most "
       "this many, spread over the surface (0 = all). Key: W");
@@ -299,17 +273,13 @@ bool normalsPanel(Settings& settings) {
       "1.5 mean edge lengths between the drawn arrows (at most a quarter of the bounding radius); "
       "off: a fraction of the bounding radius.");
   // The rest only while arrows are shown, so the panel below keeps its place (and fits) otherwise.
-  if (a.show && !autoLength)
-    changed |= ImGui::SliderFloat("Length", &a.length, 0.005f, 1.0f, "%.3f",
-                                  ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  if (a.show && !autoLength) changed |= settingSlider(settings, "arrows.length");
   if (a.show) {
-    changed |= ImGui::SliderInt("Max arrows", &a.maxArrows, 0, 20000, a.maxArrows == 0 ? "all" : "%d",
-                                ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
-    changed |=
-        ImGui::SliderFloat("Arrow width", &a.widthPx, 1.0f, 8.0f, "%.1f px", ImGuiSliderFlags_AlwaysClamp);
-    changed |= ImGui::Checkbox("Arrow heads", &a.heads);
+    changed |= settingSlider(settings, "arrows.maxArrows", a.maxArrows == 0 ? "all" : nullptr);
+    changed |= settingSlider(settings, "arrows.widthPx");
+    changed |= settingCheckbox(settings, "arrows.heads");
   }
-  changed |= ImGui::ColorEdit3("Arrow colour", &a.color.x);
+  changed |= settingColour(settings, "arrows.color");
   ImGui::EndDisabled();
   ImGui::PopItemWidth();
   return changed;
@@ -317,52 +287,27 @@ bool normalsPanel(Settings& settings) {
 
 bool shadingPanel(Settings& settings) {
   bool changed = false;
-  ImGui::TextUnformatted("Shading");
-  ImGui::SameLine(ImGui::CalcTextSize("Shading").x + 2.0f * ImGui::GetStyle().ItemSpacing.x);
-  bool first = true;
-  for (const EnumName<Shading>& row : enumNames(Shading{})) {
-    if (!first) ImGui::SameLine();
-    first = false;
-    if (ImGui::RadioButton(row.label, settings.shading == row.value)) {
-      changed |= settings.shading != row.value;
-      settings.shading = row.value;
-    }
-  }
+  changed |= settingRadios<Shading>(settings, "shading");
   helpMarker(
       "Per fragment: the normal is interpolated and renormalized per pixel (the seed, Phong "
       "shading). Per vertex: the lighting is computed at the vertices and interpolated (Gouraud). Key: G");
   ImGui::PushItemWidth(-panelLabelWidth());
-  changed |= enumCombo("Normal matrix", settings.normalMatrix);
+  changed |= settingCombo<NormalMatrixMode>(settings, "normalMatrix");
   helpMarker(
       "How normals reach world space. The seed uses the world matrix itself, which is wrong under "
       "non-uniform scale; the inverse transpose is right.");
-  changed |= enumCombo("View", settings.view);
+  changed |= settingCombo<ViewMode>(settings, "view");
   helpMarker(
       "What the pixels show: the seed's sum, one of its two terms, the raw cosine as grey, or the "
       "normal as a colour, or the cosine in bands of 0.1 with the terminator (N.L = 0) as a red line. "
       "Keys 1-5, V cycles.");
-  changed |= ImGui::Checkbox("Wireframe overlay", &settings.wireframe);
-  UiMap::item("Wireframe overlay");
-  // 16 is only reachable from a settings file; it is listed when in use so the combo shows it.
-  static const int samples[] = {0, 2, 4, 8, 16};
-  const int msaa = outputSamples(settings.output);
-  const int shown = msaa == 16 ? 5 : 4;
-  auto name = [](int n) { return n == 0 ? std::string("off") : std::to_string(n) + "x"; };
-  if (ImGui::BeginCombo("MSAA", name(msaa).c_str())) {
-    for (int i = 0; i < shown; ++i) {
-      if (ImGui::Selectable(name(samples[i]).c_str(), samples[i] == msaa) && samples[i] != msaa) {
-        settings.output.msaa = samples[i];
-        changed = true;
-      }
-    }
-    ImGui::EndCombo();
-  }
-  UiMap::item("MSAA");
+  changed |= settingCheckbox(settings, "wireframe");
+  UiMap::item(settingField("wireframe").ui.label);
+  changed |= msaaCombo(settings);
   helpMarker(
       "Multisampled anti-aliasing of the viewport and screenshots: smoother edges for an extra pass and "
       "a resolve. The driver may round the count (llvmpipe has only 4x). See Accuracy & cost.");
-  glm::vec4& bg = settings.output.background;
-  changed |= ImGui::ColorEdit3("Background", &bg.x);
+  changed |= settingColour(settings, "output.background");
   ImGui::PopItemWidth();
   return changed;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The editor's ImGui panels: each takes the Settings it edits and returns whether it changed them.
-// They draw with ImGui only and issue no GL calls.
+// Their controls take labels, ranges and steps from the settings schema (setting_controls.hpp). They
+// draw with ImGui only and issue no GL calls.
 #include <glm/glm.hpp>
 #include <string>
 
@@ -9,17 +10,8 @@
 
 namespace lightlab {
 
-/// Ranges and steps of the light intensities (the hotkeys and the sliders agree on them).
-inline constexpr float kIntensityStep = 0.05f;
-inline constexpr float kAmbientMax = 1.0f;
-inline constexpr float kDiffuseMax = 2.0f;
-
 /// The width the sidebar keeps right of its fields for their labels, in the current font.
 float panelLabelWidth();
-
-/// Adds `delta` to an intensity, clamped to [0, max] and rounded to 1e-4 so repeated key presses
-/// land on exact steps instead of drifting.
-float stepIntensity(float value, float delta, float max);
 
 /// What the light panel remembers between frames: the angles (kept at the poles, where azimuth is
 /// undefined) and the X, Y, Z being typed until they are committed.

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "orbit_camera.hpp"
+#include "settings_schema.hpp"
 
 namespace lightlab {
 namespace {
@@ -131,6 +133,22 @@ TEST(Commands, SeedKeysStepTheIntensities) {
   EXPECT_FLOAT_EQ(f.settings.light.diffuseIntensity, 0.55f);
   f.press(kKeyS, kModShift);  // Shift does not change a key it does not refine
   EXPECT_FLOAT_EQ(f.settings.light.ambientIntensity, 0.25f);
+}
+
+// The keys' help rows name the step the schema gives the keys.
+TEST(Commands, IntensityKeysHelpNamesTheSchemasStep) {
+  const std::pair<const char*, std::string> keys[] = {{"ambient-up", "ambient +"},
+                                                      {"ambient-down", "ambient -"},
+                                                      {"diffuse-up", "diffuse +"},
+                                                      {"diffuse-down", "diffuse -"}};
+  for (const auto& [id, prefix] : keys) {
+    const std::string path = prefix[0] == 'a' ? "light.ambientIntensity" : "light.diffuseIntensity";
+    const Command* c = nullptr;
+    for (const Command& command : commands())
+      if (std::string(command.id) == id) c = &command;
+    ASSERT_NE(c, nullptr) << id;
+    EXPECT_EQ(c->label, prefix + shortestText(float(settingField(path).ui.step))) << id;
+  }
 }
 
 TEST(Commands, CtrlChordsAreNotTheirPlainKeys) {

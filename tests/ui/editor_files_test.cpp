@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "panels.hpp"
+#include "setting_controls.hpp"
 
 namespace lightlab {
 namespace {
@@ -92,14 +93,24 @@ TEST(ConfigDir, FollowsXdgConfigHome) {
   ::unsetenv("XDG_CONFIG_HOME");
 }
 
-TEST(Intensity, KeyStepsAreExactAndClamped) {
+// The keys step by the row's step within its soft range (ambient 0..1 of the hard 0..10): exact steps,
+// stopping at the soft ends; a value typed beyond the soft range is neither pulled back nor pushed on.
+TEST(Intensity, KeyStepsAreExactAndStayInTheSoftRange) {
+  const SettingField& ambient = settingField("light.ambientIntensity");
   float a = 0.1f;
-  a = stepIntensity(a, kIntensityStep, kAmbientMax);
+  a = stepSetting(ambient, a, 1);
   EXPECT_FLOAT_EQ(a, 0.15f);
-  for (int i = 0; i < 40; ++i) a = stepIntensity(a, kIntensityStep, kAmbientMax);
-  EXPECT_FLOAT_EQ(a, kAmbientMax);
-  for (int i = 0; i < 40; ++i) a = stepIntensity(a, -kIntensityStep, kAmbientMax);
+  for (int i = 0; i < 40; ++i) a = stepSetting(ambient, a, 1);
+  EXPECT_FLOAT_EQ(a, float(ambient.ui.max));
+  for (int i = 0; i < 40; ++i) a = stepSetting(ambient, a, -1);
   EXPECT_FLOAT_EQ(a, 0.0f);
+  EXPECT_FLOAT_EQ(stepSetting(ambient, 3.0f, 1), 3.0f);
+  EXPECT_FLOAT_EQ(stepSetting(ambient, 3.0f, -1), 2.95f);
+  EXPECT_FLOAT_EQ(stepSetting(ambient, 20.0f, 1), float(ambient.max));  // never past the hard range
+  const SettingField& diffuse = settingField("light.diffuseIntensity");
+  float d = 1.9f;
+  for (int i = 0; i < 10; ++i) d = stepSetting(diffuse, d, 1);
+  EXPECT_FLOAT_EQ(d, float(diffuse.ui.max));
 }
 
 }  // namespace

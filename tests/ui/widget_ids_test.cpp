@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "settings.hpp"
+#include "settings_schema.hpp"
 
 namespace lightlab {
 namespace {
@@ -57,6 +58,13 @@ std::vector<std::string> widgetIds(const std::string& code) {
     const std::string list = (*it)[1];
     for (std::sregex_iterator l(list.begin(), list.end(), literal); l != end; ++l) labels.push_back((*l)[1]);
   }
+  // The settings' controls (setting_controls.hpp) take their labels from the schema's rows: the row's
+  // label, and an ID suffix where one is given.
+  static const std::regex setting(
+      R"re(setting(?:Slider|Checkbox|Colour|Combo|Radios)(?:<\w+>)?\(\s*\w+,\s*"([^"]+)"(?:,\s*"([^"]*)")?)re");
+  for (std::sregex_iterator it(code.begin(), code.end(), setting), end; it != end; ++it)
+    labels.push_back(std::string(settingField((*it)[1]).ui.label) + std::string((*it)[2]));
+  if (code.find("msaaCombo(") != std::string::npos) labels.emplace_back(settingField("output.msaa").ui.label);
   std::vector<std::string> ids;
   for (const std::string& label : labels) {
     const std::size_t hashes = label.find("###");
@@ -125,6 +133,14 @@ TEST(WidgetIds, TheScanSeesACollisionAndWhatHashesHide) {
       "\"Normals\" x2 ");
   // "##" keeps the whole label in the ID; "###" keeps only what follows it.
   EXPECT_TRUE(duplicates(widgetIds(R"(ImGui::Button("A##1"); ImGui::Button("A##2");)")).empty());
+  // A control built from a schema row is seen by the row's label.
+  EXPECT_EQ(
+      describe(duplicates(widgetIds(
+          R"(ImGui::CollapsingHeader("Normals"); settingCombo<NormalMode>(settings, "normals.mode");)"))),
+      "\"Normals\" x2 ");
+  EXPECT_TRUE(duplicates(widgetIds(R"(ImGui::CollapsingHeader("Normals");
+      settingCombo<NormalMode>(settings, "normals.mode", "##mode");)"))
+                  .empty());
   EXPECT_EQ(duplicates(widgetIds(R"(ImGui::Button("A###x"); ImGui::Checkbox("B###x", &b);)")).size(), 1u);
 }
 
