@@ -10,10 +10,7 @@ struct LoadBudget {
   int vertices = 1 << 23;        ///< vertices in the scene's meshes, morphed copies included
   int triangles = 1 << 23;       ///< triangles in the scene's meshes, morphed copies included
   int drawnTriangles = 1 << 25;  ///< triangles drawn a frame: every instance of every mesh
-  bool operator==(const LoadBudget& o) const {
-    return textureMB == o.textureMB && vertices == o.vertices && triangles == o.triangles &&
-           drawnTriangles == o.drawnTriangles;
-  }
+  bool operator==(const LoadBudget&) const = default;
 };
 
 }  // namespace lightlab

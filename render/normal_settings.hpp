@@ -15,10 +15,7 @@ struct NormalSettings {
   Weighting weighting = Weighting::Uniform;
   bool weld = false;         ///< merge vertices at the same position before smoothing
   float creaseDeg = 180.0f;  ///< edges whose faces meet at more than this stay sharp; 180 = off
-  bool operator==(const NormalSettings& o) const {
-    return mode == o.mode && weighting == o.weighting && weld == o.weld && creaseDeg == o.creaseDeg;
-  }
-  bool operator!=(const NormalSettings& o) const { return !(*this == o); }
+  bool operator==(const NormalSettings&) const = default;
 };
 
 }  // namespace lightlab

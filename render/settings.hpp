@@ -1,6 +1,7 @@
 #pragma once
-// Settings: everything that decides a picture, as plain structs with defaults and operator==, and
-// their JSON form (the --settings file, the PNG metadata, the editor's saved setups).
+// Settings: everything that decides a picture, as plain structs with defaults and a defaulted
+// (memberwise) operator==, and their JSON form (the --settings file, the PNG metadata, the editor's
+// saved setups).
 #include <glm/glm.hpp>
 #include <string>
 
@@ -17,10 +18,7 @@ struct DirectionalLight {
   float ambientIntensity = 0.1f;          // the seed uses 0; a little ambient lets the dark side read
   glm::vec3 direction{1.0f, 0.0f, 0.0f};  // the seed's demo: left to right
   float diffuseIntensity = 0.8f;
-  bool operator==(const DirectionalLight& o) const {
-    return color == o.color && ambientIntensity == o.ambientIntensity && direction == o.direction &&
-           diffuseIntensity == o.diffuseIntensity;
-  }
+  bool operator==(const DirectionalLight&) const = default;
 };
 
 enum class Shading { Fragment, Vertex };
@@ -40,10 +38,7 @@ struct ArrowSettings {
   float widthPx = 2.0f;  ///< the shaft's width in pixels; 1 without heads is the plain 1-pixel line
   bool heads = true;
   glm::vec3 color{1.0f, 0.85f, 0.1f};
-  bool operator==(const ArrowSettings& o) const {
-    return show == o.show && length == o.length && maxArrows == o.maxArrows && widthPx == o.widthPx &&
-           heads == o.heads && color == o.color;
-  }
+  bool operator==(const ArrowSettings&) const = default;
 };
 
 /// A look-at camera; `automatic` frames the scene's bounding sphere from +Z instead.
@@ -53,9 +48,7 @@ struct CameraSettings {
   glm::vec3 target{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fovDeg = 45.0f;  ///< vertical
-  bool operator==(const CameraSettings& o) const {
-    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up && fovDeg == o.fovDeg;
-  }
+  bool operator==(const CameraSettings&) const = default;
 };
 
 struct OutputSettings {
@@ -65,10 +58,7 @@ struct OutputSettings {
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  ///< alpha 0 = transparent
   bool srgb = false;       ///< decode sRGB textures and encode the output (the seed has no gamma)
   int pngCompression = 1;  ///< zlib level 0-9: 1 is fast and only a little larger
-  bool operator==(const OutputSettings& o) const {
-    return width == o.width && height == o.height && msaa == o.msaa && background == o.background &&
-           srgb == o.srgb && pngCompression == o.pngCompression;
-  }
+  bool operator==(const OutputSettings&) const = default;
 };
 
 /// The output's sample count: 0 when it does not multisample (msaa 0 or 1), otherwise msaa, at most
@@ -93,12 +83,7 @@ struct Settings {
   CameraSettings camera;
   OutputSettings output;
   LoadBudget load;  ///< not part of the picture: written to JSON only where it differs from the default
-  bool operator==(const Settings& o) const {
-    return light == o.light && normals == o.normals && shading == o.shading &&
-           normalMatrix == o.normalMatrix && view == o.view && arrows == o.arrows &&
-           wireframe == o.wireframe && camera == o.camera && output == o.output && load == o.load;
-  }
-  bool operator!=(const Settings& o) const { return !(*this == o); }
+  bool operator==(const Settings&) const = default;
 };
 
 /// The largest output side the settings accept: llvmpipe's GL_MAX_RENDERBUFFER_SIZE, beyond which no
