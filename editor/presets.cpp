@@ -35,26 +35,12 @@ const std::pair<const char*, const std::string_view*> kAssets[] = {
     {"squashed_sphere.gltf", &embedded::k_squashed_sphere_gltf},
 };
 
-const std::pair<const char*, SplitMode> kModes[] = {
-    {"off", SplitMode::Off},
-    {"side-by-side", SplitMode::SideBySide},
-    {"wipe", SplitMode::Wipe},
-    {"difference", SplitMode::Difference},
-};
-const std::pair<const char*, SplitDifference> kDifferences[] = {
-    {"face-vertex", SplitDifference::FaceVertex},
-    {"uniform-angle", SplitDifference::UniformAngle},
-    {"vertex-fragment", SplitDifference::VertexFragment},
-    {"normal-matrix", SplitDifference::NormalMatrix},
-    {"msaa", SplitDifference::Msaa},
-};
-
-template <typename T, std::size_t N>
-T named(const std::pair<const char*, T> (&table)[N], const std::string& name, const std::string& source,
-        const char* what) {
-  for (const auto& [n, v] : table)
-    if (name == n) return v;
-  throw Error(source, std::string("unknown ") + what + " '" + name + "'");
+// A split mode or difference by its table's name (split_view.cpp).
+template <typename T>
+T named(const std::string& name, const std::string& source, const char* what) {
+  T value{};
+  if (!enumFromName(name, value)) throw Error(source, std::string("unknown ") + what + " '" + name + "'");
+  return value;
 }
 
 std::string text(const json& j, const char* key, const std::string& source) {
@@ -87,8 +73,8 @@ Preset parsePreset(std::string_view jsonText, const std::string& id) {
   if (j.contains("split")) {
     const json& s = j["split"];
     if (!s.is_object()) throw Error(source, "'split' must be an object");
-    p.splitMode = named(kModes, text(s, "mode", source), source, "split mode");
-    p.splitDifference = named(kDifferences, text(s, "difference", source), source, "split difference");
+    p.splitMode = named<SplitMode>(text(s, "mode", source), source, "split mode");
+    p.splitDifference = named<SplitDifference>(text(s, "difference", source), source, "split difference");
   }
   return p;
 }

@@ -2,37 +2,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace lightlab {
 
+namespace {
+
+// The names are the lesson presets' ("split": {"mode": "wipe", "difference": "msaa"}).
+constexpr EnumName<SplitMode> kModes[] = {{SplitMode::Off, "off", "off"},
+                                          {SplitMode::SideBySide, "side-by-side", "side by side"},
+                                          {SplitMode::Wipe, "wipe", "A/B wipe"},
+                                          {SplitMode::Difference, "difference", "difference |A - B|"}};
+constexpr EnumName<SplitDifference> kDifferences[] = {
+    {SplitDifference::FaceVertex, "face-vertex", "face vs vertex normals"},
+    {SplitDifference::UniformAngle, "uniform-angle", "uniform vs angle weighting"},
+    {SplitDifference::VertexFragment, "vertex-fragment", "per-vertex vs per-fragment"},
+    {SplitDifference::NormalMatrix, "normal-matrix", "world vs inverse-transpose"},
+    {SplitDifference::Msaa, "msaa", "MSAA off vs 4x"}};
+static_assert(std::size(kModes) == kSplitModes && std::size(kDifferences) == kSplitDifferences);
+
+}  // namespace
+
+EnumTable<SplitMode> enumNames(SplitMode) {
+  return enumTable(kModes);
+}
+EnumTable<SplitDifference> enumNames(SplitDifference) {
+  return enumTable(kDifferences);
+}
+
 const char* splitModeLabel(SplitMode mode) {
-  switch (mode) {
-    case SplitMode::Off:
-      return "off";
-    case SplitMode::SideBySide:
-      return "side by side";
-    case SplitMode::Wipe:
-      return "A/B wipe";
-    case SplitMode::Difference:
-      return "difference |A - B|";
-  }
-  return "?";
+  return enumLabel(mode);
 }
 
 const char* splitDifferenceLabel(SplitDifference difference) {
-  switch (difference) {
-    case SplitDifference::FaceVertex:
-      return "face vs vertex normals";
-    case SplitDifference::UniformAngle:
-      return "uniform vs angle weighting";
-    case SplitDifference::VertexFragment:
-      return "per-vertex vs per-fragment";
-    case SplitDifference::NormalMatrix:
-      return "world vs inverse-transpose";
-    case SplitDifference::Msaa:
-      return "MSAA off vs 4x";
-  }
-  return "?";
+  return enumLabel(difference);
 }
 
 SplitPair splitPair(const Settings& current, SplitDifference difference) {

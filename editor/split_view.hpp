@@ -15,6 +15,9 @@ enum class SplitDifference { FaceVertex, UniformAngle, VertexFragment, NormalMat
 
 inline constexpr int kSplitModes = 4;
 inline constexpr int kSplitDifferences = 5;
+/// The tables (enum_names.hpp): names as the lesson presets write them, labels as the editor shows them.
+EnumTable<SplitMode> enumNames(SplitMode);
+EnumTable<SplitDifference> enumNames(SplitDifference);
 const char* splitModeLabel(SplitMode mode);
 const char* splitDifferenceLabel(SplitDifference difference);
 

@@ -10,6 +10,7 @@
 #include "reference_surfaces.hpp"
 #include "settings.hpp"
 #include "settings_schema.hpp"
+#include "split_view.hpp"
 
 namespace lightlab {
 namespace {
@@ -46,6 +47,8 @@ TEST(EnumNames, EveryTableHoldsEachValueOnceByUniqueNames) {
   expectAWholeTable<AccuracyOption>(5);
   expectAWholeTable<AccuracyOptionReport::Measure>(3);
   expectAWholeTable<SurfaceKind>(6);
+  expectAWholeTable<SplitMode>(kSplitModes);
+  expectAWholeTable<SplitDifference>(kSplitDifferences);
 }
 
 // toString and fromString are the table's names; the schema's rows accept exactly them.
@@ -77,6 +80,8 @@ TEST(EnumNames, ToStringTheSchemaAndTheTablesAgree) {
   EXPECT_EQ(namesOf("normalMatrix"), tableNames(NormalMatrixMode{}));
   EXPECT_EQ(namesOf("view"), tableNames(ViewMode{}));
   EXPECT_EQ(surfaceKinds().size(), enumNames(SurfaceKind{}).size());
+  EXPECT_STREQ(splitModeLabel(SplitMode::Wipe), "A/B wipe");
+  EXPECT_STREQ(enumName(SplitDifference::VertexFragment), "vertex-fragment");
 }
 
 }  // namespace
