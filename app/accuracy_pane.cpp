@@ -11,6 +11,7 @@
 #include "editor_window.hpp"
 #include "error_map_view.hpp"
 #include "legends.hpp"
+#include "timing.hpp"
 #include "ui_map.hpp"
 
 namespace lightlab {
@@ -87,7 +88,7 @@ void AccuracyPane::measure(bool* windowShown) {
 void AccuracyPane::poll(std::chrono::steady_clock::time_point frameStart, bool interacting) {
   if (!m_state.measuring || !m_worker) return;
   const auto now = std::chrono::steady_clock::now();
-  m_state.elapsedS = std::chrono::duration<double>(now - m_start).count();
+  m_state.elapsedS = secondsSince(m_start);
   m_state.progress = m_worker->progress();
   m_state.cancelling = m_worker->cancelling();
   if (std::optional<AccuracyWorker::Result> r = m_worker->take()) {

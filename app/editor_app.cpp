@@ -9,6 +9,7 @@
 #include "editor_window.hpp"
 #include "gl.hpp"
 #include "quote.hpp"
+#include "timing.hpp"
 #include "ui_map.hpp"
 #include "ui_scale.hpp"
 
@@ -111,8 +112,7 @@ void Editor::afterPresent() {
                                              m_lightUi.xyzWasActive || m_lessons.playing() ||
                                              m_split.state().drag.dragging());
   UiMap::endFrame();
-  m_frameMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m_frameStart).count();
+  m_frameMs = msSince(m_frameStart);
 }
 
 void Editor::processInput() {
@@ -248,8 +248,7 @@ void Editor::sidebar() {
 
 void Editor::messageOverlay() {
   if (m_message.text.empty()) return;
-  const double shown =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - m_message.shown).count();
+  const double shown = secondsSince(m_message.shown);
   const double lifetime = messageLifetime(m_message.error, m_message.text.size());
   if (shown >= lifetime) {
     m_message.text.clear();

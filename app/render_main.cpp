@@ -37,15 +37,11 @@
 #include "settings_schema.hpp"
 #include "sweep.hpp"
 #include "tiled_output.hpp"
+#include "timing.hpp"
 
 namespace {
 
 using namespace lightlab;
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // The file name's extension, lower case (".gltf").
 std::string lowerExtension(const std::string& path) {

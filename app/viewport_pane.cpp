@@ -119,7 +119,7 @@ void ViewportPane::draw(SplitPane& split) {
   syncScene();
   const glm::ivec2 size = m_ctx.viewportPixels();
   const Settings s = m_ctx.doc.toDraw();
-  const int samples = s.output.msaa <= 1 ? 0 : std::min(s.output.msaa, m_maxSamples);
+  const int samples = outputSamples(s.output, m_maxSamples);
   m_sceneDrawn = false;
   try {
     if (split.active() && m_ctx.doc.scene()) {

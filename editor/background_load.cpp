@@ -4,6 +4,8 @@
 #include <chrono>
 #include <condition_variable>
 
+#include "timing.hpp"
+
 namespace lightlab {
 
 namespace {
@@ -101,7 +103,7 @@ void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions opti
     const auto streamsStart = std::chrono::steady_clock::now();
     if (!s.cancel) streams = prepareStreams(*scene, settings);
     std::lock_guard<std::mutex> lock(s.mutex);
-    s.streamsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - streamsStart).count();
+    s.streamsSeconds = secondsSince(streamsStart);
     s.scene = std::move(scene);
     s.streams = std::move(streams);
   } catch (const LoadCancelled&) {
@@ -113,7 +115,7 @@ void BackgroundLoad::run(const std::shared_ptr<Shared>& shared, LoadOptions opti
   }
   {
     std::lock_guard<std::mutex> lock(s.mutex);
-    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    s.seconds = secondsSince(start);
   }
   // A cancel that came too late for the loader to notice still wins.
   State running = State::Running;

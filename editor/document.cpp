@@ -9,6 +9,7 @@
 #include "default_light.hpp"
 #include "gltf_export.hpp"
 #include "gltf_loader.hpp"
+#include "timing.hpp"
 
 namespace lightlab {
 
@@ -157,7 +158,7 @@ void Document::cancelLoad() {
 }
 
 double Document::secondsSinceLoadStart() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_loadStart).count();
+  return secondsSince(m_loadStart);
 }
 
 LoadNews Document::poll() {

@@ -2,8 +2,10 @@
 
 #include <lightlab/lightlab_shaders.hpp>
 
+#include "builtin_models.hpp"
 #include "gl.hpp"
 #include "gl_objects.hpp"
+#include "normal_disagreement.hpp"
 #include "normal_matrix.hpp"
 #include "render_target.hpp"
 #include "shader_program.hpp"
@@ -64,9 +66,9 @@ void ErrorMapView::buildMeshes(const Scene& scene, Renderer& renderer, const Nor
     const Mesh& mesh = scene.meshes[m];
     const ShadedMesh& shaded = renderer.shadedMesh(int(m), normals);
     Gl::MeshGl g;
-    g.disagreement = mesh.normals.size() != mesh.positions.size();
+    g.disagreement = !mesh.hasNormals();
     const std::vector<float> dis =
-        g.disagreement ? weightingDisagreement(mesh, normals.weld) : std::vector<float>{};
+        g.disagreement ? weightingDisagreementDeg(mesh, normals.weld) : std::vector<float>{};
     std::vector<Corner> corners;
     if (shaded.indices.size() == mesh.indices.size()) {
       corners.resize(mesh.indices.size());
@@ -97,10 +99,10 @@ void ErrorMapView::buildMeshes(const Scene& scene, Renderer& renderer, const Nor
     m_gl->meshes.push_back(std::move(g));
   }
   glBindVertexArray(0);
-  // The built-ins' normals are analytic; a file's are only what its exporter computed.
-  const bool builtin = scene.source.rfind("builtin:", 0) == 0;
+  // The same answer as the accuracy report's: a built-in's analytic normals are exact, a file's are only
+  // what its exporter computed.
   m_measure = anyDisagreement && !anyFile ? ErrorMapMeasure::Disagreement
-              : builtin                   ? ErrorMapMeasure::Exact
+              : hasExactNormals(scene)    ? ErrorMapMeasure::Exact
                                           : ErrorMapMeasure::FileNormals;
 }
 

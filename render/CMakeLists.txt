@@ -36,6 +36,7 @@ add_library(lightlab_render STATIC
   normals/accumulate.cpp
   normals/arrow_lines.cpp
   normals/local_frame.cpp
+  normals/normal_disagreement.cpp
   normals/normal_use.cpp
   normals/normals.cpp
   normals/parallel.cpp
@@ -46,6 +47,7 @@ add_library(lightlab_render STATIC
   gl/shader_program.cpp
   # renderer/: the renderer: streams, uploads, draws, overlays, the camera
   renderer/camera.cpp
+  renderer/light_uniforms.cpp
   renderer/prepared_streams.cpp
   renderer/renderer.cpp
   renderer/renderer_gpu.cpp
@@ -61,6 +63,7 @@ add_library(lightlab_render STATIC
   # accuracy/: the accuracy measurements, exact surfaces and the report
   accuracy/accuracy.cpp
   accuracy/accuracy_exact.cpp
+  accuracy/accuracy_names.cpp
   accuracy/accuracy_normals.cpp
   accuracy/accuracy_renders.cpp
   accuracy/accuracy_report.cpp

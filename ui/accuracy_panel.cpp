@@ -21,19 +21,7 @@ std::string formatAccuracyError(const ErrorStat& error, const std::string& unit)
 }
 
 const char* accuracyOptionLabel(AccuracyOption option) {
-  switch (option) {
-    case AccuracyOption::Weighting:
-      return "normal weighting";
-    case AccuracyOption::Weld:
-      return "weld";
-    case AccuracyOption::Shading:
-      return "shading";
-    case AccuracyOption::Msaa:
-      return "MSAA";
-    case AccuracyOption::NormalMatrix:
-      return "normal matrix";
-  }
-  return "?";
+  return enumLabel(option);
 }
 
 std::string measuredAgainst(const AccuracyOptionReport& o) {
@@ -79,7 +67,7 @@ bool isCurrentChoice(AccuracyOption option, const std::string& choice, const Set
     case AccuracyOption::Shading:
       return choice == toString(settings.shading);
     case AccuracyOption::Msaa:
-      return choice == std::to_string(settings.output.msaa <= 1 ? 0 : settings.output.msaa);
+      return choice == std::to_string(outputSamples(settings.output));
     case AccuracyOption::NormalMatrix:
       return choice == toString(settings.normalMatrix);
   }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "enum_names.hpp"
 #include "render_target.hpp"
 #include "scene.hpp"
 #include "settings.hpp"
@@ -105,6 +106,11 @@ AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings,
 /// The report as pretty-printed JSON (what `lightlab-render --accuracy` prints).
 std::string accuracyToJson(const AccuracyReport& report);
 
+/// The options' and the measures' tables (enum_names.hpp): names as in the JSON report, labels as the
+/// editor shows them ("normal weighting", "difference from the file's normals").
+EnumTable<AccuracyOption> enumNames(AccuracyOption);
+EnumTable<AccuracyOptionReport::Measure> enumNames(AccuracyOptionReport::Measure);
+
 /// "weighting", "weld", "shading", "msaa", "normal-matrix".
 const char* toString(AccuracyOption option);
 /// "error", "difference-from-file", "disagreement".
@@ -113,16 +119,9 @@ const char* toString(AccuracyOptionReport::Measure measure);
 /// "disagreement between the weightings".
 const char* measureLabel(AccuracyOptionReport::Measure measure);
 
-/// Whether the scene's own NORMALs are exact (a reference surface: builtin:sphere, torus, ellipsoid,
-/// ...), so differences from them are errors; a file's NORMAL is only what its exporter computed.
-bool hasExactNormals(const Scene& scene);
-
-/// Per vertex of `mesh` (vertex normals, `weld`, crease off), the largest angle in degrees between the
-/// normals any two weightings give it; 0 at vertices no triangle uses. For the disagreement view.
-std::vector<float> weightingDisagreementDeg(const Mesh& mesh, bool weld);
-
 /// Per vertex, the angle in degrees between the vertex normal `normals` gives (crease ignored) and the
-/// mesh's own NORMAL; empty when the mesh has none. An error where hasExactNormals, else a difference.
+/// mesh's own NORMAL; empty when the mesh has none. An error where hasExactNormals (builtin_models.hpp),
+/// else a difference. The weightings' disagreement is in normal_disagreement.hpp.
 std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals);
 
 }  // namespace lightlab

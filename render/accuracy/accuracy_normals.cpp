@@ -1,23 +1,18 @@
 // The normals measurements: each weighting (and the other weld choice) against the exact normals of a
-// reference surface, the file's normals (a difference, not an error), or, with neither, against each
+// built-in (hasExactNormals), the file's normals (a difference, not an error), or, with neither, against each
 // other (their disagreement). Builds are timed in alternating rounds.
 #include <algorithm>
 #include <cmath>
 
 #include "accuracy_detail.hpp"
+#include "builtin_models.hpp"
+#include "normal_disagreement.hpp"
 #include "normals.hpp"
-#include "reference_surfaces.hpp"
 
 namespace lightlab::accuracy_detail {
 namespace {
 
-constexpr Weighting kWeightings[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
-
-std::vector<bool> usedVertices(const Mesh& mesh) {
-  std::vector<bool> used(mesh.positions.size(), false);
-  for (std::uint32_t i : mesh.indices) used[i] = true;
-  return used;
-}
+const std::vector<Weighting> kWeightings = enumValues<Weighting>();  // the table's order
 
 // Vertex mode without crease keeps the mesh's vertex order, so normals compare vertex for vertex.
 NormalSettings comparable(Weighting w, bool weld) {
@@ -28,10 +23,6 @@ std::size_t rowOf(Weighting w) {
   return std::size_t(std::find(std::begin(kWeightings), std::end(kWeightings), w) - std::begin(kWeightings));
 }
 
-bool hasOwnNormals(const Mesh& m) {
-  return !m.normals.empty() && m.normals.size() == m.positions.size();
-}
-
 // Per used vertex of every mesh, the angle between `a`'s normal and `b`'s (b = nullptr: the NORMAL).
 std::vector<double> anglesOver(const Scene& scene, const std::vector<ShadedMesh>& a,
                                const std::vector<ShadedMesh>* b) {
@@ -39,7 +30,7 @@ std::vector<double> anglesOver(const Scene& scene, const std::vector<ShadedMesh>
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const Mesh& mesh = scene.meshes[m];
     if (a[m].vertices.size() != mesh.positions.size()) continue;
-    if (b ? (*b)[m].vertices.size() != mesh.positions.size() : !hasOwnNormals(mesh)) continue;
+    if (b ? (*b)[m].vertices.size() != mesh.positions.size() : !mesh.hasNormals()) continue;
     const std::vector<bool> used = usedVertices(mesh);
     for (std::size_t v = 0; v < used.size(); ++v) {
       const glm::vec3 ref = b ? (*b)[m].vertices[v].m_normal : mesh.normals[v];
@@ -63,21 +54,41 @@ std::vector<double> farthest(const Scene& scene, const std::vector<std::vector<S
   return worst;
 }
 
+// Per used vertex of every mesh, the weighting rows' disagreement (largestAngleDeg).
+std::vector<double> disagreementOver(const Scene& scene, const std::vector<std::vector<ShadedMesh>>& rows) {
+  std::vector<double> out;
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
+    std::vector<std::vector<glm::vec3>> normals(4);
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (rows[i][m].vertices.size() != mesh.positions.size()) continue;
+      for (const Vertex& v : rows[i][m].vertices) normals[i].push_back(v.m_normal);
+    }
+    if (std::any_of(normals.begin(), normals.end(), [](const auto& n) { return n.empty(); })) continue;
+    const std::vector<bool> used = usedVertices(mesh);
+    const std::vector<float> angles = largestAngleDeg(normals, used);
+    for (std::size_t v = 0; v < used.size(); ++v)
+      if (used[v]) out.push_back(angles[v]);
+  }
+  return out;
+}
+
 }  // namespace
 
 void measureNormals(const Scene& scene, const Settings& settings, const AccuracyOptions& options,
                     Progress& progress, AccuracyReport& report) {
-  const bool inUse = settings.normals.mode == NormalMode::Vertex ||
-                     (settings.normals.mode == NormalMode::File &&
-                      std::any_of(scene.meshes.begin(), scene.meshes.end(),
-                                  [](const Mesh& m) { return !hasOwnNormals(m); }));
-  const bool anyOwn = std::any_of(scene.meshes.begin(), scene.meshes.end(), hasOwnNormals);
+  const bool inUse =
+      settings.normals.mode == NormalMode::Vertex ||
+      (settings.normals.mode == NormalMode::File &&
+       std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return !m.hasNormals(); }));
+  const bool anyOwn =
+      std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const Mesh& m) { return m.hasNormals(); });
   using Measure = AccuracyOptionReport::Measure;
   const Measure measure = !anyOwn                  ? Measure::Disagreement
                           : hasExactNormals(scene) ? Measure::Error
                                                    : Measure::DifferenceFromFile;
   const std::string reference =
-      measure == Measure::Error ? "the surface's exact normals (an analytic reference surface)"
+      measure == Measure::Error ? "the model's exact normals (a built-in with analytic normals)"
       : measure == Measure::DifferenceFromFile
           ? "the file's own normals (what its exporter computed, not exact): a difference, not an error"
           : "no reference (the model has no normals of its own): each weighting's largest angle to the "
@@ -127,12 +138,7 @@ void measureNormals(const Scene& scene, const Settings& settings, const Accuracy
   for (std::size_t i = 0; i < 4; ++i)
     w.choices.push_back(
         row(i, toString(configs[i].weighting), configs[i].weighting == settings.normals.weighting));
-  std::vector<double> spread(0);
-  for (std::size_t i = 0; i < 4; ++i) {
-    std::vector<double> f = farthest(scene, shaded, i, weightingRows);
-    if (spread.empty()) spread.assign(f.size(), 0.0);
-    for (std::size_t k = 0; k < f.size() && k < spread.size(); ++k) spread[k] = std::max(spread[k], f[k]);
-  }
+  std::vector<double> spread = disagreementOver(scene, shaded);
   w.disagreement = statOf(spread);
   report.options.push_back(w);
 
@@ -149,35 +155,11 @@ void measureNormals(const Scene& scene, const Settings& settings, const Accuracy
 
 namespace lightlab {
 
-bool hasExactNormals(const Scene& scene) {
-  if (!surfaceForSource(scene.source)) return false;
-  return std::all_of(scene.meshes.begin(), scene.meshes.end(),
-                     [](const Mesh& m) { return m.normals.size() == m.positions.size(); });
-}
-
-std::vector<float> weightingDisagreementDeg(const Mesh& mesh, bool weld) {
-  std::vector<ShadedMesh> rows;
-  for (Weighting w : accuracy_detail::kWeightings)
-    rows.push_back(buildShadedMesh(mesh, accuracy_detail::comparable(w, weld)));
-  std::vector<float> out(mesh.positions.size(), 0.0f);
-  const std::vector<bool> used = accuracy_detail::usedVertices(mesh);
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    if (!used[v]) continue;
-    double worst = 0.0;
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      for (std::size_t j = i + 1; j < rows.size(); ++j)
-        worst = std::max(worst, accuracy_detail::angleDeg(glm::dvec3(rows[i].vertices[v].m_normal),
-                                                          glm::dvec3(rows[j].vertices[v].m_normal)));
-    out[v] = float(worst);
-  }
-  return out;
-}
-
 std::vector<float> normalDifferenceDeg(const Mesh& mesh, const NormalSettings& normals) {
-  if (!accuracy_detail::hasOwnNormals(mesh)) return {};
+  if (!mesh.hasNormals()) return {};
   const ShadedMesh s = buildShadedMesh(mesh, accuracy_detail::comparable(normals.weighting, normals.weld));
   std::vector<float> out(mesh.positions.size(), 0.0f);
-  const std::vector<bool> used = accuracy_detail::usedVertices(mesh);
+  const std::vector<bool> used = usedVertices(mesh);
   for (std::size_t v = 0; v < out.size(); ++v)
     if (used[v] && accuracy_detail::usable(mesh.normals[v]))
       out[v] =

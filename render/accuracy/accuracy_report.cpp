@@ -23,13 +23,13 @@
 #include "offscreen.hpp"
 #include "reference_surfaces.hpp"
 #include "renderer.hpp"
+#include "timing.hpp"
 
 namespace lightlab {
 namespace {
 
 namespace svg = report_svg;
-using Clock = std::chrono::steady_clock;
-constexpr Weighting kWeightings[] = {Weighting::Uniform, Weighting::Area, Weighting::Angle, Weighting::Max};
+const std::vector<Weighting> kWeightings = enumValues<Weighting>();  // the table's order
 
 std::string fmt(double v, int digits = 3) {
   char buf[48];
@@ -80,7 +80,7 @@ struct Out {
   void progress(const std::string& what) {
     ++step;
     if (!options->onProgress) return;
-    const double s = std::chrono::duration<double>(Clock::now() - start).count();
+    const double s = secondsSince(start);
     options->onProgress("[" + std::to_string(step) + "/" + std::to_string(steps) + "] " + what + " (" +
                         fmt(s, 3) + " s)");
   }
@@ -439,7 +439,7 @@ std::vector<std::string> writeAccuracyReport(const std::string& dir, const Accur
   normalMatrixSection(out);
   costSection(out);
   machine.loadEnd = firstLine("/proc/loadavg", "");
-  const double seconds = std::chrono::duration<double>(Clock::now() - out.start).count();
+  const double seconds = secondsSince(out.start);
 
   std::ostringstream md;
   md << "# LightLab accuracy report\n\n"

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "internal.hpp"
 #include "gltf/validation.hpp"
+#include "internal.hpp"
 #include "load_budget.hpp"
 
 namespace lightlab::gltf {

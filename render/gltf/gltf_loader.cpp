@@ -20,8 +20,8 @@
 #include "gltf/conversion.hpp"
 #include "gltf/file_access.hpp"
 #include "gltf/image_decoding.hpp"
-#include "gltf/load_context.hpp"
 #include "gltf/lights.hpp"
+#include "gltf/load_context.hpp"
 #include "gltf/validation.hpp"
 
 namespace lightlab {

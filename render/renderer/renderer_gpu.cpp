@@ -81,10 +81,7 @@ void buildLightingProgram(LightingProgram& slot, const Variant& v) {
   slot.wvp = p.uniform("gWVP");
   slot.normalMatrix = p.uniform("gNormalMatrix");
   slot.baseColor = p.uniform("gBaseColorFactor");
-  slot.lightColor = p.uniform("gDirectionalLight.Color");
-  slot.ambient = p.uniform("gDirectionalLight.AmbientIntensity");
-  slot.diffuse = p.uniform("gDirectionalLight.DiffuseIntensity");
-  slot.direction = p.uniform("gDirectionalLight.Direction");
+  slot.light = lightUniforms(p);
   slot.mirror = p.uniform("gMirror");
 }
 
@@ -242,7 +239,8 @@ glm::ivec4 coveredRect(const Bounds& worldBounds, const glm::dmat4& clipFromWorl
     // A corner at or behind the eye projects nowhere useful: the box may cover anything.
     if (!(clip.w > 0.0)) return whole;
     const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
-    const glm::dvec2 pixel = glm::dvec2(viewport.x, viewport.y) + (ndc * 0.5 + 0.5) * glm::dvec2(viewport.z, viewport.w);
+    const glm::dvec2 pixel =
+        glm::dvec2(viewport.x, viewport.y) + (ndc * 0.5 + 0.5) * glm::dvec2(viewport.z, viewport.w);
     lo = glm::min(lo, pixel);
     hi = glm::max(hi, pixel);
   }

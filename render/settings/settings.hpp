@@ -1,11 +1,14 @@
 #pragma once
-// Settings: everything that decides a picture, as plain structs with defaults and operator==, and
-// their JSON form (the --settings file, the PNG metadata, the editor's saved setups).
+// Settings: everything that decides a picture, as plain structs with defaults and a defaulted
+// (memberwise) operator==, and their JSON form (the --settings file, the PNG metadata, the editor's
+// saved setups).
 #include <glm/glm.hpp>
 #include <string>
 
+#include "enum_names.hpp"
 #include "load_budget.hpp"
 #include "normal_settings.hpp"
+#include "samples.hpp"
 
 namespace lightlab {
 
@@ -15,10 +18,7 @@ struct DirectionalLight {
   float ambientIntensity = 0.1f;          // the seed uses 0; a little ambient lets the dark side read
   glm::vec3 direction{1.0f, 0.0f, 0.0f};  // the seed's demo: left to right
   float diffuseIntensity = 0.8f;
-  bool operator==(const DirectionalLight& o) const {
-    return color == o.color && ambientIntensity == o.ambientIntensity && direction == o.direction &&
-           diffuseIntensity == o.diffuseIntensity;
-  }
+  bool operator==(const DirectionalLight&) const = default;
 };
 
 enum class Shading { Fragment, Vertex };
@@ -38,10 +38,7 @@ struct ArrowSettings {
   float widthPx = 2.0f;  ///< the shaft's width in pixels; 1 without heads is the plain 1-pixel line
   bool heads = true;
   glm::vec3 color{1.0f, 0.85f, 0.1f};
-  bool operator==(const ArrowSettings& o) const {
-    return show == o.show && length == o.length && maxArrows == o.maxArrows && widthPx == o.widthPx &&
-           heads == o.heads && color == o.color;
-  }
+  bool operator==(const ArrowSettings&) const = default;
 };
 
 /// A look-at camera; `automatic` frames the scene's bounding sphere from +Z instead.
@@ -51,9 +48,7 @@ struct CameraSettings {
   glm::vec3 target{0.0f};
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   float fovDeg = 45.0f;  ///< vertical
-  bool operator==(const CameraSettings& o) const {
-    return automatic == o.automatic && eye == o.eye && target == o.target && up == o.up && fovDeg == o.fovDeg;
-  }
+  bool operator==(const CameraSettings&) const = default;
 };
 
 struct OutputSettings {
@@ -63,11 +58,18 @@ struct OutputSettings {
   glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};  ///< alpha 0 = transparent
   bool srgb = false;       ///< decode sRGB textures and encode the output (the seed has no gamma)
   int pngCompression = 1;  ///< zlib level 0-9: 1 is fast and only a little larger
-  bool operator==(const OutputSettings& o) const {
-    return width == o.width && height == o.height && msaa == o.msaa && background == o.background &&
-           srgb == o.srgb && pngCompression == o.pngCompression;
-  }
+  bool operator==(const OutputSettings&) const = default;
 };
+
+/// The output's sample count: 0 when it does not multisample (msaa 0 or 1), otherwise msaa, at most
+/// `maxSamples` (samples.hpp).
+inline int outputSamples(const OutputSettings& output, int maxSamples = 1 << 30) {
+  return effectiveSamples(output.msaa, maxSamples);
+}
+/// Whether the output multisamples (msaa 2 or more).
+inline bool multisampled(const OutputSettings& output) {
+  return outputSamples(output) != 0;
+}
 
 /// Everything that decides a picture. The app owns it, the UI edits it, the renderer reads it.
 struct Settings {
@@ -81,12 +83,7 @@ struct Settings {
   CameraSettings camera;
   OutputSettings output;
   LoadBudget load;  ///< not part of the picture: written to JSON only where it differs from the default
-  bool operator==(const Settings& o) const {
-    return light == o.light && normals == o.normals && shading == o.shading &&
-           normalMatrix == o.normalMatrix && view == o.view && arrows == o.arrows &&
-           wireframe == o.wireframe && camera == o.camera && output == o.output && load == o.load;
-  }
-  bool operator!=(const Settings& o) const { return !(*this == o); }
+  bool operator==(const Settings&) const = default;
 };
 
 /// The largest output side the settings accept: llvmpipe's GL_MAX_RENDERBUFFER_SIZE, beyond which no
@@ -107,8 +104,16 @@ Settings loadSettingsFile(const std::string& path, const Settings& base = {});
 /// Throws Error(source, ...) if the light direction is zero or non-finite, or a value is out of range.
 void validateSettings(const Settings& settings, const std::string& source);
 
-/// Enum names as used in JSON and on the command line ("fragment", "inverse-transpose", ...); the tables
-/// live with the schema (settings_schema.cpp).
+/// The settings' enum tables (enum_names.hpp), defined with the schema (settings_schema.cpp): names as
+/// in JSON and on the command line, labels as the editor shows them.
+EnumTable<NormalMode> enumNames(NormalMode);
+EnumTable<Weighting> enumNames(Weighting);
+EnumTable<Shading> enumNames(Shading);
+EnumTable<NormalMatrixMode> enumNames(NormalMatrixMode);
+EnumTable<ViewMode> enumNames(ViewMode);
+
+/// Enum names as used in JSON and on the command line ("fragment", "inverse-transpose", ...): the
+/// tables' names.
 const char* toString(NormalMode v);
 const char* toString(Weighting v);
 const char* toString(Shading v);

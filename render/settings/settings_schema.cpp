@@ -1,6 +1,9 @@
 #include "settings_schema.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace lightlab {
@@ -9,38 +12,27 @@ namespace {
 constexpr double kMaxIntensity = 10.0;       // far past white; larger values are typos, not looks
 constexpr double kMaxBudget = 2147483647.0;  // the budget's fields are ints
 
-// Enum tables: one place for the names used in JSON, on the command line and in the UI.
-constexpr std::pair<NormalMode, const char*> kNormalModes[] = {
-    {NormalMode::File, "file"}, {NormalMode::Face, "face"}, {NormalMode::Vertex, "vertex"}};
-constexpr std::pair<Weighting, const char*> kWeightings[] = {{Weighting::Uniform, "uniform"},
-                                                             {Weighting::Area, "area"},
-                                                             {Weighting::Angle, "angle"},
-                                                             {Weighting::Max, "max"}};
-constexpr std::pair<Shading, const char*> kShadings[] = {{Shading::Fragment, "fragment"},
-                                                         {Shading::Vertex, "vertex"}};
-constexpr std::pair<NormalMatrixMode, const char*> kNormalMatrixModes[] = {
-    {NormalMatrixMode::InverseTranspose, "inverse-transpose"}, {NormalMatrixMode::World, "world"}};
-constexpr std::pair<ViewMode, const char*> kViewModes[] = {
-    {ViewMode::Combined, "combined"}, {ViewMode::Ambient, "ambient"}, {ViewMode::Diffuse, "diffuse"},
-    {ViewMode::Cosine, "cosine"},     {ViewMode::Normals, "normals"}, {ViewMode::Bands, "bands"}};
-
-template <typename E, std::size_t N>
-const char* nameOf(const std::pair<E, const char*> (&table)[N], E v) {
-  for (const auto& [value, name] : table)
-    if (value == v) return name;
-  return "?";
-}
-
-template <typename E, std::size_t N>
-bool parseName(const std::pair<E, const char*> (&table)[N], const std::string& name, E& out) {
-  for (const auto& [value, n] : table) {
-    if (name == n) {
-      out = value;
-      return true;
-    }
-  }
-  return false;
-}
+// Enum tables: the one place for the names used in JSON and on the command line, and for the labels the
+// editor shows (enum_names.hpp).
+constexpr EnumName<NormalMode> kNormalModes[] = {{NormalMode::File, "file", "file"},
+                                                 {NormalMode::Face, "face", "face (flat)"},
+                                                 {NormalMode::Vertex, "vertex", "vertex (smooth)"}};
+constexpr EnumName<Weighting> kWeightings[] = {{Weighting::Uniform, "uniform", "uniform (seed)"},
+                                               {Weighting::Area, "area", "area"},
+                                               {Weighting::Angle, "angle", "angle"},
+                                               {Weighting::Max, "max", "Max (1999)"}};
+constexpr EnumName<Shading> kShadings[] = {{Shading::Fragment, "fragment", "per fragment"},
+                                           {Shading::Vertex, "vertex", "per vertex"}};
+constexpr EnumName<NormalMatrixMode> kNormalMatrixModes[] = {
+    {NormalMatrixMode::InverseTranspose, "inverse-transpose", "inverse transpose"},
+    {NormalMatrixMode::World, "world", "world matrix (seed)"}};
+// The labels' digits are the keys that choose the view.
+constexpr EnumName<ViewMode> kViewModes[] = {{ViewMode::Combined, "combined", "1 combined"},
+                                             {ViewMode::Ambient, "ambient", "2 ambient term"},
+                                             {ViewMode::Diffuse, "diffuse", "3 diffuse term"},
+                                             {ViewMode::Cosine, "cosine", "4 max(0, N.L)"},
+                                             {ViewMode::Normals, "normals", "5 normals as colours"},
+                                             {ViewMode::Bands, "bands", "N.L in bands of 0.1"}};
 
 // A member of one of Settings' groups, or of Settings itself.
 template <typename G, typename T>
@@ -52,13 +44,13 @@ FieldRef<T> at(T Settings::*member) {
   return [member](Settings& s) -> T& { return s.*member; };
 }
 
-template <typename E, std::size_t N>
-EnumRef named(FieldRef<E> ref, const std::pair<E, const char*> (&table)[N]) {
+template <typename E>
+EnumRef named(FieldRef<E> ref) {
   EnumRef e;
-  for (const auto& entry : table) e.names.emplace_back(entry.second);
+  for (const EnumName<E>& row : enumNames(E{})) e.names.emplace_back(row.name);
   // Reading through a non-const reference only: the accessor has one signature for both uses.
-  e.name = [ref, &table](const Settings& s) { return nameOf(table, ref(const_cast<Settings&>(s))); };
-  e.set = [ref, &table](Settings& s, const std::string& name) { return parseName(table, name, ref(s)); };
+  e.name = [ref](const Settings& s) { return enumName(ref(const_cast<Settings&>(s))); };
+  e.set = [ref](Settings& s, const std::string& name) { return enumFromName(name, ref(s)); };
   return e;
 }
 
@@ -77,62 +69,80 @@ std::vector<SettingField> makeSchema() {
   return {
       F("light.color", at(&S::light, &L::color))
           .checked(Check::Colour)
+          .control("Colour")
           .cli("--light-color", "light colour, 0..1", "R,G,B"),
       F("light.ambientIntensity", at(&S::light, &L::ambientIntensity))
           .between(0.0, kMaxIntensity)
-          .cli("--ambient", "ambient intensity"),
+          .cli("--ambient", "ambient intensity")
+          .slider("Ambient", 0.0, 1.0, "%.3f")  // past 1 the ambient alone saturates a white surface
+          .keyStep(0.05),
       F("light.direction", at(&S::light, &L::direction))
           .checked(Check::Direction)
           .cli("--light-dir", "the way the light travels, world space", "X,Y,Z")
           .shownDefault("1,0,0: left to right"),
       F("light.diffuseIntensity", at(&S::light, &L::diffuseIntensity))
           .between(0.0, kMaxIntensity)
-          .cli("--diffuse", "diffuse intensity"),
-      F("normals.mode", named(at(&S::normals, &NormalSettings::mode), kNormalModes))
+          .cli("--diffuse", "diffuse intensity")
+          .slider("Diffuse", 0.0, 2.0, "%.3f")
+          .keyStep(0.05),
+      F("normals.mode", named(at(&S::normals, &NormalSettings::mode)))
           .cli("--normals", "file | face | vertex")
-          .shownDefault("file, or vertex when the model has no normals"),
-      F("normals.weighting", named(at(&S::normals, &NormalSettings::weighting), kWeightings))
-          .cli("--weighting", "vertex normal weights: uniform (the seed's) | area | angle | max"),
+          .shownDefault("file, or vertex when the model has no normals")
+          .control("Normals"),
+      F("normals.weighting", named(at(&S::normals, &NormalSettings::weighting)))
+          .cli("--weighting", "vertex normal weights: uniform (the seed's) | area | angle | max")
+          .control("Weighting"),
       F("normals.weld", at(&S::normals, &NormalSettings::weld))
-          .cli("--weld", "merge vertices at the same position before smoothing"),
+          .cli("--weld", "merge vertices at the same position before smoothing")
+          .control("Weld"),
       F("normals.creaseDeg", at(&S::normals, &NormalSettings::creaseDeg))
           .between(0.0, 180.0)
           .cli("--crease", "keep edges sharper than this many degrees sharp")
-          .shownDefault("180: off"),
-      F("shading", named(at(&S::shading), kShadings))
-          .cli("--shading", "fragment (per pixel, the seed's) | vertex (Gouraud)"),
-      F("normalMatrix", named(at(&S::normalMatrix), kNormalMatrixModes))
-          .cli("--normal-matrix", "inverse-transpose (right under any scale) | world (the seed's shortcut)"),
-      F("view", named(at(&S::view), kViewModes))
-          .cli("--view", "combined | ambient | diffuse | cosine | normals | bands (N.L in steps of 0.1)"),
+          .shownDefault("180: off")
+          .slider("Crease", 0.0, 180.0, "%.0f deg"),
+      F("shading", named(at(&S::shading)))
+          .cli("--shading", "fragment (per pixel, the seed's) | vertex (Gouraud)")
+          .control("Shading"),
+      F("normalMatrix", named(at(&S::normalMatrix)))
+          .cli("--normal-matrix", "inverse-transpose (right under any scale) | world (the seed's shortcut)")
+          .control("Normal matrix"),
+      F("view", named(at(&S::view)))
+          .cli("--view", "combined | ambient | diffuse | cosine | normals | bands (N.L in steps of 0.1)")
+          .control("View"),
       F("wireframe", at(&S::wireframe))
           .omittedWhenDefault()  // older files and shots keep their text byte for byte
-          .cli("--wireframe", "draw the triangles' edges over the picture"),
+          .cli("--wireframe", "draw the triangles' edges over the picture")
+          .control("Wireframe overlay"),
       // No option: --show-normals turns the arrows on.
-      F("arrows.show", at(&S::arrows, &ArrowSettings::show)),
+      F("arrows.show", at(&S::arrows, &ArrowSettings::show)).control("Normal arrows"),
       F("arrows.length", at(&S::arrows, &ArrowSettings::length))
           .between(0.0, 100.0)
           .cli("--show-normals",
                "draw normal arrows this long, as a fraction of the scene's bounding radius (0: 1.5 mean edge "
                "lengths between the drawn arrows)")
           .shownDefault("")
-          .alsoSets([](Settings& s) { s.arrows.show = true; }),
+          .alsoSets([](Settings& s) { s.arrows.show = true; })
+          .slider("Length", 0.005, 1.0, "%.3f", true),  // 0 (automatic) has a checkbox of its own
       // Omitted at their defaults, so setups and PNG chunks written before these rows read back unchanged.
       F("arrows.maxArrows", at(&S::arrows, &ArrowSettings::maxArrows))
           .between(0.0, 100000000.0)
           .cli("--normals-max", "at most this many normal arrows, every k-th vertex or face (0: all)")
-          .omittedWhenDefault(),
+          .omittedWhenDefault()
+          .slider("Max arrows", 0.0, 20000.0, "%d", true),
       F("arrows.widthPx", at(&S::arrows, &ArrowSettings::widthPx))
           .between(1.0, 32.0)
           .cli("--normals-width", "normal arrow width in pixels")
-          .omittedWhenDefault(),
+          .omittedWhenDefault()
+          .slider("Arrow width", 1.0, 8.0, "%.1f px"),
       F("arrows.heads", at(&S::arrows, &ArrowSettings::heads))
           .cli("--normals-no-heads", "normal arrows without heads (with width 1: plain lines)")
           .alsoSets([](Settings& s) { s.arrows.heads = false; })
-          .omittedWhenDefault(),
+          .omittedWhenDefault()
+          .control("Arrow heads"),
       F("arrows.color", at(&S::arrows, &ArrowSettings::color))
           .checked(Check::Colour)
-          .cli("--normals-color", "normal arrow colour", "R,G,B"),
+          .cli("--normals-color", "normal arrow colour", "R,G,B")
+          .control("Arrow colour"),
       // No option: giving an eye, target or up turns it off.
       F("camera.automatic", at(&S::camera, &C::automatic)),
       F("camera.eye", at(&S::camera, &C::eye))
@@ -156,10 +166,12 @@ std::vector<SettingField> makeSchema() {
       F("output.height", at(&S::output, &O::height)).side(kMaxOutputSide),
       F("output.msaa", at(&S::output, &O::msaa))
           .oneOf({0, 1, 2, 4, 8, 16})
-          .cli("--msaa", "multisample count: 0 (off), 2, 4, 8 or 16"),
+          .cli("--msaa", "multisample count: 0 (off), 2, 4, 8 or 16")
+          .listed("MSAA", {0, 2, 4, 8}),  // 16 (slow, and llvmpipe runs 4) only from a settings file
       F("output.background", at(&S::output, &O::background))
           .checked(Check::ColourAlpha)
-          .cli("--background", "background colour, 0..1 (alpha 0 = transparent)", "R,G,B[,A]"),
+          .cli("--background", "background colour, 0..1 (alpha 0 = transparent)", "R,G,B[,A]")
+          .control("Background"),
       F("output.srgb", at(&S::output, &O::srgb)).cli("--srgb", "decode sRGB textures and encode the output"),
       F("output.pngCompression", at(&S::output, &O::pngCompression))
           .between(0, 9)
@@ -199,6 +211,19 @@ const std::vector<SettingField>& settingsSchema() {
   return schema;
 }
 
+const SettingField& settingField(const std::string& path) {
+  for (const SettingField& f : settingsSchema())
+    if (f.path == path) return f;
+  throw std::logic_error("no setting " + path);
+}
+
+double clampToRow(const SettingField& field, double v) {
+  if (field.check == Check::Between) return std::clamp(v, field.min, field.max);
+  if (field.check == Check::Open)
+    return std::clamp(v, std::nextafter(field.min, field.max), std::nextafter(field.max, field.min));
+  return v;
+}
+
 std::string shortestText(float v) {
   char buf[32];
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
@@ -231,35 +256,51 @@ void copyField(const SettingField& field, const Settings& from, Settings& to) {
       field.value);
 }
 
+EnumTable<NormalMode> enumNames(NormalMode) {
+  return enumTable(kNormalModes);
+}
+EnumTable<Weighting> enumNames(Weighting) {
+  return enumTable(kWeightings);
+}
+EnumTable<Shading> enumNames(Shading) {
+  return enumTable(kShadings);
+}
+EnumTable<NormalMatrixMode> enumNames(NormalMatrixMode) {
+  return enumTable(kNormalMatrixModes);
+}
+EnumTable<ViewMode> enumNames(ViewMode) {
+  return enumTable(kViewModes);
+}
+
 const char* toString(NormalMode v) {
-  return nameOf(kNormalModes, v);
+  return enumName(v);
 }
 const char* toString(Weighting v) {
-  return nameOf(kWeightings, v);
+  return enumName(v);
 }
 const char* toString(Shading v) {
-  return nameOf(kShadings, v);
+  return enumName(v);
 }
 const char* toString(NormalMatrixMode v) {
-  return nameOf(kNormalMatrixModes, v);
+  return enumName(v);
 }
 const char* toString(ViewMode v) {
-  return nameOf(kViewModes, v);
+  return enumName(v);
 }
 bool fromString(const std::string& name, NormalMode& out) {
-  return parseName(kNormalModes, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, Weighting& out) {
-  return parseName(kWeightings, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, Shading& out) {
-  return parseName(kShadings, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, NormalMatrixMode& out) {
-  return parseName(kNormalMatrixModes, name, out);
+  return enumFromName(name, out);
 }
 bool fromString(const std::string& name, ViewMode& out) {
-  return parseName(kViewModes, name, out);
+  return enumFromName(name, out);
 }
 
 }  // namespace lightlab
