@@ -238,7 +238,11 @@ void Document::addRecent(const std::string& path) {
 
 bool Document::loadSetup(const std::string& path, SetupUse use) {
   try {
-    const Settings s = loadSettingsFile(path, current());  // validated by the reader
+    // What the file leaves out stays as it is; at start-up the camera is still to be framed, so a setup
+    // without a camera leaves it automatic rather than pinning the default orbit.
+    Settings base = current();
+    if (use == SetupUse::Startup) base.camera = CameraSettings{};
+    const Settings s = loadSettingsFile(path, base);  // validated by the reader
     m_settings = s;
     if (!s.camera.automatic) {
       m_orbit = OrbitCamera::fromSettings(s.camera);

@@ -99,6 +99,31 @@ TEST(Document, ASavedSetupHoldsTheOrbitAndBecomesTheTarget) {
   EXPECT_EQ(other.setupPath(), path);
 }
 
+// A start-up setup that names no camera leaves the first model framed, as if there were no setup; one that
+// names a camera keeps it over the model.
+TEST(Document, AStartupSetupFramesTheFirstSceneUnlessItNamesACamera) {
+  Said said;
+  Document plain(hostFor(said), "");
+  plain.setAspect(1.5f);
+  ASSERT_TRUE(plain.openNow("builtin:torus"));
+  const std::string lightOnly = test::outputPath("document", "light_only.json");
+  std::ofstream(lightOnly) << R"({"light": {"direction": [-1, 0, 0]}})";
+  Document started(hostFor(said), "");
+  started.setAspect(1.5f);
+  ASSERT_TRUE(started.loadSetup(lightOnly, Document::SetupUse::Startup));
+  ASSERT_TRUE(started.openNow("builtin:torus"));
+  EXPECT_TRUE(started.current().camera == plain.current().camera);
+  EXPECT_EQ(started.settings().light.direction, glm::vec3(-1.0f, 0.0f, 0.0f));  // the setup's light stays
+
+  const std::string withCamera = test::outputPath("document", "with_camera.json");
+  std::ofstream(withCamera) << R"({"camera": {"automatic": false, "eye": [0, 0, 9], "target": [0, 0, 0]}})";
+  Document kept(hostFor(said), "");
+  kept.setAspect(1.5f);
+  ASSERT_TRUE(kept.loadSetup(withCamera, Document::SetupUse::Startup));
+  ASSERT_TRUE(kept.openNow("builtin:torus"));
+  EXPECT_NEAR(kept.current().camera.eye.z, 9.0f, 1e-4f);
+}
+
 TEST(Document, UndoStepsBackOverEditsButNotTheCamera) {
   Said said;
   Document doc(hostFor(said), "");
