@@ -55,14 +55,21 @@ def main():
         ed.wait_for(lambda: state() == "measuring", "the measurement to start")
         dragged = False
         if sun is not None:
+            # Where the sun is now, with the Accuracy window open and the measurement running: the drag
+            # must start on the handle as drawn, not as it was before the window opened.
+            sun = ed.grab("measuring.png").find(SUN_RGB, VIEW_BOX) or sun
             ed.xdo("mousemove", sun[0], sun[1])
             time.sleep(0.2)
             check(state() == "measuring", "the drag starts while it measures")
+            # Ctrl holds the drag to the light wherever the press lands: what is tested here is that the
+            # viewport and the light stay live while the worker measures.
+            ed.xdo("keydown", "ctrl")
             ed.xdo("mousedown", 1)
             for i in range(1, 16):
                 ed.xdo("mousemove", sun[0] - 4 * i, sun[1] - 8 * i)
                 time.sleep(0.03)
             ed.xdo("mouseup", 1)
+            ed.xdo("keyup", "ctrl")
         check(ed.item("accuracy cancel") is not None, "while measuring, the window shows Cancel beside its progress")
         seen = set()
         # Over up to 3 s: the worker's renders share the two cores with the UI thread. A measurement that
