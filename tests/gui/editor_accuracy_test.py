@@ -53,11 +53,9 @@ def main():
         check(sun is not None, "the sun handle is visible")
         ed.click("accuracy measure sidebar")
         ed.wait_for(lambda: state() == "measuring", "the measurement to start")
+        check(ed.item("accuracy cancel") is not None, "while measuring, the window shows Cancel beside its progress")
         dragged = False
         if sun is not None:
-            # Where the sun is now, with the Accuracy window open and the measurement running: the drag
-            # must start on the handle as drawn, not as it was before the window opened.
-            sun = ed.grab("measuring.png").find(SUN_RGB, VIEW_BOX) or sun
             ed.xdo("mousemove", sun[0], sun[1])
             time.sleep(0.2)
             check(state() == "measuring", "the drag starts while it measures")
@@ -70,7 +68,6 @@ def main():
                 time.sleep(0.03)
             ed.xdo("mouseup", 1)
             ed.xdo("keyup", "ctrl")
-        check(ed.item("accuracy cancel") is not None, "while measuring, the window shows Cancel beside its progress")
         seen = set()
         # Over up to 3 s: the worker's renders share the two cores with the UI thread. A measurement that
         # blocked the UI would leave one text on show for as long as it ran (the UI map is written by
