@@ -1,13 +1,18 @@
-// Golden images of the built-in scenes. Each render is compared with tests/golden/NAME.png under a stated
-// tolerance, as Filament's renderdiff does: a pixel "differs" when any channel is more than kPixelTolerance
-// off, and the test fails if more than kMaxDifferingShare of the pixels differ or any is more than
-// kMaxPixelDifference off. On failure the render and a diff image go to the test output folder; a missing
-// baseline is written there and in tests/golden/ and the test fails (look at it, then commit it).
-// LIGHTLAB_UPDATE_GOLDEN=1 rewrites the baselines.
+// Golden images of the built-in scenes. Each render is compared with tests/golden/NAME.png under the
+// scene's own tolerance (kCases): a pixel "differs" when any channel is more than `pixel`/255 off, and the
+// test fails if more than `differing` pixels differ or any is more than `worst`/255 off. On failure the
+// render and a diff image go to the test output folder.
+//
+// A baseline is never written by the run it is checked in: a missing one fails (the render is left in the
+// output folder as a candidate), and LIGHTLAB_UPDATE_GOLDEN=1 writes every baseline from this build and
+// fails the run all the same, so a regenerated baseline only passes once it is looked at and committed
+// (docs/testing.md: with the reason in the commit message).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <ostream>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "builtin_models.hpp"
@@ -17,18 +22,39 @@
 namespace lightlab {
 namespace {
 
-// llvmpipe renders the same image on every run on this stack; the slack is for a Mesa point release
-// moving edge coverage by a sample: a few edge pixels, never the shading.
-constexpr int kPixelTolerance = 2;
-constexpr double kMaxDifferingShare = 0.005;
-constexpr int kMaxPixelDifference = 96;
+// Where the tolerances come from, measured on this stack (Mesa's OSMesa) against the committed baselines:
+// - llvmpipe at LP_NUM_THREADS=1, 2 and 4 (it bins the frame into tiles per thread) renders the same
+//   picture at every count; against the baselines (written by an earlier build) sphere_angle_arrows has
+//   255 pixels 1/255 off and torus_gouraud 1, every other scene 0.
+// - softpipe (GALLIUM_DRIVER=softpipe: another rasteriser and shader compiler, the stand-in for a Mesa
+//   that rounds differently): the pyramids up to 2/255 off (57 and 182 pixels past 1/255, none past 2),
+//   cube_angled one silhouette pixel 92/255 off, the normals view 4 pixels 1/255 off; and its lines fall
+//   on other pixels (3983 pixels of sphere_angle_arrows), which no tolerance that sees the arrows allows.
+// So a pixel differs past 2/255; at most 16 pixels may (measured: at most 1, an edge pixel), none past
+// 96/255 (the edge pixel's 92). The arrows' scene allows its 16 pixels any difference, as a moved line
+// pixel is a full-contrast one. The wrong implementations each scene is named for change at least 306
+// pixels past 2/255 (tests/mutants/cases/golden_*.json; docs/testing.md has each one's figures).
+struct Tolerance {
+  int pixel;              ///< a pixel differs when a channel is more than this many 1/255 steps off
+  std::size_t differing;  ///< at most this many pixels may differ
+  int worst;              ///< and none by more than this
+};
+
+constexpr Tolerance kShading{2, 16, 96};
+constexpr Tolerance kLines{2, 16, 255};
 
 struct GoldenCase {
   const char* name;
   const char* model;
   Settings (*settings)();
+  Tolerance tolerance;
   glm::vec3 scale{1.0f};  ///< the instance's world matrix: a non-uniform one shows the normal matrix
 };
+
+// gtest prints a failing parameter by this rather than as its bytes.
+void PrintTo(const GoldenCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 Settings base() {
   Settings s;
@@ -98,14 +124,14 @@ Settings sphereNormalsView() {
 }
 
 const GoldenCase kCases[] = {
-    {"pyramid_defaults", "pyramid", pyramidDefaults},
-    {"pyramid_face", "pyramid", pyramidFace},
-    {"cube_angled", "cube", cubeAngled},
-    {"sphere_angle_arrows", "sphere", sphereAngleArrows},
-    {"torus_gouraud", "torus", torusGouraud},
-    {"plane_cosine", "plane:32", planeCosine},
-    {"sphere_normals_view", "sphere", sphereNormalsView},
-    {"sphere_stretched", "sphere", sphereStretched, {3.0f, 1.0f, 1.0f}},
+    {"pyramid_defaults", "pyramid", pyramidDefaults, kShading},
+    {"pyramid_face", "pyramid", pyramidFace, kShading},
+    {"cube_angled", "cube", cubeAngled, kShading},
+    {"sphere_angle_arrows", "sphere", sphereAngleArrows, kLines},
+    {"torus_gouraud", "torus", torusGouraud, kShading},
+    {"plane_cosine", "plane:32", planeCosine, kShading},
+    {"sphere_normals_view", "sphere", sphereNormalsView, kShading},
+    {"sphere_stretched", "sphere", sphereStretched, kShading, {3.0f, 1.0f, 1.0f}},
 };
 
 Scene sceneOf(const GoldenCase& c) {
@@ -117,6 +143,47 @@ Scene sceneOf(const GoldenCase& c) {
   return scene;
 }
 
+// The comparison of a render with its baseline: per pixel the largest |difference| over RGBA, in 1/255.
+struct Comparison {
+  std::size_t over[9] = {};  ///< pixels differing by more than 0, 1, 2, 4, 8, 16, 32, 64, 128
+  std::size_t differing = 0;  ///< pixels differing by more than the tolerance's `pixel`
+  int worst = 0;
+  std::vector<std::uint8_t> diff;  ///< red = 8x the difference, for the eye
+};
+constexpr int kSteps[9] = {0, 1, 2, 4, 8, 16, 32, 64, 128};
+
+Comparison compare(const std::vector<std::uint8_t>& actual, const std::vector<std::uint8_t>& expected,
+                   int pixelTolerance) {
+  Comparison c;
+  c.diff.assign(actual.size(), 255);
+  for (std::size_t i = 0; i + 3 < actual.size(); i += 4) {
+    int d = 0;
+    for (std::size_t ch = 0; ch < 4; ++ch) d = std::max(d, std::abs(int(actual[i + ch]) - int(expected[i + ch])));
+    c.worst = std::max(c.worst, d);
+    for (std::size_t k = 0; k < std::size(kSteps); ++k) c.over[k] += d > kSteps[k];
+    c.differing += d > pixelTolerance;
+    c.diff[i] = std::uint8_t(std::min(255, d * 8));
+    c.diff[i + 1] = c.diff[i + 2] = 0;
+  }
+  return c;
+}
+
+std::string histogram(const Comparison& c) {
+  std::string out;
+  for (std::size_t k = 0; k < std::size(kSteps); ++k)
+    out += (k ? ", >" : ">") + std::to_string(kSteps[k]) + ": " + std::to_string(c.over[k]);
+  return out + ", worst " + std::to_string(c.worst);
+}
+
+std::filesystem::path goldenPath(const GoldenCase& c) {
+  return std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / (std::string(c.name) + ".png");
+}
+
+bool regenerating() {
+  const char* update = std::getenv("LIGHTLAB_UPDATE_GOLDEN");
+  return update && std::string(update) == "1";
+}
+
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
 TEST_P(Golden, MatchesBaseline) {
@@ -125,45 +192,40 @@ TEST_P(Golden, MatchesBaseline) {
   const Settings settings = c.settings();
   const std::vector<std::uint8_t> actual = test::render(scene, settings);
   const int w = settings.output.width, h = settings.output.height;
-  // The golden tolerance lets 0.5% of the pixels go wrong; a black speckle must not be among them.
+  // The golden tolerance lets a few pixels go wrong; a black speckle must not be among them.
   EXPECT_GT(test::expectAboveAmbientFloor(scene, settings, actual, c.name), std::size_t(w) * h / 20);
 
-  const std::filesystem::path golden =
-      std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / (std::string(c.name) + ".png");
+  const std::filesystem::path golden = goldenPath(c);
   const std::filesystem::path outDir = LIGHTLAB_TEST_OUTPUT_DIR;
   std::filesystem::create_directories(outDir);
   const std::string actualPath = (outDir / (std::string(c.name) + ".png")).string();
   writePng(actualPath, w, h, actual, settingsToJson(settings), 6);
 
-  const char* update = std::getenv("LIGHTLAB_UPDATE_GOLDEN");
-  if (!std::filesystem::exists(golden) || (update && std::string(update) == "1")) {
+  // Regenerating writes the baseline and fails: it passes on the next run only once committed.
+  if (regenerating()) {
     writePng(golden.string(), w, h, actual, settingsToJson(settings), 9);
-    FAIL() << "baseline " << golden << " was missing (or updating): written from this render; look at it, "
-           << "then commit it";
+    FAIL() << "LIGHTLAB_UPDATE_GOLDEN=1: baseline " << golden << " rewritten from this build; look at it "
+           << "and commit it with the reason it changed";
   }
+  // A missing baseline fails; the render is not adopted as one.
+  ASSERT_TRUE(std::filesystem::exists(golden))
+      << "baseline " << golden << " is missing: the render is " << actualPath
+      << "; to adopt it run with LIGHTLAB_UPDATE_GOLDEN=1, look at it and commit it";
 
   const PngImage expected = readPng(golden.string());
   ASSERT_EQ(expected.width, w);
   ASSERT_EQ(expected.height, h);
-  std::vector<std::uint8_t> diff(actual.size(), 255);
-  std::size_t differing = 0;
-  int worst = 0;
-  for (std::size_t i = 0; i < actual.size(); i += 4) {
-    int d = 0;
-    for (int ch = 0; ch < 4; ++ch)
-      d = std::max(d, std::abs(int(actual[i + ch]) - int(expected.rgba[i + ch])));
-    worst = std::max(worst, d);
-    if (d > kPixelTolerance) ++differing;
-    diff[i] = std::uint8_t(std::min(255, d * 8));
-    diff[i + 1] = diff[i + 2] = 0;
-  }
-  const double share = double(differing) / (double(w) * h);
-  if (share > kMaxDifferingShare || worst > kMaxPixelDifference) {
-    writePng((outDir / (std::string(c.name) + ".diff.png")).string(), w, h, diff, "", 6);
-    ADD_FAILURE() << c.name << ": " << differing << " pixels (" << share * 100 << "%) differ by more than "
-                  << kPixelTolerance << ", worst " << worst << "; render " << actualPath
+  const Tolerance& t = c.tolerance;
+  const Comparison cmp = compare(actual, expected.rgba, t.pixel);
+  RecordProperty("difference", histogram(cmp));
+  if (cmp.differing > t.differing || cmp.worst > t.worst) {
+    writePng((outDir / (std::string(c.name) + ".diff.png")).string(), w, h, cmp.diff, "", 6);
+    ADD_FAILURE() << c.name << ": " << cmp.differing << " pixels differ by more than " << t.pixel
+                  << "/255 (at most " << t.differing << " may), worst " << cmp.worst << " (at most " << t.worst
+                  << "); pixels over each step: " << histogram(cmp) << "; render " << actualPath
                   << ", diff beside it";
   }
+  if (std::getenv("LIGHTLAB_GOLDEN_REPORT")) std::printf("golden %s: %s\n", c.name, histogram(cmp).c_str());
 }
 
 // The stretched sphere's baseline can see the normal matrix: the seed's shortcut (the world matrix
@@ -173,7 +235,7 @@ TEST(GoldenNormalMatrix, WorldMatrixRendersVisiblyDifferentFromTheStretchedBasel
   const GoldenCase& c = kCases[std::size(kCases) - 1];
   ASSERT_EQ(std::string(c.name), "sphere_stretched");
   const std::filesystem::path golden = std::filesystem::path(LIGHTLAB_GOLDEN_DIR) / "sphere_stretched.png";
-  ASSERT_TRUE(std::filesystem::exists(golden)) << "the Golden test writes it";
+  ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing (LIGHTLAB_UPDATE_GOLDEN=1 writes it)";
   const PngImage baseline = readPng(golden.string());
   const Scene scene = sceneOf(c);
   Settings seeds = c.settings();
