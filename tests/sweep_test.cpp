@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace lightlab {
 namespace {
@@ -159,20 +161,93 @@ TEST(SweepSheet, ReducesByAverages) {
   EXPECT_EQ(int(p[1]), 255);
 }
 
-TEST(SweepSheet, PixelFontDrawsDigits) {
-  std::vector<std::uint8_t> img(std::size_t(20 * 10 * 4), 0);
-  // "1" in the 3x5 font: column 1 is lit in every row, column 0 only in row 1.
-  const int width = drawPixelText(img, 20, 10, 0, 0, "1", 1, {255, 255, 255, 255});
-  EXPECT_EQ(width, 4);
-  auto lit = [&](int x, int y) { return img[std::size_t((y * 20 + x) * 4)] == 255; };
-  for (int y = 0; y < 5; ++y) EXPECT_TRUE(lit(1, y)) << y;
-  EXPECT_FALSE(lit(0, 0));
-  EXPECT_TRUE(lit(0, 1));
-  EXPECT_TRUE(lit(0, 4));
-  EXPECT_FALSE(lit(3, 2));
-  // Clipped at the image's edge rather than written past it.
-  drawPixelText(img, 20, 10, 18, 8, "888", 2, {255, 255, 255, 255});
-  SUCCEED();
+// The ten digits of the usual 3x5 pixel font, written out here as the picture they must draw ('#' lit):
+// each digit, at scale 1 and 2, lights exactly its glyph's pixels in a 4-pixel-wide cell (3 columns and a
+// gap) and nothing else, and no two digits draw the same.
+const char* const kDigitGlyphs[10][5] = {
+    {"###", "#.#", "#.#", "#.#", "###"}, {".#.", "##.", ".#.", ".#.", "###"},
+    {"###", "..#", "###", "#..", "###"}, {"###", "..#", "###", "..#", "###"},
+    {"#.#", "#.#", "###", "..#", "..#"}, {"###", "#..", "###", "..#", "###"},
+    {"###", "#..", "###", "#.#", "###"}, {"###", "..#", "..#", "..#", "..#"},
+    {"###", "#.#", "###", "#.#", "###"}, {"###", "#.#", "###", "..#", "###"},
+};
+
+// An image of w x h RGBA pixels followed by a guard of `guard` bytes that no draw may touch.
+struct Canvas {
+  int w, h;
+  std::vector<std::uint8_t> rgba;
+  Canvas(int w_, int h_, std::size_t guard = 0) : w(w_), h(h_), rgba(std::size_t(w_ * h_ * 4) + guard, 7) {}
+  bool lit(int x, int y) const {
+    const std::uint8_t* p = &rgba[std::size_t((y * w + x) * 4)];
+    return p[0] == 200 && p[1] == 100 && p[2] == 50 && p[3] == 255;
+  }
+  bool untouched(int x, int y) const {
+    const std::uint8_t* p = &rgba[std::size_t((y * w + x) * 4)];
+    return p[0] == 7 && p[1] == 7 && p[2] == 7 && p[3] == 7;
+  }
+};
+constexpr glm::u8vec4 kInk{200, 100, 50, 255};
+
+TEST(SweepSheet, PixelFontDrawsEachDigitsGlyph) {
+  std::vector<std::vector<bool>> drawn;
+  for (int scale : {1, 2})
+    for (int d = 0; d < 10; ++d) {
+      SCOPED_TRACE("digit " + std::to_string(d) + " at scale " + std::to_string(scale));
+      Canvas c(4 * scale + 6, 5 * scale + 6);
+      const int ox = 3, oy = 2;
+      EXPECT_EQ(drawPixelText(c.rgba, c.w, c.h, ox, oy, std::to_string(d), scale, kInk), 4 * scale);
+      std::vector<bool> bits;
+      for (int y = 0; y < c.h; ++y)
+        for (int x = 0; x < c.w; ++x) {
+          const int gx = (x - ox) / scale, gy = (y - oy) / scale;
+          const bool inside = x >= ox && y >= oy && gx < 3 && gy < 5;
+          const bool want = inside && kDigitGlyphs[d][gy][gx] == '#';
+          if (want)
+            EXPECT_TRUE(c.lit(x, y)) << x << "," << y;
+          else
+            EXPECT_TRUE(c.untouched(x, y)) << x << "," << y;
+          if (scale == 1) bits.push_back(c.lit(x, y));
+        }
+      if (scale == 1) drawn.push_back(bits);
+    }
+  ASSERT_EQ(drawn.size(), 10u);
+  for (std::size_t a = 0; a < drawn.size(); ++a)
+    for (std::size_t b = a + 1; b < drawn.size(); ++b) EXPECT_NE(drawn[a], drawn[b]) << a << " and " << b;
+}
+
+TEST(SweepSheet, PixelFontAdvancesFourColumnsADigit) {
+  Canvas c(16, 7);
+  EXPECT_EQ(drawPixelText(c.rgba, c.w, c.h, 1, 1, "17", 1, kInk), 8);
+  // '1' at x 1..3, then '7' at x 5..7: its top row lit, then only its right column.
+  for (int x = 5; x < 8; ++x) EXPECT_TRUE(c.lit(x, 1)) << x;
+  for (int y = 2; y < 6; ++y) {
+    EXPECT_TRUE(c.lit(7, y)) << y;
+    EXPECT_TRUE(c.untouched(5, y) && c.untouched(6, y)) << y;
+  }
+  for (int y = 0; y < 7; ++y) EXPECT_TRUE(c.untouched(4, y) && c.untouched(8, y)) << "the gaps, row " << y;
+}
+
+// Drawn over the right and bottom edges: the part inside is the glyph, nothing wraps onto the next row's
+// left columns, and nothing is written past the image (into the guard bytes after it).
+TEST(SweepSheet, PixelFontIsClippedAtTheImagesEdges) {
+  const std::size_t guard = 256;
+  Canvas c(20, 10, guard);
+  drawPixelText(c.rgba, c.w, c.h, 18, 6, "888", 2, kInk);
+  for (std::size_t i = std::size_t(c.w * c.h * 4); i < c.rgba.size(); ++i) ASSERT_EQ(c.rgba[i], 7) << i;
+  for (int y = 0; y < c.h; ++y)
+    for (int x = 0; x < c.w; ++x) {
+      const bool want = x >= 18 && y >= 6 && kDigitGlyphs[8][(y - 6) / 2][(x - 18) / 2] == '#';
+      EXPECT_EQ(c.lit(x, y), want) << x << "," << y;
+      if (!want) {
+        EXPECT_TRUE(c.untouched(x, y)) << x << "," << y;
+      }
+    }
+  // Drawn over the left and top edges too.
+  Canvas d(8, 8, guard);
+  drawPixelText(d.rgba, d.w, d.h, -1, -2, "0", 1, kInk);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 2; ++x) EXPECT_EQ(d.lit(x, y), kDigitGlyphs[0][y + 2][x + 1] == '#') << x << "," << y;
+  EXPECT_TRUE(d.untouched(2, 0) && d.untouched(0, 3));
 }
 
 }  // namespace
