@@ -99,21 +99,24 @@ TEST(ExactImage, MatchesAFarFinerRenderWithin1Over255) {
     const auto exact = exactImage(scene, s, 160, 120);
     ASSERT_TRUE(exact.has_value());
     const std::vector<std::uint8_t> gpu = test::render(scene, s);
-    std::vector<std::uint8_t> covered(exact->covered.size());
-    for (std::size_t p = 0; p < covered.size(); ++p)
-      covered[p] = gpu[p * 4 + 3] == 255 && gpu[p * 4] + gpu[p * 4 + 1] + gpu[p * 4 + 2] > 0;
+    // The GPU's coverage from its alpha over a transparent background, not from its colours: a covered
+    // pixel drawn black (a lost normal, a dropped light) is an error the comparison must count.
+    const std::vector<std::uint8_t> covered = test::coverageMask(scene, s, gpu);
     // The cylinder's rim is a crease: its pixels are silhouettes of a kind too.
     const auto interior = interiorMask(exact->covered, covered, 160, 120, 2);
     const ErrorStat e = pixelErrorStat(gpu, exact->rgba, interior);
     EXPECT_GT(e.samples, 2000u);
     EXPECT_LE(e.max, 1.0);
+    // Both coverages agree away from the silhouette: the interior is most of what either covers.
+    std::size_t exactCovered = 0;
+    for (const auto c : exact->covered) exactCovered += c != 0;
+    EXPECT_GT(double(e.samples), 0.8 * double(exactCovered));
   }
   const Scene coarse = makeSurfaceScene(parseSurfaceSpec("uvsphere:200"));
   const auto exact = exactImage(coarse, s, 160, 120);
   s.shading = Shading::Vertex;
   const std::vector<std::uint8_t> gpu = test::render(coarse, s);
-  std::vector<std::uint8_t> covered(exact->covered.size());
-  for (std::size_t p = 0; p < covered.size(); ++p) covered[p] = gpu[p * 4 + 3] == 255;
+  const std::vector<std::uint8_t> covered = test::coverageMask(coarse, s, gpu);
   EXPECT_GT(pixelErrorStat(gpu, exact->rgba, interiorMask(exact->covered, covered, 160, 120, 2)).max, 4.0);
 }
 
