@@ -144,15 +144,20 @@ TEST(VertexNormalsAccuracy, WeightingsRankOnTheSphere) {
   }
 }
 
-TEST(FaceNormals, SphereFacesPointOutward) {
+// A face normal is the plane's: perpendicular to both of the triangle's edges (to float rounding, 1e-5 of
+// the edge length), and on the outside. The direction of the triangle's centre, which is within a few
+// degrees of it on a sphere, is not perpendicular to the edges.
+TEST(FaceNormals, SphereFacesArePerpendicularToTheirEdgesAndPointOutward) {
   const Mesh m = makeUvSphere(16, 32);
   const std::vector<glm::vec3> fn = faceNormals(m.positions, m.indices);
   ASSERT_EQ(fn.size(), m.triangleCount());
   for (std::size_t f = 0; f < fn.size(); ++f) {
-    const glm::vec3 c =
-        m.positions[m.indices[3 * f]] + m.positions[m.indices[3 * f + 1]] + m.positions[m.indices[3 * f + 2]];
+    const glm::dvec3 a(m.positions[m.indices[3 * f]]), b(m.positions[m.indices[3 * f + 1]]),
+        c(m.positions[m.indices[3 * f + 2]]), n(fn[f]);
     ASSERT_TRUE(isUnitFinite(fn[f]));
-    EXPECT_GT(glm::dot(fn[f], glm::normalize(c)), 0.99f) << f;
+    EXPECT_LT(std::abs(glm::dot(n, b - a)), 1e-5 * glm::length(b - a)) << f;
+    EXPECT_LT(std::abs(glm::dot(n, c - a)), 1e-5 * glm::length(c - a)) << f;
+    EXPECT_GT(glm::dot(n, a + b + c), 0.0) << f;
   }
 }
 
