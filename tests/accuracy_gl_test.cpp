@@ -68,9 +68,34 @@ TEST(Accuracy, SphereAngleWeightingBeatsUniformAgainstTheAnalyticNormals) {
   const AccuracyChoice& angle = choice(r, AccuracyOption::Weighting, "angle");
   ASSERT_TRUE(uniform.error.measured && angle.error.measured);
   EXPECT_LT(angle.error.max, uniform.error.max);
-  // Smoothing a 32-ring sphere is close to, not equal to, the analytic normals.
-  EXPECT_GT(uniform.error.max, 0.01);
-  EXPECT_LT(uniform.error.max, 10.0);
+  // The figures worked out here in double: each vertex's unit face normals summed with weight 1 or with
+  // the triangle's angle at the vertex, against the analytic normal (the position), largest angle over
+  // the vertices. The measurement works in float: within 1e-3 degrees.
+  const Scene sphere = makeBuiltin("sphere");
+  const Mesh& m = sphere.meshes[0];
+  std::vector<glm::dvec3> sumUniform(m.positions.size(), glm::dvec3(0.0)), sumAngle = sumUniform;
+  for (std::size_t t = 0; t < m.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = m.indices[t + std::size_t(k)];
+      const glm::dvec3 p(m.positions[v]), a(m.positions[m.indices[t + std::size_t((k + 1) % 3)]]),
+          b(m.positions[m.indices[t + std::size_t((k + 2) % 3)]]);
+      const glm::dvec3 n = glm::normalize(glm::cross(a - p, b - p));
+      sumUniform[v] += n;
+      sumAngle[v] += std::acos(glm::dot(glm::normalize(a - p), glm::normalize(b - p))) * n;
+    }
+  double worstUniform = 0.0, worstAngle = 0.0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const glm::dvec3 e(m.normals[v]);
+    auto deg = [&](const glm::dvec3& n) {
+      return glm::degrees(std::atan2(glm::length(glm::cross(n, e)), glm::dot(n, e)));
+    };
+    worstUniform = std::max(worstUniform, deg(sumUniform[v]));
+    worstAngle = std::max(worstAngle, deg(sumAngle[v]));
+  }
+  EXPECT_GT(worstUniform, 0.01);  // smoothing a 32-ring sphere is close to, not equal to, the analytic
+  EXPECT_NEAR(uniform.error.max, worstUniform, 1e-3);
+  EXPECT_NEAR(angle.error.max, worstAngle, 1e-3);
+  EXPECT_EQ(uniform.error.samples, m.positions.size());
   EXPECT_TRUE(uniform.current);  // the default weighting
   // Default settings use the file's normals, so weighting is measured but not in use.
   EXPECT_FALSE(r.find(AccuracyOption::Weighting)->inUse);
