@@ -146,8 +146,15 @@ def main():
         mapped = coloured_fraction(ed.grab("error_map.png"), box)
         check(plain < 0.05, "the lit picture is grey (%.0f%% coloured pixels)" % (100 * plain))
         check(mapped > 0.6, "the error map colours the model (%.0f%% coloured pixels)" % (100 * mapped))
-        # Face normals of a sphere of 40000 triangles lean a few degrees from the exact ones.
-        check(0.3 < float(p99) < 10.0, "the face normals' 99th-percentile angle is a few degrees (%s)" % p99)
+        # The analytic figure: sphere:40000 is 100 rings of 200 segments on the unit sphere, where the exact
+        # normal interpolated to a point p of a flat triangle is p itself, so its angle to the face normal n
+        # is atan(|p x n| / (p . n)): 0 at the triangle's circumcentre, largest at its corners (1.131 deg on
+        # the equator's cells). Its 99th percentile over the half seen from +Z is 1.119 deg by area, 1.123
+        # by projected area and 1.126 in perspective from z = 5 (sampled on a 6x6 barycentric grid a
+        # triangle), so how the pixels sample it moves it by hundredths (the editor shows 1.15): 1.12
+        # within 0.06.
+        check(abs(float(p99) - 1.12) < 0.06,
+              "the face normals' 99th-percentile angle on sphere:40000 is the analytic 1.12 deg (%s)" % p99)
 
         # ---- quit in the middle of a measurement
         ed.click("accuracy measure sidebar")
