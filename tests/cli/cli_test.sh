@@ -5,6 +5,7 @@
 set -u
 render=$1 work=$2
 fixtures=$(cd "$(dirname "$0")/../fixtures" && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
 source "$(dirname "$0")/cli_lib.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 
@@ -14,7 +15,8 @@ check "the PNG holds the settings" grep -q "lightlab:settings" default.png
 check "re-rendering from the PNG's settings" "$render" --settings default.png -o again.png
 check "gives the same file byte for byte" cmp default.png again.png
 check "a changed option overrides the settings file" "$render" --settings default.png --ambient 0.5 -o brighter.png
-check "and changes the picture" bash -c '! cmp -s default.png brighter.png'
+# Pixels, not bytes: the files differ by their settings chunk whether or not the render saw the option.
+check "and changes the picture's pixels" python3 "$here/pixels.py" differ default.png brighter.png
 
 "$render" builtin:sphere --stats -o stats.png >stats.json
 check "--stats prints the timings as JSON" python3 -c '
@@ -26,7 +28,8 @@ assert d["triangles"] > 1000 and d["renderer"], d'
 
 check "--export-gltf writes a model" "$render" builtin:torus --normals face --export-gltf torus.gltf -o t.png
 check "that loads again" "$render" torus.gltf -o t2.png
-check "--help documents every option" bash -c "'$render' --help | grep -q -- --normal-matrix"
+check "--help documents every option the sources add, and a test uses each" \
+  python3 "$here/options_from_source.py" "$render" "$here/../.."
 check "--version" bash -c "'$render' --version | grep -q lightlab-render"
 
 expect_error 1 "missing.gltf: file not found" missing.gltf -o x.png

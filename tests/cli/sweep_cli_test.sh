@@ -4,6 +4,7 @@
 # usage: sweep_cli_test.sh LIGHTLAB_RENDER WORK_DIR
 set -u
 render=$1 work=$2
+here=$(cd "$(dirname "$0")" && pwd)
 source "$(dirname "$0")/cli_lib.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 
@@ -32,7 +33,9 @@ check "the first frame reproduces from its own settings (within 1/255)" bash -c 
   "'$render' builtin:sphere:500 --settings arc_000.png -o again.png && python3 within_1.py arc_000.png again.png"
 check "the last frame reproduces from its own settings (within 1/255)" bash -c \
   "'$render' builtin:sphere:500 --settings arc_004.png -o again4.png && python3 within_1.py arc_004.png again4.png"
-check "the middle and the ends differ" bash -c '! cmp -s arc_000.png arc_002.png && ! cmp -s arc_000.png arc_004.png'
+# Pixels, not bytes: each frame's settings chunk differs even where its light did not reach the render.
+check "the middle and the ends differ in their pixels" bash -c \
+  "python3 '$here/pixels.py' differ arc_000.png arc_002.png && python3 '$here/pixels.py' differ arc_000.png arc_004.png"
 check "N = 1 gives one frame" "$render" builtin:cube --sweep 30:60:1 --size 64x64 -o one.png
 check "one.png itself is not written" bash -c '[ -f one_000.png ] && [ -f one_sheet.png ] && [ ! -e one_001.png ] && [ ! -e one.png ]'
 
