@@ -13,7 +13,10 @@ packages=(build-essential cmake ninja-build pkg-config git
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libpng-dev libjpeg62-turbo-dev libcli11-dev
   libosmesa6-dev libglfw3-dev libimgui-dev libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
-  xvfb xauth xdotool imagemagick x11-utils python3)
+  xvfb xauth xdotool imagemagick x11-utils python3
+  # The export test's glTF clients. npm only where it is missing: a Node.js that bundles it (NodeSource's)
+  # conflicts with Debian's npm package.
+  nodejs $(command -v npm > /dev/null || echo npm))
 
 setup() {
   local missing=()

@@ -1,5 +1,5 @@
 // Loads a LightLab export with three.js's GLTFLoader and checks its light against what the command line
-// set, then validates the file with the Khronos glTF-Validator. Exit 1 on any mismatch or error.
+// set, then validates the file with the Khronos glTF-Validator. Exit 1 on any mismatch, error or warning.
 // Usage: node read_export.mjs NODE_MODULES FILE DIR(x,y,z) COLOR(r,g,b) DIFFUSE AMBIENT
 import { readFileSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
@@ -66,5 +66,6 @@ const report = await validator.validateBytes(new Uint8Array(bytes), {
 const errors = report.issues.messages.filter((m) => m.severity === 0);
 for (const m of report.issues.messages.filter((m) => m.severity <= 1))
   console.log(`     validator ${m.severity === 0 ? 'error' : 'warning'}: ${m.code} ${m.message} at ${m.pointer}`);
-check(report.issues.numErrors === 0, `glTF-Validator ${report.validatorVersion}: ${report.issues.numErrors} errors, ${report.issues.numWarnings} warnings`);
+// The README promises a clean file: no errors and no warnings either.
+check(report.issues.numErrors === 0 && report.issues.numWarnings === 0, `glTF-Validator ${report.validatorVersion}: ${report.issues.numErrors} errors, ${report.issues.numWarnings} warnings`);
 process.exit(failed ? 1 : 0);
