@@ -54,16 +54,27 @@ add_test(NAME cli.lightlab_render_sweep
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_work)
 
 # The glTF export read back by real clients (three.js's GLTFLoader in Node, the Khronos glTF-Validator),
-# npm-installed once into the build tree; skipped (77) where npm cannot reach its registry.
+# npm-installed once into the build tree. Node.js and npm are in scripts/lightlab.sh's set-up: without them,
+# or when the install fails, the test fails rather than skips.
 add_test(NAME export.gltf_clients
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export/export_client_test.sh $<TARGET_FILE:lightlab-render>
                  ${CMAKE_CURRENT_BINARY_DIR}/export_work ${CMAKE_CURRENT_BINARY_DIR}/npm_cache)
-set_tests_properties(export.gltf_clients PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(export.gltf_clients PROPERTIES TIMEOUT 600)
 
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 # The layout rules (include directions, no include cycle, file and function lengths) on the source tree.
 add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py
                                      ${PROJECT_SOURCE_DIR})
+
+# Every lightlab-render option by its effect on the pixels, against pictures worked out in Python from the
+# definitions (tests/cli/expected_picture.py); --accuracy and --accuracy-report's files, the report run twice.
+add_test(NAME cli.lightlab_render_flags
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/flags_cli_test.py
+                 $<TARGET_FILE:lightlab-render> ${CMAKE_CURRENT_BINARY_DIR}/cli_flags_work)
+add_test(NAME cli.lightlab_render_accuracy
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/accuracy_cli_test.py
+                 $<TARGET_FILE:lightlab-render> ${CMAKE_CURRENT_BINARY_DIR}/cli_accuracy_work)
+set_tests_properties(cli.lightlab_render_flags cli.lightlab_render_accuracy PROPERTIES TIMEOUT 1800)
 
 # Hostile and extreme input, one test a family (tests/hostile/families/*.py), each writing its own
 # fixtures; with the editor built, the cases that ask for it are opened in the editor under Xvfb too.
