@@ -34,8 +34,9 @@ check "the first frame reproduces from its own settings (within 1/255)" bash -c 
 check "the last frame reproduces from its own settings (within 1/255)" bash -c \
   "'$render' builtin:sphere:500 --settings arc_004.png -o again4.png && python3 within_1.py arc_004.png again4.png"
 # Pixels, not bytes: each frame's settings chunk differs even where its light did not reach the render.
-check "the middle and the ends differ in their pixels" bash -c \
-  "python3 '$here/pixels.py' differ arc_000.png arc_002.png && python3 '$here/pixels.py' differ arc_000.png arc_004.png"
+# Beyond 1/255: a relit frame equals a full draw of the same light only within that.
+check "the middle and the ends differ in their pixels, by more than 1/255" bash -c \
+  "python3 '$here/pixels.py' differ arc_000.png arc_002.png 1 && python3 '$here/pixels.py' differ arc_000.png arc_004.png 1"
 check "N = 1 gives one frame" "$render" builtin:cube --sweep 30:60:1 --size 64x64 -o one.png
 check "one.png itself is not written" bash -c '[ -f one_000.png ] && [ -f one_sheet.png ] && [ ! -e one_001.png ] && [ ! -e one.png ]'
 
