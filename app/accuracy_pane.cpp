@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "accuracy_request.hpp"
 #include "accuracy_worker.hpp"
 #include "editor_window.hpp"
 #include "error_map_view.hpp"
@@ -64,13 +65,10 @@ void AccuracyPane::measure(bool* windowShown) {
   const Document& doc = m_ctx.doc;
   if (!doc.scene() || m_state.measuring) return;
   if (!m_worker) m_worker = std::make_unique<AccuracyWorker>([this] { m_ctx.window.wake(); });
-  AccuracyOptions options;
-  const glm::ivec2 size = accuracyRenderSize(m_ctx.viewportPixels().x, m_ctx.viewportPixels().y);
-  options.width = size.x;
-  options.height = size.y;
   std::string error;
   const Settings settings = doc.current();
-  if (!m_worker->start(doc.sharedScene(), settings, options, error)) {
+  // The viewport's size as the output's: the worker measures it as `lightlab-render --accuracy` does.
+  if (!m_worker->start(doc.sharedScene(), accuracySettings(doc, m_ctx.viewportPixels()), {}, error)) {
     m_ctx.say("Accuracy & cost: " + error, true);
     return;
   }

@@ -51,7 +51,7 @@ bool AccuracyWorker::start(std::shared_ptr<const Scene> scene, const Settings& s
 void AccuracyWorker::run(std::shared_ptr<const Scene> scene, Settings settings, AccuracyOptions options) {
   glfwMakeContextCurrent(m_context);
   try {
-    m_result.report = measureAccuracy(*scene, settings, options);
+    m_result.report = measureAccuracyFor(*scene, settings, options);
   } catch (const MeasureCancelled&) {
     m_result.cancelled = true;
   } catch (const std::exception& e) {

@@ -31,7 +31,8 @@ class AccuracyWorker {
   /// Cancels a running measurement and waits for its thread, then destroys the hidden window.
   ~AccuracyWorker();
 
-  /// Starts measuring `scene` (kept alive by the worker) under `settings`. False, with the reason in
+  /// Starts measuring `scene` (kept alive by the worker) under `settings` with measureAccuracyFor, at
+  /// settings.output's size (`options`' own size is not used). False, with the reason in
   /// `error`, when the worker's context cannot be made or a measurement is already running.
   bool start(std::shared_ptr<const Scene> scene, const Settings& settings, AccuracyOptions options,
              std::string& error);

@@ -106,13 +106,10 @@ int fail(const std::string& message, int code) {
   return code;
 }
 
-// --accuracy: the measurement at the output's size (fitted to the accuracy renders' limit) as JSON.
+// --accuracy: the measurement at the output's size (fitted to the accuracy renders' limit) as JSON,
+// the same call as the editor's Accuracy window.
 void printAccuracy(const Scene& scene, const Settings& settings) {
-  AccuracyOptions measure;
-  const glm::ivec2 fit = accuracyRenderSize(settings.output.width, settings.output.height);
-  measure.width = fit.x;
-  measure.height = fit.y;
-  std::cout << accuracyToJson(measureAccuracy(scene, settings, measure)) << std::flush;
+  std::cout << accuracyToJson(measureAccuracyFor(scene, settings)) << std::flush;
 }
 
 // Loads, renders (in tiles) and writes the job's outputs; the exit code.

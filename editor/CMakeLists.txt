@@ -2,6 +2,7 @@
 # (the target links neither, so such an include fails to build). The editor, lightlab-render (its
 # second-thread load) and the tests link it.
 add_library(lightlab_editor STATIC
+  accuracy_request.cpp
   arcball.cpp
   background_load.cpp
   document.cpp

@@ -100,6 +100,9 @@ void measureRow(AccuracyPanelState& state, AccuracyPanelAction& action) {
     else if (state.hasReport)
       ImGui::TextDisabled("%dx%d, took %.1f s", state.report.width, state.report.height,
                           state.report.measureMs / 1000.0);
+    if (state.hasReport)
+      UiMap::value("accuracy size",
+                   std::to_string(state.report.width) + "x" + std::to_string(state.report.height));
     else
       ImGui::TextDisabled("what each option costs in time, and what it buys");
   }
@@ -109,12 +112,13 @@ void measureRow(AccuracyPanelState& state, AccuracyPanelAction& action) {
 
 void choiceTable(const AccuracyPanelState& state, const Settings& settings, AccuracyPanelAction& action) {
   const ImU32 highlight = ImGui::GetColorU32(ImVec4(0.85f, 0.65f, 0.15f, 0.35f));
-  if (!ImGui::BeginTable("accuracy", 3,
+  if (!ImGui::BeginTable("accuracy", 4,
                          ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                              ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_SizingFixedFit))
     return;
   ImGui::TableSetupColumn("choice");
   ImGui::TableSetupColumn("error (average / worst)");
+  ImGui::TableSetupColumn("exact surface");
   ImGui::TableSetupColumn("time (ms)");
   ImGui::TableHeadersRow();
   for (const AccuracyOptionReport& o : state.report.options) {
@@ -136,10 +140,24 @@ void choiceTable(const AccuracyPanelState& state, const Settings& settings, Accu
         action.settings = applyChoice(settings, o.option, c);
       }
       ImGui::PopID();
+      // The cells as `lightlab-render --accuracy` reports them: "error", then "pixel_error" (the
+      // picture against the exact surface's, where the scene has one).
+      const std::string key = std::string("accuracy ") + toString(o.option) + " " + c.name;
       ImGui::TableNextColumn();
-      const bool pixels = c.pixelError.measured;
-      ImGui::TextUnformatted(
-          formatAccuracyError(pixels ? c.pixelError : c.error, pixels ? "/255" : o.errorUnit).c_str());
+      const std::string error = formatAccuracyError(c.error, o.errorUnit);
+      ImGui::TextUnformatted(error.c_str());
+      UiMap::value((key + " error").c_str(), error);
+      ImGui::TableNextColumn();
+      if (c.pixelError.measured) {
+        const std::string exact = formatAccuracyError(c.pixelError, "/255");
+        ImGui::TextUnformatted(exact.c_str());
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip(o.option == AccuracyOption::Msaa
+                                ? "against the exact picture of the surface, over the outline: on a coarse "
+                                  "mesh mostly its facets, which no edge smoothing removes"
+                                : "against the exact picture of the surface, away from the outline");
+        UiMap::value((key + " exact").c_str(), exact);
+      }
       ImGui::TableNextColumn();
       std::string t = formatMs(c.costMs);
       if (c.costMaxMs > c.costMinMs && c.costMinMs > 0.0)

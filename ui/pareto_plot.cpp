@@ -42,9 +42,13 @@ PlotAxis defaultPlotAxis(const AccuracyReport& report) {
   return PlotAxis::Degrees;
 }
 
+bool showsExactPixelError(const AccuracyOptionReport& option, const AccuracyChoice& choice) {
+  return choice.pixelError.measured && option.option != AccuracyOption::Msaa;
+}
+
 bool errorOnAxis(const AccuracyOptionReport& option, const AccuracyChoice& choice, PlotAxis axis,
                  double& out) {
-  if (axis == PlotAxis::Pixels && choice.pixelError.measured) {
+  if (axis == PlotAxis::Pixels && showsExactPixelError(option, choice)) {
     out = choice.pixelError.mean;
     return true;
   }
@@ -171,7 +175,7 @@ std::string formatMs(double ms) {
 std::string pointTooltip(const AccuracyOptionReport& option, const AccuracyChoice& choice, PlotAxis axis) {
   std::string text = choiceLabel(option.option, choice.name);
   if (!choice.note.empty()) text += " (" + choice.note + ")";
-  const bool pixels = axis == PlotAxis::Pixels && choice.pixelError.measured;
+  const bool pixels = axis == PlotAxis::Pixels && showsExactPixelError(option, choice);
   const ErrorStat& e = pixels ? choice.pixelError : choice.error;
   if (e.measured) {
     const PlotAxis unit = pixels || option.errorUnit != "deg" ? PlotAxis::Pixels : PlotAxis::Degrees;
@@ -188,6 +192,9 @@ std::string pointTooltip(const AccuracyOptionReport& option, const AccuracyChoic
   } else {
     text += "\nnothing exact to compare with";
   }
+  if (choice.pixelError.measured && !showsExactPixelError(option, choice))
+    text += "\nagainst the exact surface " + formatError(choice.pixelError.mean, PlotAxis::Pixels) +
+            " of 255 on average: mostly the mesh's facets at the outline";
   text += "\ntakes " + formatMs(choice.costMs);
   if (choice.costMaxMs > choice.costMinMs && choice.costMinMs > 0.0)
     text += " (" + formatMs(choice.costMinMs) + " to " + formatMs(choice.costMaxMs) + " over the rounds)";

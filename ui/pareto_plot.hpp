@@ -29,8 +29,14 @@ struct PlotPoint {
 
 /// The axis that says most: pixels when some choice has a measured pixel error, else degrees.
 PlotAxis defaultPlotAxis(const AccuracyReport& report);
-/// The choice's error on `axis` (its pixel error when measured, else its own error if that is in the
-/// axis's unit); false when the choice has nothing to show there.
+/// Whether the picture axis shows the choice's pixel error against the exact picture rather than its
+/// own error: where that is measured, except for MSAA. Over the silhouette the exact picture differs
+/// from a tessellated mesh's by its facets (the polygon's outline is not the surface's), which no
+/// sample count changes; what MSAA buys is its error against 16 samples a pixel, as
+/// `lightlab-render --accuracy` reports it under "error".
+bool showsExactPixelError(const AccuracyOptionReport& option, const AccuracyChoice& choice);
+/// The choice's error on `axis` (its pixel error where showsExactPixelError, else its own error if that
+/// is in the axis's unit); false when the choice has nothing to show there.
 bool errorOnAxis(const AccuracyOptionReport& option, const AccuracyChoice& choice, PlotAxis axis,
                  double& out);
 /// Every choice with an error on `axis` and a cost, with the Pareto front of each option marked.

@@ -174,6 +174,13 @@ AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings, con
   return report;
 }
 
+AccuracyReport measureAccuracyFor(const Scene& scene, const Settings& settings, AccuracyOptions options) {
+  const glm::ivec2 size = accuracyRenderSize(settings.output.width, settings.output.height);
+  options.width = size.x;
+  options.height = size.y;
+  return measureAccuracy(scene, settings, options);
+}
+
 namespace {
 
 using Json = nlohmann::ordered_json;

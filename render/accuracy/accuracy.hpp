@@ -103,6 +103,12 @@ glm::ivec2 accuracyRenderSize(int width, int height);
 AccuracyReport measureAccuracy(const Scene& scene, const Settings& settings,
                                const AccuracyOptions& options = {});
 
+/// The measurement the editor's Accuracy window and `lightlab-render --accuracy` both take, so that
+/// for the same scene and settings they give the same figures: measureAccuracy with the renders at
+/// settings.output's size fitted by accuracyRenderSize (`options`' width and height are replaced).
+/// The editor passes its settings with the viewport's size as the output's.
+AccuracyReport measureAccuracyFor(const Scene& scene, const Settings& settings, AccuracyOptions options = {});
+
 /// The report as pretty-printed JSON (what `lightlab-render --accuracy` prints).
 std::string accuracyToJson(const AccuracyReport& report);
 
