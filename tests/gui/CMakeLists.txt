@@ -12,9 +12,13 @@ if(Python3_Interpreter_FOUND AND XVFB_EXECUTABLE AND XDOTOOL_EXECUTABLE AND IMPO
   # threaded load (gui_harness.py is shared).
   # Timeouts leave room for the sanitizer build, several times slower; the two long ones take turns.
   foreach(test typing combo monkey recovery frames browser accuracy lessons)
+    set(extra)
+    if(test STREQUAL "accuracy")  # compares the window's figures with lightlab-render --accuracy
+      set(extra $<TARGET_FILE:lightlab-render>)
+    endif()
     add_test(NAME editor_${test}_test
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/editor_${test}_test.py $<TARGET_FILE:lightlab>
-                     ${CMAKE_CURRENT_BINARY_DIR}/output_${test})
+                     ${CMAKE_CURRENT_BINARY_DIR}/output_${test} ${extra})
     set_tests_properties(editor_${test}_test PROPERTIES TIMEOUT 600 LABELS gui)
   endforeach()
   set_tests_properties(editor_typing_test editor_monkey_test editor_frames_test PROPERTIES RESOURCE_LOCK lightlab_gui_heavy)

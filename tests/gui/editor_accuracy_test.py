@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """The Accuracy window as a user meets it, in the real editor under Xvfb: Measure runs on a worker
-thread with a progress bar (frames keep coming and the light can be dragged meanwhile), a click on a
+thread with a progress bar (frames keep coming and the light can be dragged meanwhile), the figures it
+shows are those `lightlab-render --accuracy` prints for the same scene, settings and size, a click on a
 plot point applies that choice and Ctrl+Z undoes it in one step, Cancel ends a measurement, the error
 map view colours the model, and quitting in the middle of a measurement ends the editor promptly.
 
-usage: editor_accuracy_test.py LIGHTLAB OUTPUT_DIR
+usage: editor_accuracy_test.py LIGHTLAB OUTPUT_DIR LIGHTLAB_RENDER
 """
 import json
 import os
+import re
+import subprocess
 import sys
 import time
 
@@ -29,8 +32,50 @@ def coloured_fraction(screen, box):
     return hits / max(n, 1)
 
 
+def shown_figures(text):
+    """The mean and the worst of an error cell as the window shows it ("3.19 / 80 /255")."""
+    m = re.match(r"\s*([0-9.]+) / ([0-9.]+) /255\s*$", text or "")
+    return (float(m.group(1)), float(m.group(2))) if m else None
+
+
+def check_against_cli(ed, render, model, setup, out_dir):
+    """The window's MSAA and shading figures against `lightlab-render MODEL --settings SETUP --size WxH
+    --accuracy`, WxH the size the window says it measured at. Each cell shows the mean to 2 decimals and
+    the worst to a whole step; the renders are the same llvmpipe's, so they must agree to that rounding."""
+    size = ed.value("accuracy size")
+    check(size is not None and re.match(r"^\d+x\d+$", size), "the window states the size it measured at (%s)" % size)
+    if not size:
+        return
+    run = subprocess.run([render, model, "--settings", setup, "--size", size, "--accuracy",
+                          "-o", os.path.join(out_dir, "cli.png")], capture_output=True, text=True, timeout=600)
+    check(run.returncode == 0, "lightlab-render --accuracy ran (%s)" % run.stderr.strip()[-300:])
+    if run.returncode != 0:
+        return
+    report = json.loads(run.stdout)
+    check(report["size"] == [int(v) for v in size.split("x")], "the CLI measured at %s too (%s)" % (size, report["size"]))
+    compared = 0
+    for option in report["options"]:
+        if option["option"] not in ("msaa", "shading"):
+            continue
+        for c in option["choices"]:
+            key = "accuracy %s %s" % (option["option"], c["choice"])
+            for cell, stat in (("error", c["error"]), ("exact", c.get("pixel_error"))):
+                if stat is None:
+                    check(ed.value(key + " " + cell) is None, "%s %s: the CLI has none, nor the window" % (key, cell))
+                    continue
+                shown = shown_figures(ed.value(key + " " + cell))
+                ok = shown is not None and abs(shown[0] - stat["mean"]) <= 0.0051 and shown[1] == round(stat["max"])
+                check(ok, "%s %s: the window shows %s, the CLI %.4f / %g" % (key, cell, shown, stat["mean"], stat["max"]))
+                compared += 1
+    check(compared >= 6, "the MSAA and shading rows were compared (%d figures)" % compared)
+    off, four = shown_figures(ed.value("accuracy msaa 0 error")), shown_figures(ed.value("accuracy msaa 4 error"))
+    check(off and four and four[0] < 0.5 * off[0],
+          "the window shows 4x MSAA leaving well under half the edge error of none (%s, %s)" % (off, four))
+
+
 def main():
     lightlab, out_dir = os.path.abspath(sys.argv[1]), fresh_dir(os.path.abspath(sys.argv[2]))
+    render = os.path.abspath(sys.argv[3])
     setup = os.path.join(out_dir, "setup.json")
     # The light from +X puts the sun handle on the sphere's right, clear of the Accuracy window.
     with open(setup, "w") as f:
@@ -68,18 +113,21 @@ def main():
                 time.sleep(0.03)
             ed.xdo("mouseup", 1)
             ed.xdo("keyup", "ctrl")
+        # Frames while it measures: each reading of the UI map (written by a frame) that still says
+        # "measuring" with a new elapsed text is a frame drawn during the measurement. A measurement that
+        # blocked the UI would leave one text on show for as long as it ran; one that ended first leaves
+        # no readings that say "measuring", and fails too: it showed nothing about frames.
         seen = set()
-        # Over up to 3 s: the worker's renders share the two cores with the UI thread. A measurement that
-        # blocked the UI would leave one text on show for as long as it ran (the UI map is written by
-        # frames); one that ends within a second proves nothing either way.
         t_start = time.time()
-        t_end = t_start + 3.0
-        while time.time() < t_end and state() == "measuring":
-            seen.add(ed.value("accuracy elapsed"))
+        while time.time() < t_start + 5.0 and len(seen) < 5:
+            values = (ed.map() or {}).get("values", {})
+            if values.get("accuracy state") != "measuring":
+                break
+            seen.add(values.get("accuracy elapsed"))
             time.sleep(0.05)
-        watched = time.time() - t_start
-        check(len(seen) >= 3 or watched < 1.0,
-              "frames keep coming while it measures (%d progress texts in %.1f s)" % (len(seen), watched))
+        still = state()
+        check(len(seen) >= 3, "frames keep coming while it measures (%d progress texts in readings that say "
+              "measuring, over %.1f s; state then %s)" % (len(seen), time.time() - t_start, still))
         if sun is not None:
             after = ed.grab("dragged.png").find(SUN_RGB, VIEW_BOX)
             dragged = after is not None and after[1] < sun[1] - 40
@@ -96,6 +144,9 @@ def main():
         ed.wait_for(lambda: state() == "done", "the second measurement to finish", timeout=MEASURE_TIMEOUT)
         check(ed.value("accuracy stale") == "0", "measured again, undisturbed, the report is current")
         ed.grab("plot.png")
+        # The settings measured, saved (the orbit's camera, the dragged light), measured by lightlab-render
+        check_against_cli(ed, render, "builtin:sphere:40000", setup, out_dir)
+        check(saved() == before, "the settings the CLI measured are those the window measured")
 
         # ---- click a point, then undo. The picture's error axis (the default once shading and MSAA have
         # pixel errors) has no point for the weightings, which differ in degrees only.

@@ -80,6 +80,38 @@ TEST(ParetoPlot, AMeasuredPixelErrorIsPreferredOnThePixelAxis) {
   EXPECT_DOUBLE_EQ(px[0].error, 1.5);  // angle's pixel error, not its 0.05 degrees
 }
 
+TEST(ParetoPlot, MsaaShowsItsErrorAgainstSixteenSamplesNotTheExactSurfacesFacets) {
+  // As measured on builtin:torus at 830x720: against 16 samples a pixel no MSAA is off by 8.0 and 4x
+  // by 3.2; against the exact surface both by about 20.6, the mesh's facets at the outline.
+  AccuracyReport r = handMadeReport();
+  AccuracyOptionReport& m = r.options[1];
+  m.choices[0].error.mean = 8.0;
+  m.choices[1].error.mean = 3.2;
+  for (int k = 0; k < 2; ++k) {
+    m.choices[std::size_t(k)].pixelError.measured = true;
+    m.choices[std::size_t(k)].pixelError.mean = k == 0 ? 20.5 : 20.7;
+  }
+  EXPECT_FALSE(showsExactPixelError(m, m.choices[0]));
+  const std::vector<PlotPoint> px = plotPoints(r, PlotAxis::Pixels, Settings{});
+  ASSERT_EQ(px.size(), 2u);
+  EXPECT_DOUBLE_EQ(px[0].error, 8.0);
+  EXPECT_DOUBLE_EQ(px[1].error, 3.2);
+  const std::string tip = pointTooltip(m, m.choices[1], PlotAxis::Pixels);
+  EXPECT_NE(tip.find("off by 3.20 of 255"), std::string::npos) << tip;
+  EXPECT_NE(tip.find("exact surface 21 of 255"), std::string::npos) << tip;
+  // Shading keeps its exact-surface figure on the picture axis: away from the outline it is the error.
+  AccuracyOptionReport shading;
+  shading.option = AccuracyOption::Shading;
+  shading.errorUnit = "/255";
+  shading.choices = {choice("vertex", 0.9, 10.0)};
+  shading.choices[0].pixelError.measured = true;
+  shading.choices[0].pixelError.mean = 1.2;
+  EXPECT_TRUE(showsExactPixelError(shading, shading.choices[0]));
+  double e = 0.0;
+  ASSERT_TRUE(errorOnAxis(shading, shading.choices[0], PlotAxis::Pixels, e));
+  EXPECT_DOUBLE_EQ(e, 1.2);
+}
+
 TEST(ParetoPlot, CostIsLogScaledAndHitTestingFindsTheNearestPointWithinTheRadius) {
   std::vector<PlotPoint> pts(3);
   pts[0].costMs = pts[0].costMinMs = pts[0].costMaxMs = 0.1;
