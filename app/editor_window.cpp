@@ -309,9 +309,19 @@ EditorWindow* EditorWindow::self(GLFWwindow* w) {
   return static_cast<EditorWindow*>(glfwGetWindowUserPointer(w));
 }
 
+// The press where the pointer was when the button went down: the last cursor event before it, in the
+// events' order. glfwGetCursorPos asks the X server where the pointer is now, which for a press read a
+// frame late (a slow frame, the 10 a second of a measurement, a sanitizer build) is wherever a drag has
+// moved it since: off the light's handle, a press there started an orbit instead of the light's drag.
 void EditorWindow::onMouseButton(GLFWwindow* w, int button, int action, int mods) {
-  double x, y;
-  glfwGetCursorPos(w, &x, &y);
+  EditorWindow* window = self(w);
+  double x = 0.0, y = 0.0;
+  if (window->m_cursor) {
+    x = window->m_cursor->x;
+    y = window->m_cursor->y;
+  } else {
+    glfwGetCursorPos(w, &x, &y);  // no cursor event yet
+  }
   InputEvent ev{InputEvent::Button};
   ev.button = button;
   ev.action = InputAction(action);
@@ -319,13 +329,14 @@ void EditorWindow::onMouseButton(GLFWwindow* w, int button, int action, int mods
   ev.x = x;
   ev.y = y;
   ev.time = glfwGetTime();
-  self(w)->queue(ev);
+  window->queue(ev);
 }
 
 void EditorWindow::onCursorPos(GLFWwindow* w, double x, double y) {
   InputEvent ev{InputEvent::Move};  // its modifiers are the queue's, as held at its turn
   ev.x = x;
   ev.y = y;
+  self(w)->m_cursor = glm::dvec2(x, y);
   self(w)->queue(ev);
 }
 

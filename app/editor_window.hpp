@@ -3,6 +3,7 @@
 // one place, and the queue that hands input to the editor as plain events.
 #include <atomic>
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,9 @@ class EditorWindow {
   InputTrickle m_queue;
   std::vector<InputEvent> m_frameEvents;
   double m_mouseX = -1.0, m_mouseY = -1.0;  ///< where the events fed so far left the mouse
+  /// Where the last cursor event GLFW delivered put the pointer (none before the first): where a button
+  /// that follows it went down, whatever the pointer did since.
+  std::optional<glm::dvec2> m_cursor;
   std::vector<std::string> m_drops;
   int m_framesToDraw = 3;
   std::atomic<bool> m_woken{false};

@@ -96,6 +96,7 @@ def main():
         # ---- measure, with the viewport alive meanwhile
         sun = ed.grab("before.png").find(SUN_RGB, VIEW_BOX)  # found first: the scan takes a moment
         check(sun is not None, "the sun handle is visible")
+        initial = saved()
         ed.click("accuracy measure sidebar")
         ed.wait_for(lambda: state() == "measuring", "the measurement to start")
         check(ed.item("accuracy cancel") is not None, "while measuring, the window shows Cancel beside its progress")
@@ -104,15 +105,15 @@ def main():
             ed.xdo("mousemove", sun[0], sun[1])
             time.sleep(0.2)
             check(state() == "measuring", "the drag starts while it measures")
-            # Ctrl holds the drag to the light wherever the press lands: what is tested here is that the
-            # viewport and the light stay live while the worker measures.
-            ed.xdo("keydown", "ctrl")
-            ed.xdo("mousedown", 1)
-            for i in range(1, 16):
-                ed.xdo("mousemove", sun[0] - 4 * i, sun[1] - 8 * i)
+            # A plain press on the handle, the first move sent with it: while it measures the editor reads
+            # its events up to a tenth of a second late, by when the pointer is 18 px on, past the
+            # handle's 14. The press must count where the button went down (the events' order), not
+            # where the pointer is once it is read, or it starts an orbit instead of the light's drag.
+            ed.xdo("mousedown", 1, "mousemove", sun[0] - 8, sun[1] - 16)
+            for i in range(3, 16):
                 time.sleep(0.03)
+                ed.xdo("mousemove", sun[0] - 4 * i, sun[1] - 8 * i)
             ed.xdo("mouseup", 1)
-            ed.xdo("keyup", "ctrl")
         # Frames while it measures: each reading of the UI map (written by a frame) that still says
         # "measuring" with a new elapsed text is a frame drawn during the measurement. A measurement that
         # blocked the UI would leave one text on show for as long as it ran; one that ended first leaves
@@ -137,6 +138,10 @@ def main():
         if dragged:
             check(ed.value("accuracy stale") == "1", "the light moved during the measurement: its report is stale")
         before = saved()
+        if sun is not None:
+            check(before["camera"] == initial["camera"],
+                  "the press on the sun during the measurement did not orbit (camera %s -> %s)"
+                  % (initial["camera"]["eye"], before["camera"]["eye"]))
         if dragged:
             check(before["light"]["direction"] != [-1, 0, 0], "the drag during the measurement changed the light")
         ed.click("accuracy measure")
