@@ -17,6 +17,7 @@ Prints `N passed, N failed` last and exits non-zero on any failure.
 import argparse
 import importlib.util
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -30,7 +31,7 @@ for folder in (HERE, HERE.parent / "pylib", HERE.parent / "gui"):  # png.py and 
     sys.path.insert(0, str(folder))
 import png_check  # noqa: E402  (beside this file)
 from case import Case  # noqa: E402
-from gui_harness import Display, editor_env  # noqa: E402  (the GUI tests' Xvfb and editor environment)
+from gui_harness import Display, Editor  # noqa: E402  (the GUI tests' Xvfb and editor driver)
 
 
 def load_families(only):
@@ -67,21 +68,42 @@ def peak_mb(usage):
     return usage.ru_maxrss / 1024.0  # kilobytes on Linux
 
 
-def check_error_line(stderr, case, problems, program="lightlab-render"):
-    lines = stderr.splitlines()
-    errors = [ln for ln in lines if ln.startswith(program + ": error: ")]
-    if len(errors) != 1:
-        problems.append("expected one error line, got %d stderr lines: %r" % (len(lines), stderr[:300]))
-        return
-    line = errors[0]
-    if any(ord(c) < 32 or ord(c) == 127 for c in line):
-        problems.append("control character in the error line: %r" % line[:300])
-    if len(line) > case.max_line:
-        problems.append("error line of %d characters" % len(line))
-    if case.names and case.names not in line:
-        problems.append("error line does not name %r: %r" % (case.names, line[:300]))
-    if case.reason and case.reason not in line:
-        problems.append("error line does not say %r: %r" % (case.reason, line[:300]))
+# The line the editor prints once its first picture is up, after any error (app/viewport_pane.cpp).
+EDITOR_NOTE = re.compile(r"^lightlab: first picture [0-9.]+ ms after the load started \(.*\)$")
+
+
+def check_stderr(stderr, case, rc, problems, program="lightlab-render", note=None, warnings=None):
+    """stderr holds exactly what the case expects: on exit 1 or 2 one line, `PROGRAM: error: ...`, last;
+    before it (and on exit 0, alone) one `PROGRAM: ...` line for each text in case.warnings. Anything
+    else (a stack trace, a flood of warnings, a stray debug line) is a failure. Lines matching `note`
+    (the editor's timing note) are let through wherever they are."""
+    lines = [ln for ln in stderr.splitlines() if not (note and note.match(ln))]
+    warnings = case.warnings if warnings is None else warnings
+    if rc in (1, 2):
+        if not lines or not lines[-1].startswith(program + ": error: "):
+            problems.append("the last stderr line is not `%s: error: ...`: %r" % (program, stderr[-300:]))
+            return
+        line, rest = lines[-1], lines[:-1]
+        if any(ord(c) < 32 or ord(c) == 127 for c in line):
+            problems.append("control character in the error line: %r" % line[:300])
+        if len(line) > case.max_line:
+            problems.append("error line of %d characters" % len(line))
+        if case.names and case.names not in line:
+            problems.append("error line does not name %r: %r" % (case.names, line[:300]))
+        if case.reason and case.reason not in line:
+            problems.append("error line does not say %r: %r" % (case.reason, line[:300]))
+    else:
+        rest = lines
+    unexpected = [ln for ln in rest if not (ln.startswith(program + ": ") and
+                                            not ln.startswith(program + ": error: ") and
+                                            any(w in ln for w in warnings))]
+    if unexpected:
+        problems.append("%d unexpected stderr line(s) (the case expects %s): %r" % (
+            len(unexpected), list(warnings) or ("one error line" if rc in (1, 2) else "none"),
+            "\n".join(unexpected)[:300]))
+    missing = [w for w in warnings if not any(w in ln for ln in rest)]
+    if missing:
+        problems.append("no stderr line saying %s: %r" % (missing, stderr[:300]))
 
 
 def run_measured(cmd, seconds, work, preexec):
@@ -106,50 +128,46 @@ def run_measured(cmd, seconds, work, preexec):
 def run_case(render, case, work):
     problems = []
     out = case.output
-    sentinel = None
-    if out and case.keep_previous:
-        sentinel = png_check.sentinel_png()
-        Path(out).write_bytes(sentinel)
+    previous = None
+    if out:
+        if case.keep_previous:
+            previous = png_check.write_previous(out)
+        elif os.path.lexists(out):
+            os.remove(out)  # whatever is there after the run, this run wrote
     cmd = limited([render] + case.args, case)
     start = time.time()
     try:
-        if case.kill_after is not None:
-            proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=work)
-            time.sleep(case.kill_after)
-            proc.send_signal(signal.SIGKILL)
-            _, err = proc.communicate(timeout=limits(case)[0])
-            rc = None
-        else:
-            rc, err, usage = run_measured(cmd, limits(case)[0], work, case.preexec)
-            if peak_mb(usage) > limits(case)[1]:
-                problems.append("peak memory %.0f MB over %d MB" % (peak_mb(usage), limits(case)[1]))
+        rc, err, usage = run_measured(cmd, limits(case)[0], work, case.preexec)
+        if peak_mb(usage) > limits(case)[1]:
+            problems.append("peak memory %.0f MB over %d MB" % (peak_mb(usage), limits(case)[1]))
     except subprocess.TimeoutExpired:
         return ["took longer than %d s" % limits(case)[0]]
     elapsed = time.time() - start
     stderr = err.decode("utf-8", "replace")
-    if rc is not None:
-        if rc < 0:
-            problems.append("killed by signal %d" % -rc)
-        elif rc != case.expect:
-            problems.append("exit %d, expected %d; stderr %r" % (rc, case.expect, stderr[:300]))
-        elif rc in (1, 2):
-            check_error_line(stderr, case, problems)
+    if rc < 0:
+        problems.append("killed by signal %d" % -rc)
+    elif rc != case.expect:
+        problems.append("exit %d, expected %d; stderr %r" % (rc, case.expect, stderr[:300]))
+    else:
+        check_stderr(stderr, case, rc, problems)
     if out:
         data = Path(out).read_bytes() if Path(out).exists() else None
         if rc == 0:
-            why = png_check.problem(data)
+            why = png_check.written_problem(out, data, previous, case.size)
+            if not why and case.big:
+                why = case.big(data)
+            elif not why:
+                why = png_check.problem(data)
+                if not why and case.lit is not None:
+                    why = png_check.lit_problem(data, case.lit)
             if why:
                 problems.append("output: " + why)
-            elif case.lit is not None:
-                why = png_check.lit_problem(data, *case.lit)
-                if why:
-                    problems.append(why)
-        elif sentinel is not None:
-            # After a failed or killed run the previous file is whole, or (killed late) the new one is.
-            if data != sentinel and (rc is not None or png_check.problem(data)):
-                problems.append("the previous output was destroyed or left broken")
+        elif previous is not None and data != previous:
+            problems.append("the previous output was destroyed or changed by a failed run")
+        elif previous is None and data is not None:
+            problems.append("a failed run left an output file")
         leftovers = [p.name for p in Path(out).parent.iterdir() if p.name.startswith("." + Path(out).name + ".")]
-        if leftovers and rc is not None:
+        if leftovers:
             problems.append("temporary files left behind: %s" % leftovers)
     if case.check:
         why = case.check(rc, stderr, work)
@@ -159,37 +177,53 @@ def run_case(render, case, work):
     return problems
 
 
-def run_editor_case(editor, case, work, display):
-    """The editor opens the model, reports the failure (or shows it), and stays alive and responsive."""
-    env = editor_env(display, str(Path(work) / "editor_config"))  # no leak check, as in tests/gui
-    log = Path(work) / ("editor_%s.log" % case.name)
-    cmd = limited([editor, "--size", "800x600"] + case.editor_args, case)
-    with open(log, "wb") as f:
-        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=f, env=env, cwd=work)
+def editor_message(editor):
+    """The editor's message line as its UI map shows it ("" while none is shown)."""
+    return editor.value("message") or ""
+
+
+def run_editor_case(editor_exe, case, work, display):
+    """The editor opens the model and says so on its message line: `Opened MODEL (N triangles)` with N > 0
+    where lightlab-render draws it, the error (and that it shows the built-in pyramid instead) where
+    lightlab-render refuses it, with the same one stderr line. It stays alive and ends on SIGTERM."""
     problems = []
-    seconds = limits(case)[0]
-    deadline = time.time() + seconds
-    while time.time() < deadline and proc.poll() is None:
-        text = log.read_text("utf-8", "replace")
-        if case.expect == 0 and time.time() > deadline - seconds + 3:
-            break
-        if case.expect != 0 and "error:" in text:
-            break
-        time.sleep(0.2)
-    if proc.poll() is not None:
-        problems.append("the editor exited (%s)" % proc.returncode)
+    cmd = limited([editor_exe] + case.editor_args, case)
+    try:
+        ed = Editor(cmd[0], display, str(work), args=cmd[1:], name="editor_" + case.name, size="800x600",
+                    wait_loaded=False)
+    except RuntimeError as e:
+        return ["did not start: %s" % e]
+    model = case.editor_args[0]
+    try:
+        if case.expect == 0:
+            opened = re.compile(r"^Opened %s \((\d+) triangles\)" % re.escape(model))
+            m = ed.wait_for(lambda: opened.match(editor_message(ed)), "the message `Opened %s`" % model,
+                            timeout=limits(case)[0])
+            if int(m.group(1)) == 0:
+                problems.append("opened with 0 triangles: %r" % editor_message(ed))
+        else:
+            text = ed.wait_for(lambda: editor_message(ed) if "(showing the built-in pyramid)" in
+                               editor_message(ed) else None, "the error on the message line",
+                               timeout=limits(case)[0])
+            for want in (case.names, case.reason):
+                if want and want not in text:
+                    problems.append("the message line does not say %r: %r" % (want, text[:300]))
+    except RuntimeError as e:
+        problems.append(str(e).splitlines()[0] + "; message line %r" % editor_message(ed)[:300])
+    if not ed.alive():
+        problems.append("the editor exited (%s)" % ed.proc.returncode)
     else:
-        proc.send_signal(signal.SIGTERM)
+        ed.proc.send_signal(signal.SIGTERM)
         try:
-            rc = proc.wait(timeout=20)
+            rc = ed.proc.wait(timeout=20)
             if rc != 0:
                 problems.append("the editor ended with %s after SIGTERM" % rc)
         except subprocess.TimeoutExpired:
-            proc.kill()
+            ed.proc.kill()
+            ed.proc.wait()
             problems.append("the editor did not end after SIGTERM (hung)")
-    text = log.read_text("utf-8", "replace")
-    if case.expect != 0:
-        check_error_line(text, case, problems, program="lightlab")
+    check_stderr(ed.output(), case, case.expect, problems, program="lightlab", note=EDITOR_NOTE,
+                 warnings=case.editor_warnings)
     return problems
 
 
@@ -208,6 +242,7 @@ def main():
         print("hostile_test: prlimit (util-linux) is missing")
         return 1
     render = os.path.abspath(a.render)
+    editor = os.path.abspath(a.editor) if a.editor else None
     passed = failed = 0
     display = None
     try:
@@ -215,7 +250,8 @@ def main():
             work = Path(a.work) / name
             shutil.rmtree(work, ignore_errors=True)
             work.mkdir(parents=True)
-            cases = fam.cases(work)
+            # A family's cases(work), or cases(work, render) for one that renders references of its own.
+            cases = fam.cases(work, render) if fam.cases.__code__.co_argcount == 2 else fam.cases(work)
             for extra_name, problems in (fam.extra(render, work) if hasattr(fam, "extra") else []):
                 print("%s %s/%s%s" % ("ok  " if not problems else "FAIL", name, extra_name,
                                       "" if not problems else ": " + "; ".join(problems)), flush=True)
@@ -223,10 +259,10 @@ def main():
                 failed += bool(problems)
             for case in cases:
                 problems = run_case(render, case, work)
-                if a.editor and case.editor_args is not None:
+                if editor and case.editor_args is not None:
                     if display is None:
                         display = Display(size="1024x768")
-                    problems += ["editor: " + p for p in run_editor_case(a.editor, case, work, display)]
+                    problems += ["editor: " + p for p in run_editor_case(editor, case, work, display)]
                 status = "ok  " if not problems else "FAIL"
                 print("%s %s/%s (%.1f s)%s" % (status, name, case.name, getattr(case, "elapsed", 0.0),
                                               "" if not problems else ": " + "; ".join(problems)), flush=True)

@@ -1,8 +1,9 @@
 """The Python tests' one PNG reader (zlib alone, no third-party module): the chunk walk with every CRC
 checked, the header, 8-bit non-interlaced grey, grey+alpha, RGB and RGBA pixels unfiltered row by row,
-and the tEXt chunks (the settings LightLab writes into its pictures). Also the chunk writer the tests'
-own PNGs are built with."""
+and the tEXt chunks (the settings LightLab writes into its pictures); a streaming row reader for pictures
+too large to hold. Also the chunk writer the tests' own PNGs are built with."""
 import collections
+import functools
 import struct
 import zlib
 
@@ -69,6 +70,90 @@ def inflated(data):
     for kind, body, _ in chunks(data):
         if kind == b"IDAT":
             yield inflate.decompress(body)
+
+
+@functools.lru_cache(maxsize=4)
+def _byte_masks(n):
+    return int.from_bytes(b"\x7f" * n, "little"), int.from_bytes(b"\x80" * n, "little")
+
+
+def _add_bytes(a, b):
+    """Byte-wise (a + b) mod 256 of two equal-length byte strings, in a few big-integer operations (no
+    carry crosses a byte: the low seven bits are added apart and the top bit is the exclusive or)."""
+    n = len(a)
+    low, high = _byte_masks(n)
+    x, y = int.from_bytes(a, "little"), int.from_bytes(b, "little")
+    return (((x & low) + (y & low)) ^ ((x ^ y) & high)).to_bytes(n, "little")
+
+
+def _unfilter_line(f, line, prev, ch):
+    """One row unfiltered: filter types NONE and UP at C speed, SUB, AVERAGE and PAETH byte by byte."""
+    if f == 0:
+        return bytes(line)
+    if f == 2:
+        return _add_bytes(line, prev)
+    line = bytearray(line)
+    for x in range(len(line)):
+        a = line[x - ch] if x >= ch else 0
+        b = prev[x]
+        c = prev[x - ch] if x >= ch else 0
+        if f == 1:
+            line[x] = (line[x] + a) & 255
+        elif f == 3:
+            line[x] = (line[x] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        else:
+            raise ValueError("unknown filter type %d" % f)
+    return bytes(line)
+
+
+def stream_rows(data):
+    """(width, height, channels, rows) of an 8-bit non-interlaced PNG, `rows` a generator of its
+    unfiltered rows top-down, inflated and unfiltered one at a time: a 16384x16384 picture is read in
+    seconds and one row of memory. The generator raises ValueError on pixel data of the wrong size."""
+    ihdr = None
+    for kind, body, _ in chunks(data):
+        if kind == b"IHDR":
+            ihdr = struct.unpack(">IIBBBBB", body)
+            break
+    if not ihdr:
+        raise ValueError("no IHDR")
+    w, h, depth, ctype, _, _, interlace = ihdr
+    if depth != 8 or interlace or ctype not in CHANNELS:
+        raise ValueError("unexpected layout")
+    ch = CHANNELS[ctype]
+    stride = w * ch
+
+    def pieces():
+        # Bounded inflation: 256 KiB of a blank picture's data can inflate to hundreds of megabytes.
+        inflate = zlib.decompressobj()
+        for kind, body, _ in chunks(data):
+            if kind != b"IDAT":
+                continue
+            yield inflate.decompress(body, 1 << 22)
+            while inflate.unconsumed_tail:
+                yield inflate.decompress(inflate.unconsumed_tail, 1 << 22)
+        yield inflate.flush()
+
+    def rows():
+        prev, pending, y = bytes(stride), b"", 0
+        for piece in pieces():
+            pending += piece
+            at = 0
+            while len(pending) - at >= stride + 1:
+                if y == h:
+                    raise ValueError("pixel data of the wrong size")
+                prev = _unfilter_line(pending[at], pending[at + 1:at + 1 + stride], prev, ch)
+                at += stride + 1
+                y += 1
+                yield prev
+            pending = pending[at:]
+        if y != h or pending:
+            raise ValueError("pixel data of the wrong size")
+    return w, h, ch, rows()
 
 
 def _unfilter(raw, width, height, ch):

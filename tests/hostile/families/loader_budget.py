@@ -79,11 +79,11 @@ def cases(work):
     o = ["-o", out, "--size", "160x120"]
     result = []
 
-    def add(name, model, expect, reason=None, extra=(), editor=False, max_seconds=60, max_mb=2048):
+    def add(name, model, expect, reason=None, extra=(), editor=False, max_seconds=60, max_mb=2048, warnings=()):
         path = g.write_gltf(work / (name + ".gltf"), model)
         result.append(Case(name, [path] + o + list(extra), expect, names=name + ".gltf", reason=reason,
                            output=out, editor_args=[path] + list(extra) if editor else None,
-                           max_seconds=max_seconds, max_mb=max_mb))
+                           max_seconds=max_seconds, max_mb=max_mb, warnings=warnings))
 
     # Implicitly zero accessors shared by primitives: 64 MiB of vertices each.
     for n in (2, 3, 40, 1000):
@@ -106,13 +106,14 @@ def cases(work):
         add("shared_indices_%d_primitives" % n, model, 1, reason="triangle count", editor=n == 100)
     # Morphing: every node at weights of its own makes a copy of the mesh.
     add("morph_copies_3000_of_5000", morph_model(3000, 5000), 1, reason="vertex count", editor=True)
-    add("morph_copies_4_of_100", morph_model(4, 100), 0)
+    # (100 vertices of TRIANGLES: the last one is dropped, with a warning.)
+    add("morph_copies_4_of_100", morph_model(4, 100), 0, warnings=("is not a multiple of 3; the rest is dropped",))
     # Textures: six 16384x16384 PNGs of 1 MB each decode at 1/4 (64 MB each), within the budget and quickly;
     # nine go over it, and a lowered budget refuses one.
     (work / "huge.png").write_bytes(g.png_bytes(16384, 16384))
     (work / "huge.jpg").write_bytes(g.jpeg_bytes(16384, 16384))
     # (Not in the editor: it loads on its main thread, still busy when the runner ends a case that loads.)
-    add("six_16384_pngs", textures_model(6, "huge.png"), 0, max_mb=1536)
+    add("six_16384_pngs", textures_model(6, "huge.png"), 0, max_mb=1536, warnings=("decoded at 1/4 size",))
     add("nine_16384_pngs", textures_model(9, "huge.png"), 1, reason="texture budget", max_seconds=60)
     add("nine_16384_jpegs", textures_model(9, "huge.jpg"), 1, reason="texture budget", editor=True)
     add("one_png_lowered_budget", textures_model(1, "huge.png"), 1, reason="--max-texture-mb",

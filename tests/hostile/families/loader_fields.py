@@ -6,7 +6,9 @@ import json
 import gltf_fixtures as g
 from case import Case
 
-LIT = ((0, 0, 0), 0.05, 20)
+# Drawn on a background of a colour no model here has, so a black speckle on the model shows.
+BACKGROUND, BACKGROUND_RGB = "0.2,0.4,0.6", (51, 102, 153)
+LIT = (BACKGROUND_RGB, 0.05, 20)
 
 
 def sparse_model():
@@ -105,7 +107,6 @@ def cases(work):
         file.write_bytes(g.glb_bytes(json.dumps(m)))
         result.append(Case(name, [str(file)] + o, 1, names=file.name, reason=field, output=out))
     # Colours outside 0..1: clamped, with a warning, and still drawn (not pure black where any part is left).
-    warned = lambda rc, err, w: None if "clamped" in err else "no clamp warning: %r" % err[:300]  # noqa: E731
     colour_cases = {
         "base_color_factor_negative": ("factor", [-1.0, 0.8, 0.6, 1.0]),
         "base_color_factor_above_one": ("factor", [4.0, 2.0, 1.5, 1.0]),
@@ -122,9 +123,10 @@ def cases(work):
         else:
             m = coloured_model(values)
         file = g.write_gltf(work / (name + ".gltf"), m)
-        result.append(Case(name, [file] + o + ["--light-dir", "0,0,-1"], 0, output=out, lit=((0, 0, 0), 0.05, 10),
-                           check=warned, editor_args=[file] if i == 0 else None))
+        result.append(Case(name, [file] + o + ["--light-dir", "0,0,-1", "--background", BACKGROUND], 0, output=out,
+                           lit=(BACKGROUND_RGB, 0.05, 10), warnings=("clamped",),
+                           editor_args=[file] if i == 0 else None))
     # A sparse accessor at an in-range offset still loads: the checks refuse only what is wrong.
     file = g.write_gltf(work / "sparse_ok.gltf", sparse_model())
-    result.append(Case("sparse_ok", [file] + o, 0, output=out, lit=LIT))
+    result.append(Case("sparse_ok", [file] + o + ["--background", BACKGROUND], 0, output=out, lit=LIT))
     return result

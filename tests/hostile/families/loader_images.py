@@ -7,7 +7,21 @@ import gltf_fixtures as g
 import png
 from case import Case
 
-LIT = ((0, 0, 0), 0.05, 20)
+# Drawn on a background of a colour no texture here has, so a black speckle on the model shows.
+BACKGROUND, BACKGROUND_RGB = "0.2,0.4,0.6", (51, 102, 153)
+LIT = (BACKGROUND_RGB, 0.05, 20)
+ORANGE = (200, 120, 40, 255)  # gltf_fixtures.png_bytes's colour
+HEAD_ON = 0.1 + 0.8  # the default ambient and diffuse intensities, the light along the normal (cos 1)
+
+
+def head_on(rgb):
+    """A texture colour lit head-on, as the shader computes it (no sRGB conversion on either side)."""
+    return tuple(round(c * HEAD_ON) for c in rgb[:3])
+
+
+def shows(rgb):
+    """Lit head-on, the texture's own colour and nothing as bright as a white fallback (255 lit is 230)."""
+    return (BACKGROUND_RGB, 0.05, 20, 220, head_on(rgb))
 
 
 def foreign_images():
@@ -62,6 +76,8 @@ def textured(work, name, image, by="uri", mime=None):
         entry["uri"] = name + ".img"
     elif by == "data":
         entry["uri"] = g.data_uri(image, mime or "image/png")
+        if mime:
+            entry["mimeType"] = mime  # the same claim in the image's own field
     model["images"].append(entry)
     return g.write_gltf(work / (name + ".gltf"), model)
 
@@ -79,42 +95,46 @@ def textured_glb(work, name, image, mime):
     return str(path)
 
 
-def warned(text):
-    return lambda rc, err, w: None if text in err else "no warning saying %r: %r" % (text, err[:300])
-
-
 def cases(work):
     out = str(work / "out.png")
-    small = ["--size", "200x150", "-o", out]
+    small = ["--size", "200x150", "--background", BACKGROUND, "-o", out]
+    undecoded = ("could not be decoded",)
     result = []
     for i, (name, image) in enumerate(foreign_images().items()):
         model = textured(work, name, image)
-        result.append(Case(name, [model] + small, 0, output=out, lit=LIT, check=warned("could not be decoded"),
+        result.append(Case(name, [model] + small, 0, output=out, lit=LIT, warnings=undecoded,
                            editor_args=[model] if i % 5 == 0 else None))
     # The same kinds embedded as data URIs and in a GLB's binary chunk.
     for name in ("ppm16_2048_in_83_bytes", "pnm_p5_truncated", "png_truncated_in_idat", "jpeg_truncated", "bmp"):
         image = foreign_images()[name]
         model = textured(work, "data_" + name, image, by="data")
-        result.append(Case("data_uri_" + name, [model] + small, 0, output=out, lit=LIT,
-                           check=warned("could not be decoded")))
+        result.append(Case("data_uri_" + name, [model] + small, 0, output=out, lit=LIT, warnings=undecoded))
         glb = textured_glb(work, "glb_" + name, image, "image/png")
-        result.append(Case("glb_" + name, [glb] + small, 0, output=out, lit=LIT,
-                           check=warned("could not be decoded"), editor_args=[glb] if name == "bmp" else None))
-    # A mime type that lies does not matter: the bytes decide.
-    model = textured(work, "jpeg_called_png", g.jpeg_bytes(64, 64), by="data", mime="image/png")
-    # Lit head-on, mid grey (128) comes out near 115: the JPEG's own pixels, neither black nor white.
-    grey_lit = ((0, 0, 0), 0.05, 100)
-    head_on = ["--light-dir", "0,0,-1"]
-    result.append(Case("jpeg_named_png", [model] + head_on + small, 0, output=out, lit=grey_lit))
+        result.append(Case("glb_" + name, [glb] + small, 0, output=out, lit=LIT, warnings=undecoded,
+                           editor_args=[glb] if name == "bmp" else None))
+    # A mime type that lies does not matter: the bytes decide. The texture's own colour shows, lit head-on
+    # (mid grey 128 as 115, the orange PNG as 180,108,36), never the white of an undecoded one.
+    head = ["--light-dir", "0,0,-1"]
+    orange_png, grey_jpeg = g.png_bytes(64, 64, ORANGE), g.jpeg_bytes(64, 64)
+    lies = (("jpeg_named_png", textured(work, "jpeg_called_png", grey_jpeg, by="data", mime="image/png"), 128),
+            ("png_named_jpeg", textured(work, "png_called_jpeg", orange_png, by="data", mime="image/jpeg"), ORANGE),
+            ("glb_jpeg_declared_png", textured_glb(work, "glb_jpeg_declared_png", grey_jpeg, "image/png"), 128),
+            ("glb_png_declared_jpeg", textured_glb(work, "glb_png_declared_jpeg", orange_png, "image/jpeg"),
+             ORANGE))
+    for name, model, colour in lies:
+        rgb = colour if isinstance(colour, tuple) else (colour,) * 3
+        result.append(Case(name, [model] + head + small, 0, output=out, lit=shows(rgb),
+                           editor_args=[model] if name == "glb_png_declared_jpeg" else None))
     # Good images decode and draw; huge declared sizes are decoded reduced, quickly and in little memory.
-    goods = {"png_64": g.png_bytes(64, 64), "jpeg_256": g.jpeg_bytes(256, 256),
-             "jpeg_16384": g.jpeg_bytes(16384, 16384), "png_16384_grey": g.grey_png_bytes(16384, 16384),
-             "png_9000x3": g.png_bytes(9000, 3)}
-    for name, image in goods.items():
+    goods = {"png_64": (g.png_bytes(64, 64), ORANGE), "jpeg_256": (g.jpeg_bytes(256, 256), (128,) * 3),
+             "jpeg_16384": (g.jpeg_bytes(16384, 16384), (128,) * 3),
+             "png_16384_grey": (g.grey_png_bytes(16384, 16384), (180,) * 3),
+             "png_9000x3": (g.png_bytes(9000, 3), ORANGE)}
+    for name, (image, colour) in goods.items():
         model = textured(work, name, image)
         big = "16384" in name or "9000" in name
-        result.append(Case(name, [model] + head_on + small, 0, output=out, lit=grey_lit if "jpeg" in name else LIT,
-                           max_seconds=30 if big else 60,
-                           max_mb=1024 if big else 2048, check=warned("decoded at 1/") if big else None,
+        result.append(Case(name, [model] + head + small, 0, output=out, lit=shows(colour),
+                           max_seconds=30 if big else 60, max_mb=1024 if big else 2048,
+                           warnings=("decoded at 1/",) if big else (),
                            editor_args=[model] if name == "png_9000x3" else None))
     return result

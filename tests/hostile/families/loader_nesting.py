@@ -6,6 +6,8 @@ import gltf_fixtures as g
 from case import Case
 
 LIMIT = 512  # the loader's kMaxJsonDepth
+# Drawn on a background of a colour the model has not, so a black speckle on it shows.
+BACKGROUND, LIT = ["--background", "0.2,0.4,0.6"], ((51, 102, 153), 0.05, 20)
 
 
 def nested(depth, opener="[", closer="]", leaf="0"):
@@ -72,11 +74,11 @@ def cases(work):
     for name, value in ok:
         path = work / (name + ".gltf")
         path.write_text(with_value("extras", value))
-        result.append(Case(name, [str(path), "-o", str(work / "ok.png"), "--size", "160x120"], 0,
-                           output=str(work / "ok.png"), lit=((0, 0, 0), 0.05, 20),
+        result.append(Case(name, [str(path), "-o", str(work / "ok.png"), "--size", "160x120"] + BACKGROUND, 0,
+                           output=str(work / "ok.png"), lit=LIT,
                            editor_args=[str(path)] if name == "brackets_in_string" else None))
     glb = work / "glb_depth_400.glb"
     glb.write_bytes(g.glb_bytes(with_value("extras", nested(400))))
-    result.append(Case("glb_depth_400", [str(glb), "-o", str(work / "ok.png"), "--size", "160x120"], 0,
-                       output=str(work / "ok.png"), lit=((0, 0, 0), 0.05, 20)))
+    result.append(Case("glb_depth_400", [str(glb), "-o", str(work / "ok.png"), "--size", "160x120"] + BACKGROUND,
+                       0, output=str(work / "ok.png"), lit=LIT))
     return result

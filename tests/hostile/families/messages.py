@@ -80,7 +80,8 @@ def cases(work):
         g["meshes"][0]["primitives"][0]["material"] = 0
         p = work / ("image_uri_%s.gltf" % kind)
         _write(p, g)
-        add(p.stem, [str(p)], 0, None, check=_no_control, keep_previous=False)
+        add(p.stem, [str(p)], 0, None, check=_no_control, keep_previous=False,
+            warnings=("tinygltf: File not found : img_", "could not be loaded; using a white 1x1 image"))
         # settings keys and values (a settings file holds at most 16 MiB)
         text = text[:4 << 20]
         p = work / ("settings_key_%s.json" % kind)

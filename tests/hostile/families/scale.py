@@ -64,10 +64,16 @@ def write_gltf(path, radius=1.0, offset=(0.0, 0.0, 0.0), node_scale=None, normal
     return str(path)
 
 
-def render_case(name, model, work, extra=(), editor=False):
+# The UV sphere's pole vertices lie only in its zero-area pole triangles: the editor says so (the
+# renderer gives them the +Z fallback normal without a word).
+POLES = ("vertices have only degenerate triangles around them: drawn with the +Z fallback normal",)
+
+
+def render_case(name, model, work, extra=(), editor=False, warnings=()):
     out = str(work / (name + ".png"))
     return Case(name, [model, "-o", out, "--background", BACKGROUND] + SIZE + list(extra), 0, output=out,
-                lit=LIT, editor_args=[model] if editor else None)
+                lit=LIT, editor_args=[model] if editor else None, warnings=warnings,
+                editor_warnings=POLES + tuple(warnings))
 
 
 def cases(work):
@@ -87,7 +93,7 @@ def cases(work):
         result.append(render_case("offset_1e%d" % e, model, work, editor=e == 5))
     # File normals 1e-22 long: renormalised, not repaired, and lit like analytic ones.
     tiny = write_gltf(work / "tiny_normals.gltf", normals=lambda p: tuple(1e-22 * c for c in p))
-    result.append(render_case("tiny_file_normals", tiny, work))
+    result.append(render_case("tiny_file_normals", tiny, work, warnings=("NORMALs are not unit length",)))
     # A camera 1e20 from the target (the sphere 1e19 across): not "equal to the target".
     big = write_gltf(work / "radius_1e19.gltf", radius=1e19)
     result.append(render_case("camera_eye_1e20", big, work,

@@ -2,33 +2,71 @@
 outputs render in tiles within a 1.2 GB address-space limit."""
 import json
 import os
+import subprocess
 from pathlib import Path
 
-import png
+import png_check
 from case import Case
 
 AS_LIMIT_MB = 1200
+BACKGROUND, BACKGROUND_RGB = "0.2,0.4,0.6", (51, 102, 153)  # not black: a black speckle shows
 
 
-def _big_png(path, width, height):
-    """Whole and of the right size, checked by streaming (a 16384^2 PNG is too big to unfilter here)."""
-    def check(rc, err, work):
-        data = Path(path).read_bytes() if Path(path).exists() else None
-        why = png.structure_problem(data)
-        if why:
-            return "output: " + why
-        w, h = png.size(data)
-        if (w, h) != (width, height):
-            return "output is %dx%d, expected %dx%d" % (w, h, width, height)
-        total = lit = 0
-        for raw in png.inflated(data):
-            total += len(raw)
-            lit += len(raw) - raw.count(0)
-        if total != height * (width * 4 + 1):
-            return "pixel data of %d bytes, expected %d" % (total, height * (width * 4 + 1))
-        if lit < 1000:  # filtered (UP) rows are zeros where nothing changes: a blank picture is all zeros
+def tile_rows(width, height, samples):
+    """The tile height the tiled output cuts a picture into (render/image/tiled_output.cpp tileGrid): tiles
+    as wide as the picture (every side here fits one GL renderbuffer), as tall as the per-tile pixel
+    budget kDefaultTilePixels (tiled_output.hpp) shared among the MSAA samples allows."""
+    budget = max((8 << 20) // max(samples, 1), 1)
+    return max(1, min(budget // width, height))
+
+
+def _rgba(background):
+    """The 8-bit straight-alpha RGBA of a --background value (opaque black by default)."""
+    return tuple(round(float(v) * 255) for v in background.split(",")) if background else (0, 0, 0, 255)
+
+
+def _big_png(render, work, name, args, width, height, samples=1, background=None, reference_scale=16,
+             arrows=False):
+    """A check of a picture too big to hold, streamed row by row: tile by tile, the fraction of pixels the
+    model covers (not the background) matches the same model drawn at 1/reference_scale the size in one
+    tile, over the same band of the picture, within 0.04; and the rows it covers are one unbroken run (a
+    tile left blank inside it breaks that). A blank picture covers nothing. With normal `arrows` (2 pixels
+    wide at any size, so thicker in a small picture) the reference is the model without them, which the
+    arrows can only add to, and the arrows stand off the model: rows between them may be empty."""
+    bg = _rgba(background)
+    extra = ["--background", background] if background else []
+
+    def reference():
+        path = work / (name + "_reference.png")
+        w, h = width // reference_scale, height // reference_scale
+        shown = args[:args.index("--show-normals")] + args[args.index("--show-normals") + 2:] if arrows else args
+        subprocess.run([render] + shown + extra + ["--size", "%dx%d" % (w, h), "-o", str(path)], check=True,
+                       capture_output=True, timeout=120)
+        _, _, covered = png_check.coverage_by_row(path.read_bytes(), bg)
+        return covered
+
+    def check(data):
+        w, h, covered = png_check.coverage_by_row(data, bg)
+        os.remove(work / (name + ".png"))  # gigabytes of pixels: not kept
+        rows = [y for y in range(h) if covered[y]]
+        if not rows:
             return "nothing drawn"
-        os.remove(path)  # gigabytes of PNG: not kept
+        gaps = [y for y in range(rows[0], rows[-1]) if not covered[y]] if not arrows else []
+        if gaps:
+            return "%d rows inside the model (%d..%d) are blank, the first %d" % (len(gaps), rows[0], rows[-1],
+                                                                                  gaps[0])
+        if reference_scale is None:
+            return None
+        ref = reference()
+        step = tile_rows(w, h, samples)
+        for y0 in range(0, h, step):
+            y1 = min(y0 + step, h)
+            got = sum(covered[y0:y1]) / float(w * (y1 - y0))
+            r0, r1 = y0 // reference_scale, max(y1 // reference_scale, y0 // reference_scale + 1)
+            want = sum(ref[r0:r1]) / float((w // reference_scale) * (r1 - r0))
+            if got < want - 0.04 or (got > want + 0.04 and not arrows):
+                return "the tile of rows %d..%d covers %.3f of its pixels, the reference %.3f" % (
+                    y0, y1 - 1, got, want)
         return None
     return check
 
@@ -40,7 +78,7 @@ def _nothing_written(*names):
     return check
 
 
-def cases(work):
+def cases(work, render):
     out = str(work / "shot.png")
     (work / "cube.png").mkdir()  # the default output of builtin:cube is a folder here
     os.mkfifo(work / "export_pipe.gltf")
@@ -76,23 +114,26 @@ def cases(work):
              reason="1..16384", output=out),
         Case("settings_height_16385", ["--settings", str(work / "height.json"), "-o", out], 1,
              names="height.json", reason="1..16384", output=out),
-        Case("settings_size_renders", ["--settings", str(work / "ok.json"), "-o", out], 0, output=out),
+        Case("settings_size_renders", ["--settings", str(work / "ok.json"), "-o", out], 0, output=out,
+             size=(64, 48)),
     ]
-    # Large outputs in tiles, under the address-space limit.
-    for name, args, w, h in (
-            ("size_16384_square", ["builtin:sphere", "--size", "16384x16384"], 16384, 16384),
-            ("size_16384_msaa16", ["builtin:torus", "--size", "16384x16384", "--msaa", "16"], 16384, 16384),
-            ("size_8192_arrows_msaa4", ["builtin:sphere:50000", "--size", "8192x8192", "--msaa", "4",
-                                        "--show-normals", "0.1"], 8192, 8192),
-            ("size_16384_wide", ["builtin:cube", "--size", "16384x3", "--background", "0.1,0.2,0.3,0.5"], 16384, 3),
-            ("size_16384_tall", ["builtin:cube", "--size", "1x16384"], 1, 16384),
-            ("size_4096_transparent", ["builtin:torus", "--size", "4096x4096", "--background", "0,0,0,0"],
-             4096, 4096)):
+    # Large outputs in tiles, under the address-space limit, each tile checked against a small reference.
+    for name, args, w, h, samples, background, scale in (
+            ("size_16384_square", ["builtin:sphere"], 16384, 16384, 1, None, 16),
+            ("size_16384_msaa16", ["builtin:torus", "--msaa", "16"], 16384, 16384, 16, None, 16),
+            ("size_8192_arrows_msaa4", ["builtin:sphere:50000", "--msaa", "4", "--show-normals", "0.1"],
+             8192, 8192, 4, None, 8),
+            ("size_16384_wide", ["builtin:cube"], 16384, 3, 1, "0.1,0.2,0.3,0.5", None),
+            ("size_16384_tall", ["builtin:cube"], 1, 16384, 1, None, None),
+            ("size_4096_transparent", ["builtin:torus"], 4096, 4096, 1, "0,0,0,0", 4)):
         path = str(work / (name + ".png"))
-        result.append(Case(name, args + ["-o", path], 0, check=_big_png(path, w, h), **limit))
+        shown = args + (["--background", background] if background else [])
+        result.append(Case(name, shown + ["--size", "%dx%d" % (w, h), "-o", path], 0, output=path,
+                           big=_big_png(render, work, name, args, w, h, samples, background, scale,
+                                        arrows="--show-normals" in args), **limit))
     # The same picture through small tiles is still a valid picture (the C++ tests compare the pixels).
     tiled = str(work / "tiled.png")
     result.append(Case("forced_small_tiles", ["builtin:torus", "--size", "640x480", "--tile-pixels", "20000",
-                                              "-o", tiled], 0, output=tiled,
-                       lit=((0, 0, 0), 0.05, 20), **limit))
+                                              "--background", BACKGROUND, "-o", tiled], 0, output=tiled,
+                       lit=(BACKGROUND_RGB, 0.05, 20), **limit))
     return result
