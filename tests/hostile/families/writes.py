@@ -100,7 +100,10 @@ def killed_while_writing(render, work):
     the previous file byte for byte; the killed write's temporary file is the only one left; and the next
     run beside that leftover writes the picture whole and leaves no file of its own."""
     out = work / "killed.png"
-    subprocess.run([render] + KILLED + ["-o", str(out)], check=True, capture_output=True, timeout=120)
+    first = subprocess.run([render] + KILLED + ["-o", str(out)], capture_output=True, timeout=120)
+    if first.returncode or not out.exists():
+        return [("killed_while_writing", ["the run to kill does not write %s unkilled (exit %d)" % (
+            out.name, first.returncode)])]
     whole = out.stat().st_size
     results = []
     for fraction in KILL_AT:
@@ -135,7 +138,10 @@ def extra(render, work):
 def eight_writers(render, work):
     """Eight runs writing one path at once while a reader polls it: every poll finds a whole PNG."""
     out = work / "race.png"
-    subprocess.run([render, "builtin:cube", "-o", str(out)], check=True, capture_output=True)
+    first = subprocess.run([render, "builtin:cube", "-o", str(out)], capture_output=True)
+    if first.returncode or not out.exists():
+        return [("eight_writers_and_a_reader", ["the first writer wrote no %s (exit %d)" % (
+            out.name, first.returncode)])]
     stop = threading.Event()
     polls = {"n": 0, "bad": 0}
 
