@@ -5,11 +5,14 @@ Each family in families/*.py writes its own fixtures into the work folder (nothi
 elsewhere) and returns cases. Every case is run under prlimit (address space and CPU time) with a
 wall-clock limit, and the contract is checked:
   - no signal, within the time and memory limits;
-  - exit 0 with a valid PNG, 1 with exactly one stderr line `lightlab-render: error: FILE: reason` that
-    names the file and holds no control character, or 2 for usage;
-  - an output file that existed before a failed or killed run is still there, byte for byte;
-  - where a case says so, the picture shows the model lit: enough covered pixels and none darker than
-    the ambient floor.
+  - exit 0 with a PNG this run wrote at the asked size (a marked 1x1 PNG is left at the path first: a
+    run that leaves it, or writes elsewhere, fails), 1 with exactly one stderr line
+    `lightlab-render: error: FILE: reason` that names the file and holds no control character, or 2 for
+    usage; any other stderr line fails unless the case states the warning it expects;
+  - an output file that existed before a failed run is still there, byte for byte;
+  - where a case says so, the picture shows the model lit (png_check.lit_problem), or, too big to hold,
+    passes the case's streamed check;
+  - in the editor, the message line says the model opened (or gives the error), and it ends on SIGTERM.
 
 usage: hostile_test.py LIGHTLAB_RENDER WORK_DIR [--family NAME] [--editor LIGHTLAB] [--sanitized]
 Prints `N passed, N failed` last and exits non-zero on any failure.
