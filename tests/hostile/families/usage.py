@@ -40,8 +40,10 @@ def _big_png(render, work, name, args, width, height, samples=1, background=None
         path = work / (name + "_reference.png")
         w, h = width // reference_scale, height // reference_scale
         shown = args[:args.index("--show-normals")] + args[args.index("--show-normals") + 2:] if arrows else args
-        subprocess.run([render] + shown + extra + ["--size", "%dx%d" % (w, h), "-o", str(path)], check=True,
-                       capture_output=True, timeout=120)
+        run = subprocess.run([render] + shown + extra + ["--size", "%dx%d" % (w, h), "-o", str(path)],
+                             capture_output=True, timeout=120)
+        if run.returncode or not path.exists():
+            return None
         _, _, covered = png_check.coverage_by_row(path.read_bytes(), bg)
         return covered
 
@@ -58,6 +60,8 @@ def _big_png(render, work, name, args, width, height, samples=1, background=None
         if reference_scale is None:
             return None
         ref = reference()
+        if ref is None:
+            return "the %dx%d reference picture was not written" % (w // reference_scale, h // reference_scale)
         step = tile_rows(w, h, samples)
         for y0 in range(0, h, step):
             y1 = min(y0 + step, h)
