@@ -3,6 +3,7 @@
 add_library(lightlab_render STATIC
   # base/: errors, messages' quoting, atomic files
   base/atomic_file.cpp
+  base/json_bounds.cpp
   base/quote.cpp
   # scene/: the scene, its sources, built-ins, the light it starts with
   scene/builtin_models.cpp

@@ -10,7 +10,9 @@
 
 #include "error.hpp"
 #include "gltf/common.hpp"
+#include "gltf/file_access.hpp"
 #include "gltf/raw_json.hpp"
+#include "json_bounds.hpp"
 
 namespace lightlab::gltf {
 namespace {
@@ -45,7 +47,7 @@ bool isSupportedRequiredExtension(const std::string& name) {
 
 /// The JSON document, refused with a BOM or nested too deeply for tinygltf.
 json parseJson(const std::string& path, const std::string& text) {
-  checkJsonDepth(path, text);
+  checkJsonBounds(path, text, kMaxJsonDepth, kMaxFileBytes);
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
       static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
     throw Error(path, "the JSON starts with a UTF-8 byte order mark, which glTF does not allow");

@@ -131,31 +131,6 @@ void checkPrimitives(const std::string& path, const json& root) {
 
 }  // namespace
 
-void checkJsonDepth(const std::string& path, const std::string& text) {
-  int depth = 0;
-  bool inString = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (inString) {
-      if (c == '\\')
-        ++i;  // the escaped character, whatever it is, cannot end the string
-      else if (c == '"')
-        inString = false;
-      continue;
-    }
-    if (c == '"') {
-      inString = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth) {
-        throw Error(path, "the JSON nests arrays and objects deeper than " + std::to_string(kMaxJsonDepth) +
-                              " levels (at byte " + std::to_string(i) + ")");
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;  // a stray closer is the parser's to report
-    }
-  }
-}
-
 void checkRawFields(const std::string& path, const json& root) {
   for (const Collection& collection : kCollections) {
     const auto items = root.find(collection.name);

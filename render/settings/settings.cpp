@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "error.hpp"
+#include "json_bounds.hpp"
 #include "png_io.hpp"
 #include "quote.hpp"
 #include "settings_schema.hpp"
@@ -30,6 +31,9 @@ using OrderedJson = nlohmann::ordered_json;  // written in a reading order: vers
 
 constexpr int kSettingsVersion = 1;
 constexpr std::uintmax_t kMaxSettingsFileBytes = 16u << 20;
+// A settings document nests three levels (light.direction's array); past this it is not one, and
+// nlohmann's parser with the duplicate-key callback spends memory on every level.
+constexpr int kMaxSettingsJsonDepth = 32;
 
 // The float's shortest round-trip digits as a double, so 0.1f is written "0.1", not
 // "0.10000000149011612", and reads back as the same float.
@@ -390,6 +394,8 @@ std::string settingsToJson(const Settings& settings) {
 }
 
 Settings settingsFromJson(const std::string& json, const std::string& source, const Settings& base) {
+  // The one gate for a file's text, a PNG's settings chunk and the editor's saved setups.
+  checkJsonBounds(source, json, kMaxSettingsJsonDepth, kMaxSettingsFileBytes);
   Json j;
   try {
     j = parseRefusingDuplicates(json, source);
