@@ -8,6 +8,7 @@ add_library(lightlab_render STATIC
   # scene/: the scene, its sources, built-ins, the light it starts with
   scene/builtin_models.cpp
   scene/default_light.cpp
+  scene/load_budget.cpp
   scene/scene.cpp
   scene/scene_source.cpp
   # gltf/: glTF in (read, check, validate, convert) and out (export)

@@ -4,7 +4,6 @@
 #include <set>
 #include <vector>
 
-#include "error.hpp"
 #include "gltf/common.hpp"
 
 namespace lightlab::gltf {
@@ -34,16 +33,10 @@ Counts meshCounts(const ValidatedModel& validated, const tinygltf::Mesh& mesh) {
   return c;
 }
 
-std::string over(const std::string& what, std::uint64_t value, int limit, const char* flag,
-                 const char* setting) {
-  return what + " " + std::to_string(value) + " is over the budget of " + std::to_string(limit) +
-         " (raise it with " + flag + " or the setting " + setting + ")";
-}
-
 }  // namespace
 
-std::uint64_t MeshCost::bytes() const {
-  return vertices * kBytesPerVertex + triangles * kBytesPerTriangle;
+std::uint64_t costBytes(const MeshCost& cost) {
+  return cost.vertices * kBytesPerVertex + cost.triangles * kBytesPerTriangle;
 }
 
 // Mirrors SceneBuilder: every mesh is converted at its own weights, and a node of the default scene whose
@@ -82,21 +75,6 @@ MeshCost meshCost(const ValidatedModel& validated) {
     }
   }
   return cost;
-}
-
-void checkBudget(const std::string& path, const MeshCost& cost, const LoadBudget& budget) {
-  if (cost.vertices > std::uint64_t(budget.vertices)) {
-    throw Error(path, over("the meshes' vertex count (morphed copies included)", cost.vertices,
-                           budget.vertices, "--max-vertices", "load.vertices"));
-  }
-  if (cost.triangles > std::uint64_t(budget.triangles)) {
-    throw Error(path, over("the meshes' triangle count (morphed copies included)", cost.triangles,
-                           budget.triangles, "--max-triangles", "load.triangles"));
-  }
-  if (cost.drawnTriangles > std::uint64_t(budget.drawnTriangles)) {
-    throw Error(path, over("the triangles drawn a frame (every instance counted)", cost.drawnTriangles,
-                           budget.drawnTriangles, "--max-drawn-triangles", "load.drawnTriangles"));
-  }
 }
 
 }  // namespace lightlab::gltf

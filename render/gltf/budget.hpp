@@ -10,19 +10,11 @@
 
 namespace lightlab::gltf {
 
-/// The converted scene's size: every mesh once, plus a morphed copy for each distinct set of node
-/// weights, and what the default scene's instances draw.
-struct MeshCost {
-  std::uint64_t vertices = 0;
-  std::uint64_t triangles = 0;
-  std::uint64_t drawnTriangles = 0;
-  /// About the bytes the conversion and the first frame's vertex streams take.
-  std::uint64_t bytes() const;
-};
+/// About the bytes the conversion and the first frame's vertex streams take for `cost`.
+std::uint64_t costBytes(const MeshCost& cost);
 
+/// The converted scene's size from the declared counts: every mesh once, plus a morphed copy for each
+/// distinct set of node weights, and what the default scene's instances draw.
 MeshCost meshCost(const ValidatedModel& validated);
-
-/// Throws Error(path, reason) naming what is over and its limit.
-void checkBudget(const std::string& path, const MeshCost& cost, const LoadBudget& budget);
 
 }  // namespace lightlab::gltf

@@ -116,9 +116,9 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   scene.source = path;
   scene.warnings = std::move(warnings);
   gltf::ValidatedModel validated = gltf::validateModel(model, context);
-  const gltf::MeshCost cost = gltf::meshCost(validated);
-  needBytes += cost.bytes();
-  gltf::checkBudget(path, cost, options.budget);
+  const MeshCost cost = gltf::meshCost(validated);
+  needBytes += gltf::costBytes(cost);
+  checkLoadBudget(path, cost, options.budget);
   gltf::convertModel(context, std::move(validated), std::move(images.images), scene);
   gltf::importLights(model, scene);
   scene.bounds = computeWorldBounds(scene);

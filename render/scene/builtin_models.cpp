@@ -205,6 +205,20 @@ Mesh makeTorus(float R, float r, int major, int minor) {
   return m;
 }
 
+MeshCost builtinRequest(const std::string& spec) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) return {};
+  const std::string digits = spec.substr(colon + 1, spec.find(':', colon + 1) - colon - 1);
+  char* end = nullptr;
+  const long count = std::strtol(digits.c_str(), &end, 10);
+  if (digits.empty() || *end != '\0' || count < 2 || count > kMaxBuiltinTriangles) return {};
+  MeshCost cost;
+  cost.triangles = std::uint64_t(count);
+  cost.vertices = cost.triangles / 2;
+  cost.drawnTriangles = cost.triangles;
+  return cost;
+}
+
 Scene makeBuiltin(const std::string& spec) {
   std::string name;
   long triangles = 0;

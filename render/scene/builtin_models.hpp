@@ -16,6 +16,12 @@ const std::vector<std::string>& builtinNames();
 /// what its exporter computed. The accuracy report and the error map both ask this.
 bool hasExactNormals(const Scene& scene);
 
+/// What builtin:SPEC asks for, known before anything is made: the triangles its count names, drawn
+/// once, and half as many vertices (each built-in has about one vertex per two triangles: V = F/2 + 2 for
+/// the closed ones, (n+1)^2 for 2n^2 on the grids). Zero without a count (the default sizes are small)
+/// or with a malformed one (makeBuiltin refuses it).
+MeshCost builtinRequest(const std::string& spec);
+
 /// Makes builtin:NAME or builtin:NAME:TRIANGLES (the procedural shapes at about that many triangles).
 /// Throws Error for an unknown name or an unreasonable triangle count.
 Scene makeBuiltin(const std::string& spec);

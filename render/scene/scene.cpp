@@ -11,6 +11,16 @@ std::size_t Scene::triangleCount() const {
   return n;
 }
 
+MeshCost sceneCost(const Scene& scene) {
+  MeshCost cost;
+  for (const Mesh& m : scene.meshes) {
+    cost.vertices += m.positions.size();
+    cost.triangles += m.triangleCount();
+  }
+  cost.drawnTriangles = scene.triangleCount();
+  return cost;
+}
+
 Bounds computeWorldBounds(const Scene& scene) {
   // In double: a node scale times a position can leave float range on the way, and the farthest
   // point's squared distance does above about 1e19 (and below 1e-19 loses all precision).

@@ -109,6 +109,10 @@ struct Scene {
   std::size_t triangleCount() const;
 };
 
+/// What the scene holds against a load budget: its meshes' vertices and triangles, and the triangles
+/// its instances draw.
+MeshCost sceneCost(const Scene& scene);
+
 /// World-space bounds of every instance's vertices, with the tight sphere radius around the box's centre
 /// (so a framed model fills the view).
 Bounds computeWorldBounds(const Scene& scene);

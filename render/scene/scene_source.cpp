@@ -16,14 +16,18 @@ namespace {
 const std::string kBuiltin = "builtin:";
 
 // A built-in is made in one step (a 1M-triangle sphere in about 40 ms), so it reports its start and end
-// and is cancelled before or after it.
+// and is cancelled before or after it. It is held to the load budget as a file is: from the size asked
+// for before anything is made, then exactly (its grid rounds the count a little either way).
 Scene loadBuiltin(const std::string& source, const LoadOptions& options) {
   const auto poll = [&] {
     if (options.cancel != nullptr && options.cancel->load()) throw LoadCancelled(source, "load cancelled");
   };
   if (options.onProgress) options.onProgress(0.0f, "converting");
   poll();
-  Scene scene = makeBuiltin(source.substr(kBuiltin.size()));
+  const std::string spec = source.substr(kBuiltin.size());
+  checkLoadBudget(source, builtinRequest(spec), options.budget);
+  Scene scene = makeBuiltin(spec);
+  checkLoadBudget(source, sceneCost(scene), options.budget);
   if (options.onProgress) options.onProgress(1.0f, "converting");
   poll();
   return scene;

@@ -15,7 +15,7 @@ namespace lightlab {
 struct LoadOptions {
   /// Allow buffer and image URIs that are absolute or climb out of the model's folder.
   bool allowExternalUris = false;
-  /// The most the file may make the load cost (glTF files; the built-ins are bounded on their own).
+  /// The most the file (or built-in) may make the load cost.
   LoadBudget budget;
   /// Called once the file is parsed, before its geometry is validated and converted (the longer part
   /// of a load), with what the meshes will need from the shader, one entry per distinct combination.
