@@ -14,6 +14,7 @@ add_library(lightlab_render STATIC
   # gltf/: glTF in (read, check, validate, convert) and out (export)
   gltf/accessors.cpp
   gltf/budget.cpp
+  gltf/buffer_lengths.cpp
   gltf/common.cpp
   gltf/container.cpp
   gltf/conversion.cpp

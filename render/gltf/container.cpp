@@ -205,14 +205,16 @@ std::string glbJson(const std::string& path, const std::vector<unsigned char>& b
   return std::string(reinterpret_cast<const char*>(&bytes[20]), jsonLength);
 }
 
-void checkJson(const std::string& path, const std::string& text, bool binary) {
+std::vector<std::string> checkJson(const std::string& path, const std::string& text, const BufferSources& buffers) {
   const json root = parseJson(path, text);
   checkAsset(path, root);
   checkCollections(path, root);
   checkRawFields(path, root);
-  checkBuffers(path, root, binary);
+  checkBuffers(path, root, buffers.binary);
+  std::vector<std::string> warnings = checkBufferLengths(path, root, buffers);
   checkIndexAccessors(path, root);
   checkRequiredExtensions(path, root);
+  return warnings;
 }
 
 }  // namespace lightlab::gltf

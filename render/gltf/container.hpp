@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "gltf/buffer_lengths.hpp"
 #include "internal.hpp"
 
 namespace lightlab::gltf {
@@ -15,8 +16,9 @@ bool isGlb(const std::string& path, const std::vector<unsigned char>& bytes);
 /// and returns the JSON chunk. Throws Error(path, reason).
 std::string glbJson(const std::string& path, const std::vector<unsigned char>& bytes);
 
-/// Structural checks tinygltf 2.7 skips: BOM, root/collection types, asset version, required extensions.
-/// Throws Error(path, reason).
-void checkJson(const std::string& path, const std::string& text, bool binary);
+/// Structural checks tinygltf 2.7 skips: BOM, root/collection types, asset version, required extensions,
+/// buffers' declared lengths against their data (gltf/buffer_lengths). Throws Error(path, reason);
+/// returns warnings.
+std::vector<std::string> checkJson(const std::string& path, const std::string& text, const BufferSources& buffers);
 
 }  // namespace lightlab::gltf

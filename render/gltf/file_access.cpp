@@ -16,22 +16,28 @@ bool fsFileExists(const std::string& path, void*) {
   return fs::is_regular_file(path, ec);
 }
 
+std::string folderPrefix(const FileAccess& access) {
+  return access.baseDir.back() == '/' ? access.baseDir : access.baseDir + "/";
+}
+
+// Absolute, or climbing out of the model's folder.
+bool isExternal(const fs::path& uriPath) {
+  if (uriPath.is_absolute()) return true;
+  const fs::path normal = uriPath.lexically_normal();
+  return !normal.empty() && *normal.begin() == "..";
+}
+
 // tinygltf hands us JoinPath(baseDir, uri) and then JoinPath(".", uri); we map each candidate to the
 // one file we allow, or to "" (which fsFileExists rejects).
 std::string fsExpandFilePath(const std::string& joined, void* user) {
   auto* access = static_cast<FileAccess*>(user);
-  const std::string prefix = access->baseDir.back() == '/' ? access->baseDir : access->baseDir + "/";
+  const std::string prefix = folderPrefix(*access);
   // The "." candidate would resolve against the working directory, which has nothing to do with the model.
   if (joined.compare(0, prefix.size(), prefix) != 0) return std::string();
   const std::string uri = joined.substr(prefix.size());
   if (uri.empty()) return std::string();
   const fs::path uriPath(uri);
-  bool external = uriPath.is_absolute();
-  if (!external) {
-    const fs::path normal = uriPath.lexically_normal();
-    external = !normal.empty() && *normal.begin() == "..";
-  }
-  if (external && !access->allowExternalUris) {
+  if (isExternal(uriPath) && !access->allowExternalUris) {
     if (access->refusedUris.empty()) {
       access->refusedUris.push_back(
           "URI " + quote(uri) + " " +
@@ -93,6 +99,13 @@ bool readFileBytes(const std::string& path, std::vector<unsigned char>* out, std
     return false;
   }
   return true;
+}
+
+std::string allowedUriPath(const FileAccess& access, const std::string& uri) {
+  if (uri.empty()) return std::string();
+  const fs::path uriPath(uri);
+  if (isExternal(uriPath) && !access.allowExternalUris) return std::string();
+  return uriPath.is_absolute() ? uri : folderPrefix(access) + uri;
 }
 
 FileAccess fileAccessFor(const std::string& modelPath, bool allowExternalUris) {

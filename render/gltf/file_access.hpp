@@ -27,6 +27,10 @@ struct FileAccess {
 /// The access rule for the files referenced by the model at `modelPath`.
 FileAccess fileAccessFor(const std::string& modelPath, bool allowExternalUris);
 
+/// The file a URI (percent-decoded) names under `access`'s rule, or "" where the rule refuses it (the
+/// load then reports the refusal).
+std::string allowedUriPath(const FileAccess& access, const std::string& uri);
+
 /// tinygltf's file callbacks bound to `access`, which must outlive the load.
 tinygltf::FsCallbacks fileCallbacks(FileAccess& access);
 

@@ -95,11 +95,12 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   needBytes = 8 * std::uint64_t(bytes.size());
   const bool binary = gltf::isGlb(path, bytes);
   std::string json = binary ? gltf::glbJson(path, bytes) : std::string(bytes.begin(), bytes.end());
-  gltf::checkJson(path, json, binary);
+  const gltf::FileAccess access = gltf::fileAccessFor(path, options.allowExternalUris);
+  gltf::BufferSources buffers{binary, binary ? gltf::glbBinChunkBytes(bytes) : std::nullopt, &access};
+  std::vector<std::string> warnings = gltf::checkJson(path, json, buffers);
 
   tinygltf::Model model;
   gltf::ImageDecoding images;
-  std::vector<std::string> warnings;
   context.report(gltf::LoadStage::Parsing, 0.15);
   parseModel(path, bytes, binary, json, options, model, images, warnings);
   // tinygltf holds its own copy of everything now: the file's bytes go before the meshes are made, so
@@ -121,6 +122,7 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   checkLoadBudget(path, cost, options.budget);
   gltf::convertModel(context, std::move(validated), std::move(images.images), scene);
   gltf::importLights(model, scene);
+  rescaleTinyMeshes(scene);
   scene.bounds = computeWorldBounds(scene);
   if (scene.triangleCount() == 0) scene.warnings.push_back("the scene has no triangles to draw");
   context.report(gltf::LoadStage::Converting, 1.0);

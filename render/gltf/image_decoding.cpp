@@ -53,6 +53,17 @@ bool checkBufferView(const ImageDecoding& state, const tinygltf::Image& image, c
   return false;
 }
 
+// The bytes decide the format, as browsers' and the reference viewers' decoders do; a declared mimeType
+// (the image's own, or its data URI's) that says otherwise is worth a line, once per image.
+void noteDeclaredType(ImageDecoding& state, const tinygltf::Image& image, const std::string& label,
+                      const ImageHeader& header) {
+  const char* actual = header.format == ImageFormat::Png ? "image/png" : "image/jpeg";
+  if (image.mimeType.empty() || image.mimeType == actual) return;
+  state.warnings.push_back(label + " is declared " + quote(image.mimeType) + " but its bytes are " +
+                           (header.format == ImageFormat::Png ? "a PNG" : "a JPEG") + "; decoded as " +
+                           (header.format == ImageFormat::Png ? "PNG" : "JPEG"));
+}
+
 bool decodeCallback(tinygltf::Image* image, const int imageIndex, std::string* err, std::string*, int, int,
                     const unsigned char* bytes, int size, void* user) {
   auto& state = *static_cast<ImageDecoding*>(user);
@@ -62,6 +73,7 @@ bool decodeCallback(tinygltf::Image* image, const int imageIndex, std::string* e
   std::string why;
   if (!readImageHeader(bytes, size > 0 ? std::size_t(size) : 0, &header, &why))
     return useWhite(state, image, imageIndex, why);
+  noteDeclaredType(state, *image, label, header);
   const int reduction = reductionFor(header);
   if (header.interlaced && reduction > 1) {
     return useWhite(state, image, imageIndex,

@@ -3,12 +3,47 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quote.hpp"
+
 namespace lightlab {
 
 std::size_t Scene::triangleCount() const {
   std::size_t n = 0;
   for (const MeshInstance& inst : instances) n += meshes[inst.mesh].triangleCount();
   return n;
+}
+
+void rescaleTinyMeshes(Scene& scene) {
+  constexpr int kTinyExponent = -100, kTargetExponent = -64;
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    Mesh& mesh = scene.meshes[m];
+    float largest = 0.0f;
+    bool subnormal = false;
+    for (const glm::vec3& p : mesh.positions)
+      for (int c = 0; c < 3; ++c) {
+        const float a = std::abs(p[c]);
+        if (!std::isfinite(a)) continue;
+        largest = std::max(largest, a);
+        subnormal = subnormal || std::fpclassify(a) == FP_SUBNORMAL;
+      }
+    if (largest == 0.0f || largest >= std::ldexp(1.0f, kTinyExponent)) continue;
+    int e = 0;
+    std::frexp(largest, &e);  // largest = f 2^e, f in [0.5, 1)
+    const int k = kTargetExponent + 1 - e;
+    // Scaling up by a power of two is exact, subnormals included; the world matrices' entries scaled
+    // down by at most 2^-87 stay normal floats (exact) unless they were below 2^-39.
+    for (glm::vec3& p : mesh.positions)
+      for (int c = 0; c < 3; ++c) p[c] = std::ldexp(p[c], k);
+    for (MeshInstance& inst : scene.instances)
+      if (inst.mesh == int(m))
+        for (int col = 0; col < 3; ++col)
+          for (int row = 0; row < 3; ++row) inst.world[col][row] = std::ldexp(inst.world[col][row], -k);
+    if (subnormal) {
+      scene.warnings.push_back("mesh " + std::to_string(m) + (mesh.name.empty() ? "" : " " + quote(mesh.name)) +
+                               " has subnormal positions (below 1.2e-38, with fewer than 24 bits of "
+                               "precision); drawn rescaled by 2^" + std::to_string(k) + ", exactly");
+    }
+  }
 }
 
 MeshCost sceneCost(const Scene& scene) {

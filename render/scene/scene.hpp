@@ -109,6 +109,14 @@ struct Scene {
   std::size_t triangleCount() const;
 };
 
+/// Meshes whose positions are all below 2^-100 (a model under about 1e-30 across, in its own units) are
+/// rescaled exactly: the positions by a power of two 2^k into [2^-64, 2^-63), the linear part of each
+/// instance's world matrix by 2^-k, so every world position is what it was, bit for bit. Below 2^-100
+/// the coordinates the shape's float precision resolves (2^-24 of its extent) are subnormal, which the
+/// GPU flushes to zero: such a model drew nothing. Adds a warning for a mesh whose positions were
+/// themselves subnormal (below 2^-126, about 1.2e-38): the file had already lost precision there.
+void rescaleTinyMeshes(Scene& scene);
+
 /// What the scene holds against a load budget: its meshes' vertices and triangles, and the triangles
 /// its instances draw.
 MeshCost sceneCost(const Scene& scene);
