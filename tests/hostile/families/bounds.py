@@ -93,7 +93,7 @@ def buffer_models(work):
     gltf("data_uri_declares_less", {"byteLength": len(data) - 4, "uri": g.data_uri(data)})
     glb("glb_without_bin", 36, b"", 1, "no BIN chunk")
     # The BIN chunk may be up to 3 bytes longer than byteLength (its 4-byte padding): not an error.
-    glb("glb_padding_3", len(data) - 3, data, 0)
+    glb("glb_padding_3", len(data) + 1, data + b"\0", 0)  # 37 declared, the chunk padded to 40
     glb("glb_exact", len(data), data, 0)
     return out
 
