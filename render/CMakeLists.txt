@@ -3,15 +3,18 @@
 add_library(lightlab_render STATIC
   # base/: errors, messages' quoting, atomic files
   base/atomic_file.cpp
+  base/json_bounds.cpp
   base/quote.cpp
   # scene/: the scene, its sources, built-ins, the light it starts with
   scene/builtin_models.cpp
   scene/default_light.cpp
+  scene/load_budget.cpp
   scene/scene.cpp
   scene/scene_source.cpp
   # gltf/: glTF in (read, check, validate, convert) and out (export)
   gltf/accessors.cpp
   gltf/budget.cpp
+  gltf/buffer_lengths.cpp
   gltf/common.cpp
   gltf/container.cpp
   gltf/conversion.cpp

@@ -10,7 +10,9 @@
 
 #include "error.hpp"
 #include "gltf/common.hpp"
+#include "gltf/file_access.hpp"
 #include "gltf/raw_json.hpp"
+#include "json_bounds.hpp"
 
 namespace lightlab::gltf {
 namespace {
@@ -45,7 +47,7 @@ bool isSupportedRequiredExtension(const std::string& name) {
 
 /// The JSON document, refused with a BOM or nested too deeply for tinygltf.
 json parseJson(const std::string& path, const std::string& text) {
-  checkJsonDepth(path, text);
+  checkJsonBounds(path, text, kMaxJsonDepth, kMaxFileBytes);
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
       static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
     throw Error(path, "the JSON starts with a UTF-8 byte order mark, which glTF does not allow");
@@ -203,14 +205,16 @@ std::string glbJson(const std::string& path, const std::vector<unsigned char>& b
   return std::string(reinterpret_cast<const char*>(&bytes[20]), jsonLength);
 }
 
-void checkJson(const std::string& path, const std::string& text, bool binary) {
+std::vector<std::string> checkJson(const std::string& path, const std::string& text, const BufferSources& buffers) {
   const json root = parseJson(path, text);
   checkAsset(path, root);
   checkCollections(path, root);
   checkRawFields(path, root);
-  checkBuffers(path, root, binary);
+  checkBuffers(path, root, buffers.binary);
+  std::vector<std::string> warnings = checkBufferLengths(path, root, buffers);
   checkIndexAccessors(path, root);
   checkRequiredExtensions(path, root);
+  return warnings;
 }
 
 }  // namespace lightlab::gltf

@@ -95,11 +95,12 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   needBytes = 8 * std::uint64_t(bytes.size());
   const bool binary = gltf::isGlb(path, bytes);
   std::string json = binary ? gltf::glbJson(path, bytes) : std::string(bytes.begin(), bytes.end());
-  gltf::checkJson(path, json, binary);
+  const gltf::FileAccess access = gltf::fileAccessFor(path, options.allowExternalUris);
+  gltf::BufferSources buffers{binary, binary ? gltf::glbBinChunkBytes(bytes) : std::nullopt, &access};
+  std::vector<std::string> warnings = gltf::checkJson(path, json, buffers);
 
   tinygltf::Model model;
   gltf::ImageDecoding images;
-  std::vector<std::string> warnings;
   context.report(gltf::LoadStage::Parsing, 0.15);
   parseModel(path, bytes, binary, json, options, model, images, warnings);
   // tinygltf holds its own copy of everything now: the file's bytes go before the meshes are made, so
@@ -116,11 +117,12 @@ Scene loadGltfUnchecked(const std::string& path, const LoadOptions& options, std
   scene.source = path;
   scene.warnings = std::move(warnings);
   gltf::ValidatedModel validated = gltf::validateModel(model, context);
-  const gltf::MeshCost cost = gltf::meshCost(validated);
-  needBytes += cost.bytes();
-  gltf::checkBudget(path, cost, options.budget);
+  const MeshCost cost = gltf::meshCost(validated);
+  needBytes += gltf::costBytes(cost);
+  checkLoadBudget(path, cost, options.budget);
   gltf::convertModel(context, std::move(validated), std::move(images.images), scene);
   gltf::importLights(model, scene);
+  rescaleTinyMeshes(scene);
   scene.bounds = computeWorldBounds(scene);
   if (scene.triangleCount() == 0) scene.warnings.push_back("the scene has no triangles to draw");
   context.report(gltf::LoadStage::Converting, 1.0);
