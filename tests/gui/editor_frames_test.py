@@ -1,17 +1,17 @@
 #!/usr/bin/env python3
 """What the editor's frames do, read from its stats line (through the UI map), and the threaded load.
 
+- An editor left alone draws no frames: its frame counter stands still for IDLE_SECONDS.
 - Hovering the panel for many frames draws no scene: the frames are UI-only, the renderer rasterises
-  nothing. Orbiting draws the scene but recomputes no normals. Dragging the light rasterises nothing once
-  the renderer relights from its cached targets (checked when its counters show relight passes).
-- builtin:sphere:1000000: the median frame time while only the light moves (a figure, not an assertion).
+  nothing. Orbiting draws the scene but recomputes no normals. Dragging the light relights the picture
+  from the renderer's cached targets: relight passes, and no rasterisation.
 - A big model opened and cancelled, and a broken file opened, leave the shown scene as it was.
+Frame times and an idle editor's CPU are figures of tests/gui/editor_frames_bench.py, not checks here.
 
 usage: editor_frames_test.py LIGHTLAB OUTPUT_DIR
 """
 import os
 import re
-import statistics
 import subprocess
 import sys
 import time
@@ -21,6 +21,7 @@ from gui_harness import SUN_RGB, VIEW_BOX, Checks, Display, Editor, differing, f
 check = Checks()
 COUNTERS = re.compile(r"raster (\d+) \| relight (\d+) \| normals (\d+) \| uploads (\d+) \| compiles (\d+) \| "
                       r"frames (\d+) \(ui-only (\d+)\)")
+IDLE_SECONDS = 4.0  # long enough for a redraw loop (a frame asked for every frame, or on a timer) to show
 
 
 def counters(ed):
@@ -78,11 +79,25 @@ def open_model(ed, path):
     ed.xdo("key", "Return")
 
 
+def idle(ed):
+    """An editor with nothing to do sleeps until input: over IDLE_SECONDS its frame counter does not move.
+    The load's message goes first (it asks for one frame when it times out), then the frames settle."""
+    ed.wait_for(lambda: ed.value("message") is None, "the load's message to time out", timeout=60)
+    before = counters(ed)
+    time.sleep(IDLE_SECONDS)  # the observation window: a slow machine draws no more frames when idle
+    after = counters(ed)
+    d = delta(after, before)
+    check(d["frames"] == 0 and d["scene_draws"] == 0,
+          "an idle editor draws no frames over %.0f s (%d frames, %d scene draws)"
+          % (IDLE_SECONDS, d["frames"], d["scene_draws"]))
+
+
 def frame_logic(lightlab, display, out_dir):
     ed = Editor(lightlab, display, out_dir, ["builtin:sphere:20000"], name="logic")
     try:
         ed.xdo("mousemove", 450, 400)
         time.sleep(0.5)
+        idle(ed)
         c0 = counters(ed)
         hover_panel(ed)
         c1 = counters(ed)
@@ -111,34 +126,9 @@ def frame_logic(lightlab, display, out_dir):
             print("light drag: %s" % d, flush=True)
             check(d["scene_draws"] > 0, "dragging the light redrew the picture (%d)" % d["scene_draws"])
             check(d["normals"] == 0 and d["uploads"] == 0, "dragging the light recomputed and uploaded nothing")
-            if d["relight"] > 0:
-                check(d["raster"] == 0, "dragging the light rasterised nothing (%d)" % d["raster"])
-            else:
-                print("skip  light drag without rasterising: the renderer reports no relight passes yet",
-                      flush=True)
-    finally:
-        ed.stop()
-
-
-def light_drag_timing(lightlab, display, out_dir):
-    ed = Editor(lightlab, display, out_dir, ["builtin:sphere:1000000"], name="perf")
-    try:
-        print("first picture of builtin:sphere:1000000: %s ms after the load started"
-              % ed.wait_for(lambda: ed.value("firstPictureMs"), "the first picture", timeout=120), flush=True)
-        ed.xdo("mousemove", 450, 400)
-        sun, _ = find_sun(ed, "perf_sun.png")
-        if not check(sun is not None, "1M: the sun handle is in the viewport"):
-            return
-        before = counters(ed)
-        samples = []
-        drag(ed, sun, (4, -2), 40, pause=0.12, samples=samples)
-        d = delta(counters(ed), before)
-        times = sorted(float(s) for s in samples if s)
-        med = statistics.median(times) if times else float("nan")
-        print("FIGURE light-only frame at 1M triangles: median %.1f ms over %d samples (%d scene draws, "
-              "%d rasterisations, %d relight passes)" % (med, len(times), d["scene_draws"], d["raster"],
-                                                         d["relight"]), flush=True)
-        check(len(times) > 10, "1M: frame times read from the stats line while dragging the light")
+            # Orbiting left the cached targets for this camera: every light-only frame is a relight pass.
+            check(d["relight"] > 0, "dragging the light relit the picture (%d relight passes)" % d["relight"])
+            check(d["raster"] == 0, "dragging the light rasterised nothing (%d)" % d["raster"])
     finally:
         ed.stop()
 
@@ -198,7 +188,6 @@ def main():
     try:
         frame_logic(lightlab, display, out_dir)
         cancel_and_broken(lightlab, display, out_dir)
-        light_drag_timing(lightlab, display, out_dir)
     except RuntimeError as e:
         check(False, str(e))
     finally:

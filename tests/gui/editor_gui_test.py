@@ -3,8 +3,10 @@
 
 It drags the light gizmo, presses the intensity hotkeys, toggles face/vertex normals, saves the light
 setup (Ctrl+S back to the --settings file) and takes screenshots through the editor (F12) and through
-the X server, then checks what changed. It also measures the CPU an idle editor uses. The editor runs
-as a user starts it, without the test-only UI map the other GUI tests read (gui_harness.py).
+the X server, then checks what changed. A failed open must leave the viewport's picture as it was, with
+the error on the message line. The editor runs as a user starts it, without the test-only UI map the other
+GUI tests read (gui_harness.py). What an idle editor costs is measured by tests/gui/editor_frames_bench.py;
+editor_frames_test checks that it draws no frames.
 
 usage: editor_gui_test.py LIGHTLAB [OUTPUT_DIR]
 """
@@ -16,7 +18,26 @@ import sys
 import tempfile
 import time
 
-from gui_harness import SUN_RGB, TIMEOUT, VIEW_BOX, Checks, Display, Editor, cpu_ticks, differing, read_png
+from gui_harness import SUN_RGB, TIMEOUT, VIEW_BOX, Checks, Display, Editor, differing, read_png
+
+ERROR_RGB = (255, 128, 102)  # the message line's error colour, ImVec4(1.0, 0.5, 0.4) (app/editor_app.cpp)
+# The viewport above the message line, which a failed open must leave as it was. Under 0.01% of it may
+# differ by more than 8 levels in a channel (the picture is redrawn by the same renderer: none should).
+SCENE_BOX = (VIEW_BOX[0], VIEW_BOX[1], VIEW_BOX[2], 720)
+SCENE_TOLERANCE = (SCENE_BOX[2] - SCENE_BOX[0]) * (SCENE_BOX[3] - SCENE_BOX[1]) // 10000
+MESSAGE_BOX = (VIEW_BOX[0], 720, VIEW_BOX[2], 798)  # the message line, over the viewport's foot
+
+
+def poll_screens(grab, name, predicate, timeout):
+    """Screenshots until `predicate(screen)` holds (the last one and True) or `timeout` runs out (False)."""
+    deadline = time.time() + timeout
+    while True:
+        screen = grab(name)
+        if predicate(screen):
+            return screen, True
+        if time.time() > deadline:
+            return screen, False
+        time.sleep(0.3)
 
 
 def main():
@@ -52,13 +73,6 @@ def main():
 
         xdo("mousemove", 300, 700)  # onto the window so keys go to it (no window manager)
         settle()
-
-        # --- idle CPU: nothing moves, nothing should be drawn.
-        hz = os.sysconf("SC_CLK_TCK")
-        t0, c0 = time.time(), cpu_ticks(ed.proc.pid)
-        time.sleep(5.0)
-        used = (cpu_ticks(ed.proc.pid) - c0) / hz / (time.time() - t0)
-        check(used < 0.05, "idle editor uses %.2f%% of one core over 5 s (limit 5%%)" % (100 * used))
 
         s0 = grab("0_start.png")
         sun = s0.find(SUN_RGB, VIEW_BOX)
@@ -141,7 +155,8 @@ def main():
         time.sleep(0.5)
         if check(os.path.exists(shot), "F12 wrote %s" % shot):
             w, h, ch, rows, text = read_png(shot)
-            check(w > 600 and h > 600, "the screenshot has the viewport's size (%dx%d)" % (w, h))
+            # 1280 less the 360-unit sidebar, 800 less the 19-pixel menu bar (13 px font, 3 px padding).
+            check((w, h) == (920, 781), "the screenshot has the viewport's size, 920x781 (%dx%d)" % (w, h))
             meta = text.get("lightlab:settings")
             if check(meta is not None, "the screenshot carries the settings tEXt chunk"):
                 m = json.loads(meta)
@@ -180,19 +195,40 @@ def main():
         xdo("key", "l")
         settle()
 
-        # --- a model that fails to load keeps the current scene and says why.
+        # --- a model that fails to load keeps the current scene and says why. The message line shows
+        # the last save's note until it times out; the scene above it is compared.
+        setup_before = saved()
+        before = grab("7_before_failed_open.png")
+        missing = os.path.join(out_dir, "missing.glb")
         xdo("key", "ctrl+o")
         settle()
         xdo("key", "ctrl+a")
-        xdo("type", "--delay", "20", os.path.join(out_dir, "missing.glb"))
+        xdo("type", "--delay", "20", missing)
         xdo("key", "Return")
-        settle()
-        grab("7_failed_open.png")
+        # Polled: the editor takes the typed keys a frame's share at a time, slowly under the sanitizers.
+        errors = lambda: [l for l in ed.output().splitlines() if "missing.glb" in l]  # noqa: E731
+        deadline = time.time() + 60
+        while not errors() and time.time() < deadline and ed.alive():
+            time.sleep(0.2)
+        lines = errors()
+        check(lines == ["lightlab: error: %s: file not found (the current scene is kept)" % missing],
+              "the failed open is one stderr line naming the file and the reason: %s" % lines)
+        kept, same = poll_screens(grab, "7_failed_open.png",
+                                  lambda sh: differing(before, sh, SCENE_BOX) <= SCENE_TOLERANCE, 60)
         check(ed.alive(), "the editor keeps running after a failed open")
-        check("missing.glb" in ed.output(), "the failed open is reported on stderr")
+        check(same, "the failed open leaves the viewport's picture as it was (%d pixels differ, at most %d)"
+              % (differing(before, kept, SCENE_BOX), SCENE_TOLERANCE))
+
+        def one_error_line(sh):
+            box = sh.bbox(ERROR_RGB, MESSAGE_BOX, tol=30)
+            return box is not None and box[3] - box[1] <= 16 and box[2] - box[0] > 200
+
+        shown, said = poll_screens(grab, "7_error_line.png", one_error_line, 30)
+        check(said, "the message line shows the error: one line of text in the error colour (%s)"
+              % (shown.bbox(ERROR_RGB, MESSAGE_BOX, tol=30),))
         xdo("mousemove", 300, 700)
         settle()
-        check(saved()["light"]["ambientIntensity"] > 0.29, "the scene and setup survive the failed open")
+        check(saved() == setup_before, "the setup survives the failed open (the saved file is unchanged)")
 
         grab("8_final.png")
         # --- quit cleanly: the layout persists.

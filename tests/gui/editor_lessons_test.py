@@ -1,8 +1,11 @@
-"""The classroom tools in the real editor under Xvfb: load a lesson preset, switch the split view's modes,
-drag the A/B wipe, play and pause the light sweep, export a sweep (the files and their sizes), and take a
+"""The classroom tools in the real editor under Xvfb: load a lesson preset and undo it (the picture before
+it comes back), switch the split view's modes, drag the A/B wipe, play and pause the light sweep, export a
+sweep (the files, their sizes, and frames that light the model from the sweep's angles), and take a
 screenshot of the split view as shown; at 1600x1000 and at 1024x700 (where the sidebar scrolls).
 usage: editor_lessons_test.py LIGHTLAB OUT_DIR"""
 import glob
+import json
+import math
 import os
 import sys
 import time
@@ -64,8 +67,84 @@ class Editor(gui_harness.Editor):
         return [float(v) for v in self.wait_for(lambda: self.value("viewportRect"), "the viewport").split()]
 
 
+def same_picture(a, b, box):
+    """Equal within the tolerance these checks state: at most 0.05% of the box's pixels differ by more than
+    8 levels in a channel (the same renderer draws the same settings: none should)."""
+    return differing(a, b, box) <= (box[2] - box[0]) * (box[3] - box[1]) // 2000
+
+
+def poll_grab(editor, name, predicate, timeout=60):
+    """Screenshots until `predicate(screen)` holds: (the last one, whether it held). Polled, since a
+    frame may take a while under the sanitizers; `timeout` is generous."""
+    deadline = time.time() + timeout
+    while True:
+        screen = editor.grab(name)
+        held = predicate(screen)
+        if held or time.time() > deadline:
+            return screen, held
+        time.sleep(0.3)
+
+
 def white_column(screen, x, y0, y1):
     return all(min(screen.px(x, y)) > 200 for y in range(y0, y1, 7))
+
+
+def gray_samples(image, step=3):
+    """Every `step`-th pixel's channel sum, by rows: {(x, y): sum}."""
+    w, h, ch, rows = image.width, image.height, image.channels, image.rows
+    return {(x, y): rows[y][x * ch] + rows[y][x * ch + 1] + rows[y][x * ch + 2]
+            for y in range(0, h, step) for x in range(0, w, step)}
+
+
+def sweep_frames(frames, size, check):
+    """The exported frames light the model from the sweep's angles, FROM -90 to TO 90 degrees of azimuth
+    in 15-degree steps (sweep.hpp: 0 = from +Z, -90 = from -X), the elevation held: each frame's settings
+    chunk says so, each frame differs from the one before, and the lit side of the model moves with the
+    light, judged against the camera's right-hand direction in the frame's own settings."""
+    images = [png.read(f) for f in frames]
+    meta = [json.loads(im.text.get("lightlab:settings", "null") or "null") for im in images]
+    if not check("%s: every sweep frame carries its settings" % size, all(meta)):
+        return
+    froms = []
+    for m in meta:
+        d = m["light"]["direction"]
+        n = math.sqrt(sum(c * c for c in d))
+        froms.append([-c / n for c in d])
+    azimuths = [math.degrees(math.atan2(f[0], f[2])) for f in froms]
+    want = [-90.0 + 15.0 * i for i in range(13)]
+    check("%s: frame i lights from azimuth -90 + 15 i degrees (%s)" % (size, ["%.1f" % a for a in azimuths]),
+          all(abs(a - b) < 0.05 for a, b in zip(azimuths, want)))
+    check("%s: the sweep holds the elevation" % size, max(f[1] for f in froms) - min(f[1] for f in froms) < 1e-4)
+
+    samples = [gray_samples(im) for im in images]
+    corner = samples[0][(0, 0)]  # the background
+    model = [k for k in samples[0] if any(abs(sm[k] - corner) > 24 for sm in samples)]
+    changed = [sum(1 for k in model if abs(a[k] - b[k]) > 24) for a, b in zip(samples, samples[1:])]
+    check("%s: each frame differs from the one before, over the model (%d sampled pixels; %s changed)"
+          % (size, len(model), changed), len(model) > 500 and min(changed) > len(model) // 100)
+    first_last = sum(1 for k in model if abs(samples[0][k] - samples[-1][k]) > 24)
+    check("%s: the first and last frames differ over %d of the model's %d sampled pixels"
+          % (size, first_last, len(model)), first_last > len(model) // 10)
+
+    # Right half of the model minus its left half, in mean brightness, against how far the light has come
+    # round to the camera's right: the more it comes from the right, the brighter the right half.
+    cx = (min(x for x, _ in model) + max(x for x, _ in model)) / 2.0
+    right = [k for k in model if k[0] > cx]
+    left = [k for k in model if k[0] < cx]
+    lean = [sum(sm[k] for k in right) / len(right) - sum(sm[k] for k in left) / len(left) for sm in samples]
+    cam = meta[0]["camera"]
+    fwd = [t - e for t, e in zip(cam["target"], cam["eye"])]
+    up = cam["up"]
+    rvec = [fwd[1] * up[2] - fwd[2] * up[1], fwd[2] * up[0] - fwd[0] * up[2], fwd[0] * up[1] - fwd[1] * up[0]]
+    rn = math.sqrt(sum(c * c for c in rvec))
+    towards = [sum(f[i] * rvec[i] / rn for i in range(3)) for f in froms]
+    order = sorted(range(len(towards)), key=lambda i: towards[i])
+    # Clearly apart (a quarter of the range), the frame lit more from the right is brighter on the right.
+    pairs = [(i, j) for i in order for j in order if towards[j] > towards[i] + 0.5]
+    wrong = [(i, j) for i, j in pairs if not lean[j] > lean[i]]
+    check("%s: the model's lit side follows the light (right - left brightness %s against the light's pull "
+          "to the right %s)" % (size, ["%.0f" % v for v in lean], ["%.2f" % t for t in towards]),
+          len(pairs) > 10 and not wrong)
 
 
 def session(lightlab, out, size, check):
@@ -76,6 +155,19 @@ def session(lightlab, out, size, check):
         editor = Editor(lightlab, display, out, size, shots)
         vx, vy, vw, vh = editor.viewport()
         box = (int(vx) + 4, int(vy) + 40, int(vx + vw) - 4, int(vy + vh) - 60)  # under the labels, over the message
+
+        # The picture before any lesson, the pointer where the undo below is pressed (over the viewport, so
+        # keys go to the window), twice the same so no frame is pending.
+        here = (int(vx + vw / 4), int(vy + vh / 2))
+        editor.xdo("mousemove", *here)
+        previous = [editor.grab("before_lesson_%s.png" % size)]
+
+        def settled(sh):
+            same = differing(previous[0], sh, box) == 0
+            previous[0] = sh
+            return same
+
+        before, _ = poll_grab(editor, "before_lesson_%s.png" % size, settled, timeout=30)
 
         # A lesson: its model, settings, split view and one-line explanation.
         editor.pick_lesson("face_vs_vertex", lambda: editor.value("splitMode") == "side by side")
@@ -88,18 +180,27 @@ def session(lightlab, out, size, check):
               white_column(side, mid, int(vy + 40), int(vy + vh - 60)) or
               white_column(side, mid - 1, int(vy + 40), int(vy + vh - 60)))
 
-        # Loading the lesson was one undoable edit: one undo takes all of its settings back, redo brings
-        # back exactly the lesson's picture.
-        editor.xdo("mousemove", int(vx + vw / 4), int(vy + vh / 2))
+        # Loading the lesson was one undoable edit: one undo takes all of its settings back (the split view
+        # is the panel's, not a setting: with it off, the picture is the one before the lesson), redo
+        # brings back exactly the lesson's picture.
+        editor.xdo("mousemove", *here)
         time.sleep(0.2)
         editor.xdo("key", "ctrl+z")
-        time.sleep(0.6)
-        undone = editor.grab("undone_%s.png" % size)
-        check("%s: one undo takes the lesson's settings back" % size, differing(side, undone, box) > 500)
+        poll_grab(editor, "undone_split_%s.png" % size, lambda sh: differing(side, sh, box) > 500)
+        editor.click("split:Off")
+        editor.wait_for(lambda: editor.value("splitMode") == "off", "the split view off")
+        editor.xdo("mousemove", *here)
+        undone, back = poll_grab(editor, "undone_%s.png" % size, lambda sh: same_picture(before, sh, box))
+        check("%s: one undo takes the lesson's settings back: the picture before it (%d pixels differ)"
+              % (size, differing(before, undone, box)), back)
+        editor.click("split:Side by side")
+        editor.wait_for(lambda: editor.value("splitMode") == "side by side", "the split view again")
+        editor.xdo("mousemove", *here)
+        time.sleep(0.2)
         editor.xdo("key", "ctrl+shift+z")
-        time.sleep(0.6)
-        redone = editor.grab("redone_%s.png" % size)
-        check("%s: redo gives the lesson's picture again" % size, differing(side, redone, box) == 0)
+        redone, again = poll_grab(editor, "redone_%s.png" % size, lambda sh: differing(side, sh, box) == 0)
+        check("%s: redo gives the lesson's picture again (%d pixels differ)" % (size, differing(side, redone, box)),
+              again)
 
         # F12 takes the split view as shown: the divider is in the PNG too.
         editor.xdo("key", "F12")
@@ -154,9 +255,8 @@ def session(lightlab, out, size, check):
         editor.click("sweepPlay")
         editor.wait_for(lambda: editor.value("sweepPlaying") == "1", "the sweep to play")
         a = editor.grab("sweep_a_%s.png" % size)
-        time.sleep(0.8)
-        b = editor.grab("sweep_b_%s.png" % size)
-        check("%s: the playing sweep changes the picture" % size, differing(a, b, box) > 200)
+        _, moving = poll_grab(editor, "sweep_b_%s.png" % size, lambda sh: differing(a, sh, box) > 200, timeout=30)
+        check("%s: the playing sweep changes the picture" % size, moving)
         editor.click("sweepPlay")
         editor.wait_for(lambda: editor.value("sweepPlaying") == "0", "the sweep to pause")
         time.sleep(0.5)
@@ -178,6 +278,7 @@ def session(lightlab, out, size, check):
         th = max(1, int(round(tw * fh / fw)))
         want = (4 + 4 * (tw + 4), 4 + 4 * (th + 14 + 4))
         check("%s: the sheet is 4x4 cells (%s, expected %s)" % (size, png.size(sheet), want), png.size(sheet) == want)
+        sweep_frames(frames, size, check)
         check("%s: the editor is still running" % size, editor.alive())
     finally:
         if editor:

@@ -59,8 +59,14 @@ class Screen:
                 n += 3
         return total / max(n, 1)
 
-    def find(self, rgb, box, tol=10):
-        """The centre of the pixels in `box` within `tol` of `rgb`, or None where fewer than 10 are."""
+    def bbox(self, rgb, box, tol=10):
+        """(x0, y0, x1, y1) around the pixels in `box` within `tol` of `rgb`, or None where fewer than 10 are."""
+        xs, ys = self._matching(rgb, box, tol)
+        if len(xs) < 10:
+            return None
+        return min(xs), min(ys), max(xs) + 1, max(ys) + 1
+
+    def _matching(self, rgb, box, tol):
         xs, ys = [], []
         x0, y0, x1, y1 = box
         for y in range(y0, y1):
@@ -69,6 +75,11 @@ class Screen:
                 if all(abs(p[i] - rgb[i]) <= tol for i in range(3)):
                     xs.append(x)
                     ys.append(y)
+        return xs, ys
+
+    def find(self, rgb, box, tol=10):
+        """The centre of the pixels in `box` within `tol` of `rgb`, or None where fewer than 10 are."""
+        xs, ys = self._matching(rgb, box, tol)
         if len(xs) < 10:
             return None
         return sum(xs) // len(xs), sum(ys) // len(ys)
@@ -79,6 +90,8 @@ def differing(a, b, box, tol=8):
     x0, y0, x1, y1 = box
     n = 0
     for y in range(y0, y1):
+        if a.ch == b.ch and a.rows[y][x0 * a.ch:x1 * a.ch] == b.rows[y][x0 * b.ch:x1 * b.ch]:
+            continue  # the row's bytes are equal: nothing in it differs
         for x in range(x0, x1):
             if max(abs(p - q) for p, q in zip(a.px(x, y), b.px(x, y))) > tol:
                 n += 1
@@ -229,13 +242,17 @@ class Editor:
 
     def save(self, path, at=(300, 700), timeout=TIMEOUT):
         """Ctrl+S, the pointer first moved to `at` (over the viewport, so the key goes to the window; None
-        leaves it where it is); returns the text of the settings file `path` once it is rewritten."""
-        before = os.path.getmtime(path)
+        leaves it where it is); returns the text of the settings file `path` this Ctrl+S wrote. The old file
+        is moved aside first (to PATH.before-save), so what is read can only be this save's: a Ctrl+S that
+        writes nothing times out instead of handing back the last save's file."""
+        aside = path + ".before-save"
+        if os.path.exists(path):
+            os.replace(path, aside)
         if at is not None:
             self.xdo("mousemove", *at)
         self.xdo("key", "ctrl+s")
-        self.wait_for(lambda: os.path.getmtime(path) != before, "Ctrl+S", timeout=timeout)
-        with open(path) as f:
+        self.wait_for(lambda: os.path.exists(path), "Ctrl+S to write " + path, timeout=timeout)
+        with open(path) as f:  # written beside and renamed by the editor: whole once it is there
             return f.read()
 
     def grab(self, name):
