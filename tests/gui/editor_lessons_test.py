@@ -96,11 +96,17 @@ def gray_samples(image, step=3):
             for y in range(0, h, step) for x in range(0, w, step)}
 
 
+# The front face of the built-in pyramid (render/scene/builtin_models.cpp: corners (1, -1, 0.5773), (0, 1, 0),
+# (-1, -1, 0.5773)): (v1 - v0) x (v2 - v0) = (0, 1.1546, 4), normalised.
+FRONT_NORMAL = (0.0, 1.1546 / math.hypot(1.1546, 4.0), 4.0 / math.hypot(1.1546, 4.0))
+
+
 def sweep_frames(frames, size, check):
     """The exported frames light the model from the sweep's angles, FROM -90 to TO 90 degrees of azimuth
     in 15-degree steps (sweep.hpp: 0 = from +Z, -90 = from -X), the elevation held: each frame's settings
-    chunk says so, each frame differs from the one before, and the lit side of the model moves with the
-    light, judged against the camera's right-hand direction in the frame's own settings."""
+    chunk says so, and each frame differs from the one before. The lesson's camera looks at the pyramid's
+    front face along -Z, so a frame's mean brightness over the face is its texture's times ambient +
+    diffuse * max(0, n . l) (the seed's equation, linear output): the 13 means must follow it within 2%."""
     images = [png.read(f) for f in frames]
     meta = [json.loads(im.text.get("lightlab:settings", "null") or "null") for im in images]
     if not check("%s: every sweep frame carries its settings" % size, all(meta)):
@@ -119,32 +125,27 @@ def sweep_frames(frames, size, check):
     samples = [gray_samples(im) for im in images]
     corner = samples[0][(0, 0)]  # the background
     model = [k for k in samples[0] if any(abs(sm[k] - corner) > 24 for sm in samples)]
-    changed = [sum(1 for k in model if abs(a[k] - b[k]) > 24) for a, b in zip(samples, samples[1:])]
-    check("%s: each frame differs from the one before, over the model (%d sampled pixels; %s changed)"
-          % (size, len(model), changed), len(model) > 500 and min(changed) > len(model) // 100)
-    first_last = sum(1 for k in model if abs(samples[0][k] - samples[-1][k]) > 24)
-    check("%s: the first and last frames differ over %d of the model's %d sampled pixels"
-          % (size, first_last, len(model)), first_last > len(model) // 10)
+    # The same renderer and inputs give the same bytes: any difference is the light's.
+    changed = [sum(1 for k in model if a[k] != b[k]) for a, b in zip(samples, samples[1:])]
+    check("%s: each frame differs from the one before over most of the model (%d sampled pixels; %s changed)"
+          % (size, len(model), changed), len(model) > 500 and min(changed) > len(model) // 2)
+    middle = sum(1 for k in model if samples[6][k] > samples[0][k] + 24)
+    check("%s: lit from the front (0 degrees), the face is brighter than lit from the side (-90) over %d of its "
+          "%d sampled pixels" % (size, middle, len(model)), middle > len(model) * 9 // 10)
 
-    # Right half of the model minus its left half, in mean brightness, against how far the light has come
-    # round to the camera's right: the more it comes from the right, the brighter the right half.
-    cx = (min(x for x, _ in model) + max(x for x, _ in model)) / 2.0
-    right = [k for k in model if k[0] > cx]
-    left = [k for k in model if k[0] < cx]
-    lean = [sum(sm[k] for k in right) / len(right) - sum(sm[k] for k in left) / len(left) for sm in samples]
     cam = meta[0]["camera"]
-    fwd = [t - e for t, e in zip(cam["target"], cam["eye"])]
-    up = cam["up"]
-    rvec = [fwd[1] * up[2] - fwd[2] * up[1], fwd[2] * up[0] - fwd[0] * up[2], fwd[0] * up[1] - fwd[1] * up[0]]
-    rn = math.sqrt(sum(c * c for c in rvec))
-    towards = [sum(f[i] * rvec[i] / rn for i in range(3)) for f in froms]
-    order = sorted(range(len(towards)), key=lambda i: towards[i])
-    # Clearly apart (a quarter of the range), the frame lit more from the right is brighter on the right.
-    pairs = [(i, j) for i in order for j in order if towards[j] > towards[i] + 0.5]
-    wrong = [(i, j) for i, j in pairs if not lean[j] > lean[i]]
-    check("%s: the model's lit side follows the light (right - left brightness %s against the light's pull "
-          "to the right %s)" % (size, ["%.0f" % v for v in lean], ["%.2f" % t for t in towards]),
-          len(pairs) > 10 and not wrong)
+    facing = abs(cam["eye"][0]) < 1e-3 and abs(cam["eye"][1]) < 1e-3 and cam["eye"][2] > 1.0 and \
+        all(m["camera"] == cam for m in meta) and all(m["normals"]["mode"] == "face" for m in meta)
+    if not check("%s: the frames look at the pyramid's front face along -Z with face normals (camera %s)"
+                 % (size, cam), facing):
+        return
+    means = [sum(sm[k] for k in model) / len(model) for sm in samples]
+    light = [m["light"]["ambientIntensity"] + m["light"]["diffuseIntensity"] *
+             max(0.0, sum(a * b for a, b in zip(FRONT_NORMAL, f))) for m, f in zip(meta, froms)]
+    scale = sum(a * b for a, b in zip(means, light)) / sum(e * e for e in light)  # the texture's mean
+    worst = max(abs(m / (scale * e) - 1.0) for m, e in zip(means, light))
+    check("%s: the face's brightness follows ambient + diffuse * cos over the sweep, within 2%% (worst %.2f%%; "
+          "means %s)" % (size, 100 * worst, ["%.0f" % m for m in means]), worst < 0.02)
 
 
 def session(lightlab, out, size, check):
