@@ -83,7 +83,15 @@ def idle(ed):
     """An editor with nothing to do sleeps until input: over IDLE_SECONDS its frame counter does not move.
     The load's message goes first (it asks for one frame when it times out), then the frames settle."""
     ed.wait_for(lambda: ed.value("message") is None, "the load's message to time out", timeout=60)
-    before = counters(ed)
+    # Quiet first (no frame for 2 s, within a minute), so a frame still due from the load, slow under the
+    # sanitizers, lands before the window; an editor that keeps drawing is never quiet and fails below.
+    before, deadline = counters(ed), time.time() + 60
+    while time.time() < deadline:
+        time.sleep(2.0)
+        now = counters(ed)
+        quiet, before = now["frames"] == before["frames"], now
+        if quiet:
+            break
     time.sleep(IDLE_SECONDS)  # the observation window: a slow machine draws no more frames when idle
     after = counters(ed)
     d = delta(after, before)
