@@ -213,19 +213,22 @@ def main():
         lines = errors()
         check(lines == ["lightlab: error: %s: file not found (the current scene is kept)" % missing],
               "the failed open is one stderr line naming the file and the reason: %s" % lines)
+
+        def one_error_line(sh):
+            box = sh.bbox(ERROR_RGB, MESSAGE_BOX, tol=30)
+            return box is not None and box[3] - box[1] <= 16 and box[2] - box[0] > 200
+
+        # First, while the error shows (20 s from when stderr has it).
+        shown, said = poll_screens(grab, "7_error_line.png", one_error_line, 30)
+        check(said, "the message line shows the error: one line of text in the error colour (%s)"
+              % (shown.bbox(ERROR_RGB, MESSAGE_BOX, tol=30),))
+        # Then the picture, once the dialog has gone.
         kept, same = poll_screens(grab, "7_failed_open.png",
                                   lambda sh: differing(before, sh, SCENE_BOX) <= SCENE_TOLERANCE, 60)
         check(ed.alive(), "the editor keeps running after a failed open")
         check(same, "the failed open leaves the viewport's picture as it was (%d pixels differ, at most %d)"
               % (differing(before, kept, SCENE_BOX), SCENE_TOLERANCE))
 
-        def one_error_line(sh):
-            box = sh.bbox(ERROR_RGB, MESSAGE_BOX, tol=30)
-            return box is not None and box[3] - box[1] <= 16 and box[2] - box[0] > 200
-
-        shown, said = poll_screens(grab, "7_error_line.png", one_error_line, 30)
-        check(said, "the message line shows the error: one line of text in the error colour (%s)"
-              % (shown.bbox(ERROR_RGB, MESSAGE_BOX, tol=30),))
         xdo("mousemove", 300, 700)
         settle()
         check(saved() == setup_before, "the setup survives the failed open (the saved file is unchanged)")
