@@ -1,8 +1,11 @@
-"""The classroom tools in the real editor under Xvfb: load a lesson preset, switch the split view's modes,
-drag the A/B wipe, play and pause the light sweep, export a sweep (the files and their sizes), and take a
+"""The classroom tools in the real editor under Xvfb: load a lesson preset and undo it (the picture before
+it comes back), switch the split view's modes, drag the A/B wipe, play and pause the light sweep, export a
+sweep (the files, their sizes, and frames that light the model from the sweep's angles), and take a
 screenshot of the split view as shown; at 1600x1000 and at 1024x700 (where the sidebar scrolls).
 usage: editor_lessons_test.py LIGHTLAB OUT_DIR"""
 import glob
+import json
+import math
 import os
 import sys
 import time
@@ -64,8 +67,85 @@ class Editor(gui_harness.Editor):
         return [float(v) for v in self.wait_for(lambda: self.value("viewportRect"), "the viewport").split()]
 
 
+def same_picture(a, b, box):
+    """Equal within the tolerance these checks state: at most 0.05% of the box's pixels differ by more than
+    8 levels in a channel (the same renderer draws the same settings: none should)."""
+    return differing(a, b, box) <= (box[2] - box[0]) * (box[3] - box[1]) // 2000
+
+
+def poll_grab(editor, name, predicate, timeout=60):
+    """Screenshots until `predicate(screen)` holds: (the last one, whether it held). Polled, since a
+    frame may take a while under the sanitizers; `timeout` is generous."""
+    deadline = time.time() + timeout
+    while True:
+        screen = editor.grab(name)
+        held = predicate(screen)
+        if held or time.time() > deadline:
+            return screen, held
+        time.sleep(0.3)
+
+
 def white_column(screen, x, y0, y1):
     return all(min(screen.px(x, y)) > 200 for y in range(y0, y1, 7))
+
+
+def gray_samples(image, step=3):
+    """Every `step`-th pixel's channel sum, by rows: {(x, y): sum}."""
+    w, h, ch, rows = image.width, image.height, image.channels, image.rows
+    return {(x, y): rows[y][x * ch] + rows[y][x * ch + 1] + rows[y][x * ch + 2]
+            for y in range(0, h, step) for x in range(0, w, step)}
+
+
+# The front face of the built-in pyramid (render/scene/builtin_models.cpp: corners (1, -1, 0.5773), (0, 1, 0),
+# (-1, -1, 0.5773)): (v1 - v0) x (v2 - v0) = (0, 1.1546, 4), normalised.
+FRONT_NORMAL = (0.0, 1.1546 / math.hypot(1.1546, 4.0), 4.0 / math.hypot(1.1546, 4.0))
+
+
+def sweep_frames(frames, size, check):
+    """The exported frames light the model from the sweep's angles, FROM -90 to TO 90 degrees of azimuth
+    in 15-degree steps (sweep.hpp: 0 = from +Z, -90 = from -X), the elevation held: each frame's settings
+    chunk says so, and each frame differs from the one before. The lesson's camera looks at the pyramid's
+    front face along -Z, so a frame's mean brightness over the face is its texture's times ambient +
+    diffuse * max(0, n . l) (the seed's equation, linear output): the 13 means must follow it within 2%."""
+    images = [png.read(f) for f in frames]
+    meta = [json.loads(im.text.get("lightlab:settings", "null") or "null") for im in images]
+    if not check("%s: every sweep frame carries its settings" % size, all(meta)):
+        return
+    froms = []
+    for m in meta:
+        d = m["light"]["direction"]
+        n = math.sqrt(sum(c * c for c in d))
+        froms.append([-c / n for c in d])
+    azimuths = [math.degrees(math.atan2(f[0], f[2])) for f in froms]
+    want = [-90.0 + 15.0 * i for i in range(13)]
+    check("%s: frame i lights from azimuth -90 + 15 i degrees (%s)" % (size, ["%.1f" % a for a in azimuths]),
+          all(abs(a - b) < 0.05 for a, b in zip(azimuths, want)))
+    check("%s: the sweep holds the elevation" % size, max(f[1] for f in froms) - min(f[1] for f in froms) < 1e-4)
+
+    samples = [gray_samples(im) for im in images]
+    corner = samples[0][(0, 0)]  # the background
+    model = [k for k in samples[0] if any(abs(sm[k] - corner) > 24 for sm in samples)]
+    # The same renderer and inputs give the same bytes: any difference is the light's.
+    changed = [sum(1 for k in model if a[k] != b[k]) for a, b in zip(samples, samples[1:])]
+    check("%s: each frame differs from the one before over most of the model (%d sampled pixels; %s changed)"
+          % (size, len(model), changed), len(model) > 500 and min(changed) > len(model) // 2)
+    middle = sum(1 for k in model if samples[6][k] > samples[0][k] + 24)
+    check("%s: lit from the front (0 degrees), the face is brighter than lit from the side (-90) over %d of its "
+          "%d sampled pixels" % (size, middle, len(model)), middle > len(model) * 9 // 10)
+
+    cam = meta[0]["camera"]
+    facing = abs(cam["eye"][0]) < 1e-3 and abs(cam["eye"][1]) < 1e-3 and cam["eye"][2] > 1.0 and \
+        all(m["camera"] == cam for m in meta) and all(m["normals"]["mode"] == "face" for m in meta)
+    if not check("%s: the frames look at the pyramid's front face along -Z with face normals (camera %s)"
+                 % (size, cam), facing):
+        return
+    means = [sum(sm[k] for k in model) / len(model) for sm in samples]
+    light = [m["light"]["ambientIntensity"] + m["light"]["diffuseIntensity"] *
+             max(0.0, sum(a * b for a, b in zip(FRONT_NORMAL, f))) for m, f in zip(meta, froms)]
+    scale = sum(a * b for a, b in zip(means, light)) / sum(e * e for e in light)  # the texture's mean
+    worst = max(abs(m / (scale * e) - 1.0) for m, e in zip(means, light))
+    check("%s: the face's brightness follows ambient + diffuse * cos over the sweep, within 2%% (worst %.2f%%; "
+          "means %s)" % (size, 100 * worst, ["%.0f" % m for m in means]), worst < 0.02)
 
 
 def session(lightlab, out, size, check):
@@ -76,6 +156,19 @@ def session(lightlab, out, size, check):
         editor = Editor(lightlab, display, out, size, shots)
         vx, vy, vw, vh = editor.viewport()
         box = (int(vx) + 4, int(vy) + 40, int(vx + vw) - 4, int(vy + vh) - 60)  # under the labels, over the message
+
+        # The picture before any lesson, the pointer where the undo below is pressed (over the viewport, so
+        # keys go to the window), twice the same so no frame is pending.
+        here = (int(vx + vw / 4), int(vy + vh / 2))
+        editor.xdo("mousemove", *here)
+        previous = [editor.grab("before_lesson_%s.png" % size)]
+
+        def settled(sh):
+            same = differing(previous[0], sh, box) == 0
+            previous[0] = sh
+            return same
+
+        before, _ = poll_grab(editor, "before_lesson_%s.png" % size, settled, timeout=30)
 
         # A lesson: its model, settings, split view and one-line explanation.
         editor.pick_lesson("face_vs_vertex", lambda: editor.value("splitMode") == "side by side")
@@ -88,18 +181,27 @@ def session(lightlab, out, size, check):
               white_column(side, mid, int(vy + 40), int(vy + vh - 60)) or
               white_column(side, mid - 1, int(vy + 40), int(vy + vh - 60)))
 
-        # Loading the lesson was one undoable edit: one undo takes all of its settings back, redo brings
-        # back exactly the lesson's picture.
-        editor.xdo("mousemove", int(vx + vw / 4), int(vy + vh / 2))
+        # Loading the lesson was one undoable edit: one undo takes all of its settings back (the split view
+        # is the panel's, not a setting: with it off, the picture is the one before the lesson), redo
+        # brings back exactly the lesson's picture.
+        editor.xdo("mousemove", *here)
         time.sleep(0.2)
         editor.xdo("key", "ctrl+z")
-        time.sleep(0.6)
-        undone = editor.grab("undone_%s.png" % size)
-        check("%s: one undo takes the lesson's settings back" % size, differing(side, undone, box) > 500)
+        poll_grab(editor, "undone_split_%s.png" % size, lambda sh: differing(side, sh, box) > 500)
+        editor.click("split:Off")
+        editor.wait_for(lambda: editor.value("splitMode") == "off", "the split view off")
+        editor.xdo("mousemove", *here)
+        undone, back = poll_grab(editor, "undone_%s.png" % size, lambda sh: same_picture(before, sh, box))
+        check("%s: one undo takes the lesson's settings back: the picture before it (%d pixels differ)"
+              % (size, differing(before, undone, box)), back)
+        editor.click("split:Side by side")
+        editor.wait_for(lambda: editor.value("splitMode") == "side by side", "the split view again")
+        editor.xdo("mousemove", *here)
+        time.sleep(0.2)
         editor.xdo("key", "ctrl+shift+z")
-        time.sleep(0.6)
-        redone = editor.grab("redone_%s.png" % size)
-        check("%s: redo gives the lesson's picture again" % size, differing(side, redone, box) == 0)
+        redone, again = poll_grab(editor, "redone_%s.png" % size, lambda sh: differing(side, sh, box) == 0)
+        check("%s: redo gives the lesson's picture again (%d pixels differ)" % (size, differing(side, redone, box)),
+              again)
 
         # F12 takes the split view as shown: the divider is in the PNG too.
         editor.xdo("key", "F12")
@@ -154,9 +256,8 @@ def session(lightlab, out, size, check):
         editor.click("sweepPlay")
         editor.wait_for(lambda: editor.value("sweepPlaying") == "1", "the sweep to play")
         a = editor.grab("sweep_a_%s.png" % size)
-        time.sleep(0.8)
-        b = editor.grab("sweep_b_%s.png" % size)
-        check("%s: the playing sweep changes the picture" % size, differing(a, b, box) > 200)
+        _, moving = poll_grab(editor, "sweep_b_%s.png" % size, lambda sh: differing(a, sh, box) > 200, timeout=30)
+        check("%s: the playing sweep changes the picture" % size, moving)
         editor.click("sweepPlay")
         editor.wait_for(lambda: editor.value("sweepPlaying") == "0", "the sweep to pause")
         time.sleep(0.5)
@@ -178,6 +279,7 @@ def session(lightlab, out, size, check):
         th = max(1, int(round(tw * fh / fw)))
         want = (4 + 4 * (tw + 4), 4 + 4 * (th + 14 + 4))
         check("%s: the sheet is 4x4 cells (%s, expected %s)" % (size, png.size(sheet), want), png.size(sheet) == want)
+        sweep_frames(frames, size, check)
         check("%s: the editor is still running" % size, editor.alive())
     finally:
         if editor:
