@@ -31,10 +31,8 @@ void EditSession::followCamera(bool following, const glm::mat3& viewRot, glm::ve
 
 void EditSession::apply(const EditState& s, Settings& settings, bool& following) {
   const CameraSettings camera = settings.camera;
-  const auto keptNormals = settings.normals;
   settings = s.settings;
   settings.camera = camera;
-  settings.normals = keptNormals;
   following = s.followCamera;
   m_lightInView = s.lightInView;
   m_followRestored = s.followCamera;
