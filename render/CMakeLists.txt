@@ -43,6 +43,7 @@ add_library(lightlab_render STATIC
   normals/shaded_mesh.cpp
   normals/weld.cpp
   # gl/: GL objects, targets, shader programs
+  gl/gl_census.cpp
   gl/offscreen.cpp
   gl/shader_program.cpp
   # renderer/: the renderer: streams, uploads, draws, overlays, the camera

@@ -6,20 +6,45 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "gl_census.hpp"
 #include "headless_context.hpp"
 #include "offscreen.hpp"
 #include "renderer.hpp"
 
 namespace lightlab::test {
 
-/// The process's headless context, made current on first use.
+/// A headless context that takes a census of LightLab's GL objects before it goes: any still alive then
+/// outlived its owner (the owners made after the context are destroyed before it), so the process prints
+/// them and exits 1, failing a test that passed. LeakSanitizer cannot see these: it suppresses every
+/// allocation made inside the GL driver.
+class CensusedContext {
+ public:
+  CensusedContext() = default;
+  ~CensusedContext() {
+    const gl::LiveObjects live = gl::liveObjects();
+    if (live.total() == 0) return;
+    std::fprintf(stderr, "GL objects alive at context teardown, their owners gone: %s\n",
+                 live.describe().c_str());
+    std::fflush(stderr);
+    std::_Exit(1);
+  }
+  CensusedContext(const CensusedContext&) = delete;
+  CensusedContext& operator=(const CensusedContext&) = delete;
+
+ private:
+  HeadlessContext m_context;
+};
+
+/// The process's headless context, made current on first use and censused at exit.
 inline void ensureContext() {
-  static std::unique_ptr<HeadlessContext> context = std::make_unique<HeadlessContext>();
+  static std::unique_ptr<CensusedContext> context = std::make_unique<CensusedContext>();
 }
 
 /// Top-down RGBA8 pixels of `scene` drawn under `settings` at its output size.

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "gl.hpp"
+#include "gl_census.hpp"
 
 namespace lightlab::gl {
 
@@ -52,6 +53,7 @@ class Object {
     static GLuint create() {                        \
       GLuint id = 0;                                \
       gen(1, &id);                                  \
+      noteName(id);                                 \
       return id;                                    \
     }                                               \
     static void destroy(GLuint id) { del(1, &id); } \
@@ -67,7 +69,11 @@ LIGHTLAB_GL_TRAITS(Query, glGenQueries, glDeleteQueries)
 #undef LIGHTLAB_GL_TRAITS
 
 struct ProgramTraits {
-  static GLuint create() { return glCreateProgram(); }
+  static GLuint create() {
+    const GLuint id = glCreateProgram();
+    noteName(id);
+    return id;
+  }
   static void destroy(GLuint id) { glDeleteProgram(id); }
 };
 using Program = Object<ProgramTraits>;
@@ -75,7 +81,11 @@ using Program = Object<ProgramTraits>;
 /// The stage is part of the type, so a shader name can never be mistaken for a stage enum.
 template <GLenum kStage>
 struct ShaderTraits {
-  static GLuint create() { return glCreateShader(kStage); }
+  static GLuint create() {
+    const GLuint id = glCreateShader(kStage);
+    noteName(id);
+    return id;
+  }
   static void destroy(GLuint id) { glDeleteShader(id); }
 };
 template <GLenum kStage>
