@@ -1,8 +1,8 @@
 // The accuracy measurements against expectations computed here: the analytic sphere for the normal
 // weightings, the normal-matrix formula by hand and the ellipsoid's analytic normals, MSAA converging on
 // a scene with edges, the two shading modes agreeing where the lighting is constant and parting by the
-// computed amount where the normal varies. Costs are checked for order between structurally different
-// work in the same run (many times the triangles or instances, 4x the samples), never against a clock.
+// computed amount where the normal varies. Each cost is checked as measured (finite, positive); what the
+// costs say against each other is timed in tests/bench/accuracy_gl_bench.cpp.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -44,8 +44,6 @@ void expectSane(const AccuracyReport& r) {
       SCOPED_TRACE(std::string(toString(o.option)) + " " + c.name);
       EXPECT_TRUE(std::isfinite(c.costMs));
       EXPECT_GT(c.costMs, 0.0);
-      // Every cost here is one frame or one mesh build at 160x120 on small scenes: a second is far out.
-      EXPECT_LT(c.costMs, 1000.0);
       if (!c.error.measured) continue;
       EXPECT_TRUE(std::isfinite(c.error.mean) && std::isfinite(c.error.max));
       EXPECT_GE(c.error.mean, 0.0);
@@ -191,26 +189,6 @@ std::size_t coveredPixels(const Scene& scene, Settings s) {
   return n;
 }
 
-// Four samples a pixel, resolved, against one, timed in the same run: llvmpipe shades and stores every
-// sample, about 2.5x the work, so the order holds on a noisy machine when each cost is a median of
-// enough frames of a frame large enough to dwarf the fixed overhead.
-TEST(Accuracy, FourSamplesCostMoreThanOne) {
-  test::ensureContext();
-  AccuracyOptions o;
-  o.width = 320;
-  o.height = 240;
-  o.frames = 7;
-  o.runs = 1;
-  o.msaaChoices = {0, 4};
-  Settings s;
-  s.camera.automatic = false;
-  s.camera.eye = {2.5f, 2.0f, 3.5f};
-  const AccuracyReport r = measureAccuracy(makeBuiltin("cube"), s, o);
-  const AccuracyChoice& none = choice(r, AccuracyOption::Msaa, "0");
-  const AccuracyChoice& four = choice(r, AccuracyOption::Msaa, "4");
-  EXPECT_GT(four.costMs, none.costMs);
-}
-
 TEST(Accuracy, VertexShadingEqualsFragmentShadingOnAUniformlyLitQuadOnly) {
   Settings s;
   s.light.direction = {0.3f, -0.4f, -1.0f};
@@ -274,28 +252,6 @@ TEST(Accuracy, ShadingErrorOnVaryingNormalsIsTheComputedDifference) {
   // Each pixel's difference is of two rounded values: within a level of the exact one.
   EXPECT_NEAR(v.error.max, maxDiff, 1.5);
   EXPECT_NEAR(v.error.mean, sum / (kSteps + 1), 1.0);
-}
-
-// Costs, in the same run, of work that differs by orders of magnitude, so no noise can swap them.
-TEST(Accuracy, CostsGrowWithTheWorkTheyTime) {
-  // buildShadedMesh on 1000 times the triangles.
-  const AccuracyReport fewTriangles = measure(makeBuiltin("sphere:200"));
-  const AccuracyReport manyTriangles = measure(makeBuiltin("sphere:200000"));
-  for (const char* w : {"uniform", "angle"})
-    EXPECT_GT(choice(manyTriangles, AccuracyOption::Weighting, w).costMs,
-              10.0 * choice(fewTriangles, AccuracyOption::Weighting, w).costMs)
-        << w;
-  // The normal matrices of 200 instances against one's.
-  Scene crowd = makeBuiltin("sphere:200");
-  for (int i = 1; i < 200; ++i)
-    crowd.instances.push_back(
-        {0, glm::translate(glm::mat4(1.0f), glm::vec3(float(i % 20), float(i / 20), 0))});
-  crowd.bounds = computeWorldBounds(crowd);
-  const AccuracyReport many = measure(crowd);
-  for (const char* mode : {"inverse-transpose", "world"})
-    EXPECT_GT(choice(many, AccuracyOption::NormalMatrix, mode).costMs,
-              20.0 * choice(fewTriangles, AccuracyOption::NormalMatrix, mode).costMs)
-        << mode;
 }
 
 // What is bound when the measurement ends, read back from GL: the draw and read framebuffers and the

@@ -115,11 +115,14 @@ TEST(GlCensus, SeesEachKindWhileItsOwnerLivesAndNoneAfter) {
     ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 
     const gl::LiveObjects during = gl::liveObjects();
-    const std::pair<gl::Kind, GLuint> owned[] = {
-        {gl::Kind::Buffer, buffer.id()},           {gl::Kind::VertexArray, vao.id()},
-        {gl::Kind::Texture, texture.id()},         {gl::Kind::Framebuffer, framebuffer.id()},
-        {gl::Kind::Renderbuffer, renderbuffer.id()}, {gl::Kind::Query, query.id()},
-        {gl::Kind::Program, program.id()},         {gl::Kind::Shader, shader.id()}};
+    const std::pair<gl::Kind, GLuint> owned[] = {{gl::Kind::Buffer, buffer.id()},
+                                                 {gl::Kind::VertexArray, vao.id()},
+                                                 {gl::Kind::Texture, texture.id()},
+                                                 {gl::Kind::Framebuffer, framebuffer.id()},
+                                                 {gl::Kind::Renderbuffer, renderbuffer.id()},
+                                                 {gl::Kind::Query, query.id()},
+                                                 {gl::Kind::Program, program.id()},
+                                                 {gl::Kind::Shader, shader.id()}};
     for (const auto& [kind, id] : owned) {
       SCOPED_TRACE(gl::kindName(kind));
       std::vector<GLuint> expected = before.of(kind);
@@ -155,7 +158,8 @@ TEST(GlCensusDeathTest, ATextureLeftAliveFailsTheProcessAtTeardown) {
         [[maybe_unused]] const GLuint leaked = texture.release();
         std::exit(0);  // static destructors run: the context's census among them
       },
-      ::testing::ExitedWithCode(1), "GL objects alive at context teardown, their owners gone: 1 texture \\([0-9]+\\)");
+      ::testing::ExitedWithCode(1),
+      "GL objects alive at context teardown, their owners gone: 1 texture \\([0-9]+\\)");
 }
 
 }  // namespace

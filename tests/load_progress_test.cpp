@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -21,7 +20,6 @@
 #include "gltf_export.hpp"
 #include "scene_source.hpp"
 #include "settings.hpp"
-#include "timing.hpp"
 
 namespace lightlab {
 namespace {
@@ -138,30 +136,36 @@ TEST(LoadCancel, SetFromTheProgressCallbackStopsTheLoadThere) {
   }
 }
 
-TEST(LoadCancel, ALargeLoadStopsSoonAfterTheFlag) {
+// A cancel set at the start of validation of a 1M-triangle file stops the load inside validation: by
+// count, not by time (how soon is timed in tests/bench/process_bench.cpp, BM_LoadCancel). The whole load
+// validates in many chunks, each a progress report where the flag is polled; the cancelled one reports
+// none after the flag, converts nothing and does not finish.
+TEST(LoadCancel, ALargeLoadStopsInsideValidationAtTheFlag) {
   const std::string path = sphereFile(1000000);
-  const auto whole = Clock::now();
-  loadScene(path);
-  const double wholeMs = msSince(whole);
-  // From another thread, as the editor's Cancel button would: set at the start of validation.
-  double bestMs = 1e9;
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  const std::vector<Report> whole = progressOf(path, 1);
+  const auto validating = [](const Report& r) { return r.stage == std::string("validating"); };
+  ASSERT_GE(std::count_if(whole.begin(), whole.end(), validating), 10);
+  for (unsigned threads : {1u, 2u}) {
+    SCOPED_TRACE(threads);
     std::atomic<bool> cancel{false};
-    Clock::time_point set;
+    std::vector<Report> reports;
+    std::size_t afterFlag = 0;
     LoadOptions options;
+    options.threads = threads;
     options.cancel = &cancel;
-    options.onProgress = [&](float, const char* stage) {
-      if (!cancel && std::string(stage) == "validating") {
-        set = Clock::now();
-        cancel = true;
-      }
+    options.onProgress = [&](float f, const char* stage) {
+      if (cancel) ++afterFlag;
+      reports.push_back({f, stage});
+      if (!cancel && std::string(stage) == "validating") cancel = true;
     };
     EXPECT_THROW(loadScene(path, options), LoadCancelled);
-    bestMs = std::min(bestMs, msSince(set));
+    EXPECT_EQ(afterFlag, 0u);
+    ASSERT_FALSE(reports.empty());
+    EXPECT_EQ(reports.back().stage, "validating");
+    EXPECT_EQ(std::count_if(reports.begin(), reports.end(), validating), 1);
+    EXPECT_LT(reports.back().fraction, 1.0f);
+    EXPECT_LT(reports.size(), whole.size());
   }
-  std::printf("1M triangles: whole load %.1f ms, stopped %.2f ms after the flag\n", wholeMs, bestMs);
-  // Validation and conversion are half the load; a cancel seen only between stages waits for one.
-  EXPECT_LT(bestMs, 0.1 * wholeMs);
 }
 
 // --- Two threads against one ------------------------------------------------------------------------

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "builtin_models.hpp"
 #include "hard_mesh.hpp"
 #include "normals.hpp"
@@ -333,7 +334,7 @@ void registerAll() {
             std::string("BM_RatioToSeed/") + name + (weld ? "/weld/" : "/noweld/") + std::to_string(n);
         RegisterBenchmark(full.c_str(), BM_RatioToSeed, w, weld, n)
             ->Unit(benchmark::kMillisecond)
-            ->MinTime(1.0);
+            ->Apply(lightlab::bench::minTime<1000>);
       }
     }
   }
@@ -343,7 +344,7 @@ void registerAll() {
       RegisterBenchmark((std::string("BM_ThreadSpeedup/") + name + "/" + std::to_string(n)).c_str(),
                         BM_ThreadSpeedup, w, n)
           ->Unit(benchmark::kMillisecond)
-          ->MinTime(1.0);
+          ->Apply(lightlab::bench::minTime<1000>);
     }
   }
   RegisterBenchmark("BM_SeedCalcNormalsHard/100000", BM_SeedCalcNormalsHard, 100000)

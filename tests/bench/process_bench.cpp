@@ -1,6 +1,7 @@
 // Whole-process cost of turning a glTF file into a PNG: lightlab-render against the bare floor program
 // (render_floor), run alternately in the same benchmark so machine noise hits both alike; and the
-// validated load's two-thread split against one thread, in process.
+// validated load's two-thread split against one thread, and a cancelled load against a whole one, in
+// process.
 // Reported as ratios: lightlab / floor for wall time and for peak resident memory.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
@@ -9,6 +10,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "scene_source.hpp"
 #include "timing.hpp"
 
@@ -103,7 +106,7 @@ void BM_ProcessVsFloor(benchmark::State& state) {
 BENCHMARK(BM_ProcessVsFloor)
     ->Arg(100000)
     ->Arg(1000000)
-    ->Iterations(5)
+    ->Apply(lightlab::bench::iterations<5>)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
@@ -132,7 +135,48 @@ void BM_LoadThreads(benchmark::State& state) {
 BENCHMARK(BM_LoadThreads)
     ->Arg(100000)
     ->Arg(1000000)
-    ->Iterations(9)
+    ->Apply(lightlab::bench::iterations<9>)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// A cancel set at the start of validation, as the editor's Cancel button sets it, against the whole
+// load of the same file, alternated: the time from the flag to LoadCancelled over the whole load's time.
+// Validation and conversion are half the load, so a cancel seen only between stages would wait for one
+// (about 0.5); one polled where progress is reported stops within a chunk (the old test's bound: 0.1).
+void BM_LoadCancel(benchmark::State& state) {
+  const std::string model = sphereModel(state.range(0));
+  std::vector<double> wholeMs, stopMs, ratio;
+  for (auto _ : state) {
+    const auto start = lightlab::Clock::now();
+    benchmark::DoNotOptimize(lightlab::loadScene(model));
+    wholeMs.push_back(lightlab::msSince(start));
+    std::atomic<bool> cancel{false};
+    lightlab::Clock::time_point set;
+    lightlab::LoadOptions options;
+    options.cancel = &cancel;
+    options.onProgress = [&](float, const char* stage) {
+      if (!cancel && std::string(stage) == "validating") {
+        set = lightlab::Clock::now();
+        cancel = true;
+      }
+    };
+    try {
+      lightlab::loadScene(model, options);
+      state.SkipWithError("the load was not cancelled");
+      break;
+    } catch (const lightlab::LoadCancelled&) {
+      stopMs.push_back(lightlab::msSince(set));
+    }
+    ratio.push_back(stopMs.back() / wholeMs.back());
+    state.SetIterationTime((wholeMs.back() + stopMs.back()) / 1000.0);
+  }
+  state.counters["whole_ms"] = median(wholeMs);
+  state.counters["stop_ms"] = median(stopMs);
+  state.counters["stop_over_whole"] = median(ratio);
+}
+BENCHMARK(BM_LoadCancel)
+    ->Arg(1000000)
+    ->Apply(lightlab::bench::iterations<5>)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
@@ -154,7 +198,11 @@ void BM_AmbientVsFullEquation(benchmark::State& state) {
   state.counters["full_ms"] = median(fullMs);
   state.counters["ambient_over_full"] = median(ratios);
 }
-BENCHMARK(BM_AmbientVsFullEquation)->Arg(1000000)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AmbientVsFullEquation)
+    ->Arg(1000000)
+    ->Apply(lightlab::bench::iterations<7>)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 // The default settings (4x MSAA): what the accuracy option costs in a one-shot render.
 void BM_ProcessDefaults(benchmark::State& state) {
@@ -162,7 +210,11 @@ void BM_ProcessDefaults(benchmark::State& state) {
   const std::string png = workDir() + "/out.png";
   for (auto _ : state) state.SetIterationTime(runProcess({LIGHTLAB_RENDER, model, "-o", png}).ms / 1000.0);
 }
-BENCHMARK(BM_ProcessDefaults)->Arg(100000)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProcessDefaults)
+    ->Arg(100000)
+    ->Apply(lightlab::bench::iterations<5>)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 
+#include "bench_util.hpp"
 #include "builtin_models.hpp"
 #include "gl_objects.hpp"
 #include "headless_context.hpp"
@@ -191,12 +192,12 @@ void BM_RendererDrawArrows(benchmark::State& state) {
   rendererFrame(state, s);
 }
 
-BENCHMARK(BM_MinimalShaderDraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_RawDraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_RendererDraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_RendererDrawVertexShading)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_RendererDrawMsaa4)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_RendererDrawArrows)->Arg(100000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_MinimalShaderDraw)->Arg(100000)->Arg(1000000)->Apply(bench::millisecondsFor<1000>);
+BENCHMARK(BM_RawDraw)->Arg(100000)->Arg(1000000)->Apply(bench::millisecondsFor<1000>);
+BENCHMARK(BM_RendererDraw)->Arg(100000)->Arg(1000000)->Apply(bench::millisecondsFor<1000>);
+BENCHMARK(BM_RendererDrawVertexShading)->Arg(100000)->Apply(bench::millisecondsFor<1000>);
+BENCHMARK(BM_RendererDrawMsaa4)->Arg(100000)->Apply(bench::millisecondsFor<1000>);
+BENCHMARK(BM_RendererDrawArrows)->Arg(100000)->Apply(bench::millisecondsFor<1000>);
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -457,17 +458,17 @@ void BM_VariantVsBranchingShader(benchmark::State& state) {
   state.counters["variant_over_branching"] = median(ratios);
 }
 
-BENCHMARK(BM_FullScreenFloor)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_RelightVsFullRedraw)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_OrbitRelitVsDirect)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_FirstDraw)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK(BM_FaceVertexSwitch)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FullScreenFloor)->Apply(bench::millisecondsFor<1000>);
+BENCHMARK(BM_RelightVsFullRedraw)->Arg(100000)->Arg(1000000)->Apply(bench::millisecondsFor<2000>);
+BENCHMARK(BM_OrbitRelitVsDirect)->Arg(100000)->Arg(1000000)->Apply(bench::millisecondsFor<2000>);
+BENCHMARK(BM_FirstDraw)->Arg(1000000)->Unit(benchmark::kMillisecond)->Apply(bench::iterations<5>);
+BENCHMARK(BM_FaceVertexSwitch)->Arg(1000000)->Apply(bench::millisecondsFor<2000>);
 BENCHMARK(BM_VariantVsBranchingShader)
     ->Args({1000000, int(ViewMode::Combined)})
     ->Args({1000000, int(ViewMode::Ambient)})
     ->Args({1000000, int(ViewMode::Cosine)})
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+    ->Apply(bench::minTime<2000>);
 
 }  // namespace
 }  // namespace lightlab
