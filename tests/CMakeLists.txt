@@ -65,6 +65,12 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py
                                      ${PROJECT_SOURCE_DIR})
 
+# The test command's stage summary on JUnit reports CTest itself writes: skips, tests not run, failures and
+# a run of no test told apart, and the stage failing on the last three.
+add_test(NAME stages.ctest_summary
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ctest_summary_test.py ${CMAKE_COMMAND}
+                 ${CMAKE_CTEST_COMMAND} ${CMAKE_CURRENT_BINARY_DIR}/ctest_summary_work)
+
 # Hostile and extreme input, one test a family (tests/hostile/families/*.py), each writing its own
 # fixtures; with the editor built, the cases that ask for it are opened in the editor under Xvfb too.
 file(GLOB hostile_families CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/families/*.py)

@@ -19,3 +19,9 @@ target_link_libraries(render_floor PRIVATE TinyGLTF::TinyGLTF PkgConfig::OSMESA 
 target_compile_definitions(process_bench PRIVATE RENDER_FLOOR="$<TARGET_FILE:render_floor>"
                                                  LIGHTLAB_RENDER="$<TARGET_FILE:lightlab-render>")
 add_dependencies(process_bench render_floor lightlab-render)
+
+# The benchmarks' smoke run (bench_smoke.py, a stage of the test command) on stand-in programs: it fails
+# when a benchmark is missing, fails, reports an error or a ratio that is not positive, and on no benchmark.
+add_test(NAME stages.bench_smoke
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke_work)
