@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <ostream>
 #include <type_traits>
 
 #include "gl_census.hpp"
@@ -14,6 +15,10 @@
 #include "gl_test_util.hpp"
 
 namespace lightlab {
+namespace gl {
+// What GoogleTest prints for a census in a failed comparison.
+void PrintTo(const LiveObjects& live, std::ostream* os) { *os << live.describe(); }
+}  // namespace gl
 namespace {
 
 static_assert(!std::is_copy_constructible_v<gl::Buffer> && !std::is_copy_assignable_v<gl::Buffer>);
