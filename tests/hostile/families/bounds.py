@@ -158,8 +158,13 @@ def cases(work):
     for radius in ("1e-32", "1e-38", "1e-40", "1e-44", "1e0"):
         model = sphere_gltf(work / ("sphere_%s.gltf" % radius), float(radius))
         pic = str(work / ("sphere_%s.png" % radius))
+        # Below float's smallest normal value (1.2e-38) the file itself has lost precision: said once. At
+        # 1e-44 only a few bits are left, so the poles' triangles collapse and the editor names them.
+        subnormal = ("has subnormal positions",) if float(radius) < 1.2e-38 else ()
+        editor = subnormal + ("+Z fallback normal",) if radius == "1e-44" else subnormal
         result.append(Case("tiny_sphere_" + radius, [model, "-o", pic, "--background", BACKGROUND] + SIZE, 0,
-                           output=pic, lit=LIT, editor_args=[model] if radius == "1e-44" else None))
+                           output=pic, lit=LIT, warnings=subnormal, editor_warnings=editor,
+                           editor_args=[model] if radius == "1e-44" else None))
     # 3. Built-ins over the load budget: refused from the size asked for, before anything is made.
     for name, extra in (("sphere_20M_arrows", ["builtin:sphere:20000000", "--show-normals", "0.1"]),
                         ("torus_20M_accuracy", ["builtin:torus:20000000", "--accuracy"]),
@@ -181,5 +186,6 @@ def cases(work):
         pic = name + ".png"
         result.append(Case(name, [model, "-o", str(work / pic), "--light-dir", "0,0,-1"] + SIZE, 0,
                            output=str(work / pic), check=orange_with_warning(pic),
+                           warnings=('is declared "image/jpeg" but its bytes are a PNG',),
                            editor_args=[model] if embed == "bufferView" else None))
     return result

@@ -105,11 +105,13 @@ def cases(work):
         result.append(Case(name, [model] + small, 0, output=out, lit=LIT, warnings=undecoded,
                            editor_args=[model] if i % 5 == 0 else None))
     # The same kinds embedded as data URIs and in a GLB's binary chunk.
+    # Each declared by the type its bytes start as (the claims that lie come below).
     for name in ("ppm16_2048_in_83_bytes", "pnm_p5_truncated", "png_truncated_in_idat", "jpeg_truncated", "bmp"):
         image = foreign_images()[name]
-        model = textured(work, "data_" + name, image, by="data")
+        mime = "image/jpeg" if image.startswith(b"\xff\xd8") else "image/png"
+        model = textured(work, "data_" + name, image, by="data", mime=mime)
         result.append(Case("data_uri_" + name, [model] + small, 0, output=out, lit=LIT, warnings=undecoded))
-        glb = textured_glb(work, "glb_" + name, image, "image/png")
+        glb = textured_glb(work, "glb_" + name, image, mime)
         result.append(Case("glb_" + name, [glb] + small, 0, output=out, lit=LIT, warnings=undecoded,
                            editor_args=[glb] if name == "bmp" else None))
     # A mime type that lies does not matter: the bytes decide. The texture's own colour shows, lit head-on
@@ -123,7 +125,9 @@ def cases(work):
              ORANGE))
     for name, model, colour in lies:
         rgb = colour if isinstance(colour, tuple) else (colour,) * 3
-        result.append(Case(name, [model] + head + small, 0, output=out, lit=shows(rgb),
+        declared = "is declared \"%s\" but its bytes are a %s" % (
+            ("image/png", "JPEG") if "jpeg_named" in name or "jpeg_declared" in name else ("image/jpeg", "PNG"))
+        result.append(Case(name, [model] + head + small, 0, output=out, lit=shows(rgb), warnings=(declared,),
                            editor_args=[model] if name == "glb_png_declared_jpeg" else None))
     # Good images decode and draw; huge declared sizes are decoded reduced, quickly and in little memory.
     goods = {"png_64": (g.png_bytes(64, 64), ORANGE), "jpeg_256": (g.jpeg_bytes(256, 256), (128,) * 3),
