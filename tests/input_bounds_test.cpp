@@ -17,6 +17,7 @@
 #include "png_io.hpp"
 #include "scene_source.hpp"
 #include "settings.hpp"
+#include "test_output.hpp"
 
 namespace lightlab {
 namespace {
@@ -24,25 +25,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using test::loadError;
+using test::readBytes;
+using test::writeBytes;
 
-fs::path scratch() {
-  const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "input_bounds" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void writeBytes(const fs::path& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
-
-std::vector<unsigned char> readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+fs::path scratch() { return test::scratchDir("input_bounds"); }
 
 std::string settingsError(const std::string& path) {
   try {

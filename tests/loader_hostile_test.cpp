@@ -18,6 +18,7 @@
 #include "gltf_loader.hpp"
 #include "load_error.hpp"
 #include "png_io.hpp"
+#include "test_output.hpp"
 
 namespace lightlab {
 namespace {
@@ -25,25 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using test::loadError;
+using test::readBytes;
+using test::writeBytes;
 
-fs::path scratch() {
-  const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(LIGHTLAB_TEST_OUTPUT_DIR) / "loader_hostile" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-void writeBytes(const fs::path& path, const std::vector<unsigned char>& bytes) {
-  std::ofstream(path, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
-
-std::vector<unsigned char> readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+fs::path scratch() { return test::scratchDir("loader_hostile"); }
 
 template <typename T>
 void append(std::vector<unsigned char>& out, const std::vector<T>& values) {

@@ -4,17 +4,13 @@
 #include <filesystem>
 
 #include "error.hpp"
+#include "gltf/common.hpp"
 #include "quote.hpp"
 
 namespace lightlab::gltf {
 namespace {
 
 using nlohmann::json;
-
-std::uint32_t readLe32(const unsigned char* p) {
-  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-         std::uint32_t(p[3]) << 24;
-}
 
 // What tinygltf's base64 decoder makes of the text after "base64,": it stops at the first character
 // outside the alphabet ('=' included), each 4 characters are 3 bytes, a tail of 2 or 3 is 1 or 2.

@@ -32,6 +32,12 @@ std::string componentName(int componentType);
 std::string modeName(int mode);
 bool isTriangleMode(int mode);
 
+/// The little-endian 32-bit word at p (a GLB header or chunk field).
+inline std::uint32_t readLe32(const unsigned char* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
+         std::uint32_t(p[3]) << 24;
+}
+
 /// a + b * c <= limit without overflowing 64 bits.
 bool fitsIn(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t limit);
 

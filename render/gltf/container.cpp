@@ -19,11 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-std::uint32_t readLe32(const unsigned char* p) {
-  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-         std::uint32_t(p[3]) << 24;
-}
-
 void checkGlbChunks(const std::string& path, const std::vector<unsigned char>& bytes, std::uint64_t pos) {
   const std::uint64_t size = bytes.size();
   while (pos < size) {

@@ -1,6 +1,7 @@
 """Writers for the loader families' fixtures: glTF and GLB files, PNG and JPEG images, all generated."""
 import base64
 import json
+import math
 import struct
 import zlib
 
@@ -100,3 +101,56 @@ def jpeg_bytes(width, height):
     if nbits % 8:
         data += bytes([(1 << (8 - nbits % 8)) - 1])  # pad the last byte with ones
     return b"\xff\xd8" + dqt + sof + dht + sos + data + b"\xff\xd9"
+
+
+def uv_sphere(radius, offset, rings=16, segments=32):
+    """UV sphere positions (float32-rounded by struct) and triangle indices."""
+    pos = []
+    for r in range(rings + 1):
+        theta = math.pi * r / rings
+        for s in range(segments + 1):
+            phi = 2.0 * math.pi * s / segments
+            pos.append((offset[0] + radius * math.sin(theta) * math.cos(phi),
+                        offset[1] + radius * math.cos(theta),
+                        offset[2] + radius * math.sin(theta) * math.sin(phi)))
+    idx = []
+    for r in range(rings):
+        for s in range(segments):
+            a = r * (segments + 1) + s
+            b = a + segments + 1
+            # Counter-clockwise seen from outside.
+            idx += [a, a + 1, b, a + 1, b + 1, b]
+    return pos, idx
+
+
+def write_sphere_gltf(path, radius=1.0, offset=(0.0, 0.0, 0.0), node_scale=None, normals=None):
+    """The UV sphere as a .gltf at `path` (a pathlib.Path) with its buffer in a .bin beside it; a node
+    scale and NORMALs (normals(p) for each position) when given."""
+    pos, idx = uv_sphere(radius, offset)
+    blob = b"".join(struct.pack("<3f", *p) for p in pos)
+    idx_bytes = b"".join(struct.pack("<I", i) for i in idx)
+    views = [{"buffer": 0, "byteOffset": 0, "byteLength": len(blob)},
+             {"buffer": 0, "byteOffset": len(blob), "byteLength": len(idx_bytes)}]
+    data = blob + idx_bytes
+    f32 = [struct.unpack("<3f", struct.pack("<3f", *p)) for p in pos]
+    lo = [min(p[i] for p in f32) for i in range(3)]
+    hi = [max(p[i] for p in f32) for i in range(3)]
+    accessors = [{"bufferView": 0, "componentType": 5126, "count": len(pos), "type": "VEC3", "min": lo, "max": hi},
+                 {"bufferView": 1, "componentType": 5125, "count": len(idx), "type": "SCALAR"}]
+    attributes = {"POSITION": 0}
+    if normals is not None:
+        nb = b"".join(struct.pack("<3f", *normals(p)) for p in pos)
+        views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(nb)})
+        data += nb
+        accessors.append({"bufferView": 2, "componentType": 5126, "count": len(pos), "type": "VEC3"})
+        attributes["NORMAL"] = 2
+    node = {"mesh": 0}
+    if node_scale is not None:
+        node["scale"] = [node_scale] * 3
+    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [node],
+           "meshes": [{"primitives": [{"attributes": attributes, "indices": 1}]}],
+           "accessors": accessors, "bufferViews": views,
+           "buffers": [{"byteLength": len(data), "uri": path.stem + ".bin"}]}
+    (path.parent / (path.stem + ".bin")).write_bytes(data)
+    path.write_text(json.dumps(doc))
+    return str(path)

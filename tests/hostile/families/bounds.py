@@ -4,7 +4,6 @@ to the load budget before they are made; buffers whose data does not reach their
 refused naming both lengths; an image whose mimeType lies decoded by its bytes, with a warning."""
 import base64
 import json
-import math
 import struct
 import zlib
 
@@ -32,38 +31,6 @@ def settings_png(text):
     idat = png.chunk(b"IDAT", zlib.compress(b"\x00\x80\x80\x80\xff"))
     text_chunk = png.chunk(b"tEXt", b"lightlab:settings\x00" + text.encode("latin-1"))
     return png.SIGNATURE + ihdr + text_chunk + idat + png.chunk(b"IEND", b"")
-
-
-def sphere_gltf(path, radius, rings=16, segments=32):
-    """A UV sphere of `radius` (float32-rounded), indexed, facing out, its buffer in a .bin beside it."""
-    pos = []
-    for r in range(rings + 1):
-        theta = math.pi * r / rings
-        for s in range(segments + 1):
-            phi = 2.0 * math.pi * s / segments
-            pos += [radius * math.sin(theta) * math.cos(phi), radius * math.cos(theta),
-                    radius * math.sin(theta) * math.sin(phi)]
-    idx = []
-    for r in range(rings):
-        for s in range(segments):
-            a = r * (segments + 1) + s
-            b = a + segments + 1
-            idx += [a, a + 1, b, a + 1, b + 1, b]
-    blob = g.floats(pos)
-    f32 = struct.unpack("<%df" % len(pos), blob)
-    lo = [min(f32[i::3]) for i in range(3)]
-    hi = [max(f32[i::3]) for i in range(3)]
-    data = blob + struct.pack("<%dI" % len(idx), *idx)
-    (path.parent / (path.stem + ".bin")).write_bytes(data)
-    model = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
-             "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
-             "accessors": [{"bufferView": 0, "componentType": 5126, "count": len(pos) // 3, "type": "VEC3",
-                            "min": lo, "max": hi},
-                           {"bufferView": 1, "componentType": 5125, "count": len(idx), "type": "SCALAR"}],
-             "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(blob)},
-                             {"buffer": 0, "byteOffset": len(blob), "byteLength": 4 * len(idx)}],
-             "buffers": [{"byteLength": len(data), "uri": path.stem + ".bin"}]}
-    return g.write_gltf(path, model)
 
 
 def buffer_models(work):
@@ -156,7 +123,7 @@ def cases(work):
     result.append(Case("settings_png_within_bound", ["builtin:cube", "--settings", str(shallow)] + o, 0, output=out))
     # 2. Models too small for float's normal range: drawn, lit, as their unit-size twin is.
     for radius in ("1e-32", "1e-38", "1e-40", "1e-44", "1e0"):
-        model = sphere_gltf(work / ("sphere_%s.gltf" % radius), float(radius))
+        model = g.write_sphere_gltf(work / ("sphere_%s.gltf" % radius), float(radius))
         pic = str(work / ("sphere_%s.png" % radius))
         # Below float's smallest normal value (1.2e-38) the file itself has lost precision: said once. At
         # 1e-44 only a few bits are left, so the poles' triangles collapse and the editor names them.

@@ -1,9 +1,7 @@
 """Any finite scale: a sphere 1e-30 to 1e30 across (in its positions or by its node's scale), far from
 the origin, seen from 1e20 away, lit from tiny and huge light directions: each renders, lit."""
-import json
-import math
-import struct
 
+import gltf_fixtures as g
 from case import Case
 
 BACKGROUND = "0.2,0.4,0.6"
@@ -11,57 +9,6 @@ BACKGROUND_RGB = (51, 102, 153)
 # Ambient 0.1 on a white surface is 25.5; a NaN normal or a flat +Z fallback facing away shows darker.
 LIT = (BACKGROUND_RGB, 0.15, 24)
 SIZE = ["--size", "160x120"]
-
-
-def sphere(radius, offset, rings=16, segments=32):
-    """UV sphere positions (float32-rounded by struct) and triangle indices."""
-    pos = []
-    for r in range(rings + 1):
-        theta = math.pi * r / rings
-        for s in range(segments + 1):
-            phi = 2.0 * math.pi * s / segments
-            pos.append((offset[0] + radius * math.sin(theta) * math.cos(phi),
-                        offset[1] + radius * math.cos(theta),
-                        offset[2] + radius * math.sin(theta) * math.sin(phi)))
-    idx = []
-    for r in range(rings):
-        for s in range(segments):
-            a = r * (segments + 1) + s
-            b = a + segments + 1
-            # Counter-clockwise seen from outside.
-            idx += [a, a + 1, b, a + 1, b + 1, b]
-    return pos, idx
-
-
-def write_gltf(path, radius=1.0, offset=(0.0, 0.0, 0.0), node_scale=None, normals=None):
-    pos, idx = sphere(radius, offset)
-    blob = b"".join(struct.pack("<3f", *p) for p in pos)
-    idx_bytes = b"".join(struct.pack("<I", i) for i in idx)
-    views = [{"buffer": 0, "byteOffset": 0, "byteLength": len(blob)},
-             {"buffer": 0, "byteOffset": len(blob), "byteLength": len(idx_bytes)}]
-    data = blob + idx_bytes
-    f32 = [struct.unpack("<3f", struct.pack("<3f", *p)) for p in pos]
-    lo = [min(p[i] for p in f32) for i in range(3)]
-    hi = [max(p[i] for p in f32) for i in range(3)]
-    accessors = [{"bufferView": 0, "componentType": 5126, "count": len(pos), "type": "VEC3", "min": lo, "max": hi},
-                 {"bufferView": 1, "componentType": 5125, "count": len(idx), "type": "SCALAR"}]
-    attributes = {"POSITION": 0}
-    if normals is not None:
-        nb = b"".join(struct.pack("<3f", *normals(p)) for p in pos)
-        views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(nb)})
-        data += nb
-        accessors.append({"bufferView": 2, "componentType": 5126, "count": len(pos), "type": "VEC3"})
-        attributes["NORMAL"] = 2
-    node = {"mesh": 0}
-    if node_scale is not None:
-        node["scale"] = [node_scale] * 3
-    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [node],
-           "meshes": [{"primitives": [{"attributes": attributes, "indices": 1}]}],
-           "accessors": accessors, "bufferViews": views,
-           "buffers": [{"byteLength": len(data), "uri": path.stem + ".bin"}]}
-    (path.parent / (path.stem + ".bin")).write_bytes(data)
-    path.write_text(json.dumps(doc))
-    return str(path)
 
 
 # The UV sphere's pole vertices lie only in its zero-area pole triangles: the editor says so (the
@@ -79,9 +26,9 @@ def render_case(name, model, work, extra=(), editor=False, warnings=()):
 def cases(work):
     result = []
     for k in range(-30, 31, 3):
-        model = write_gltf(work / ("positions_1e%d.gltf" % k), radius=10.0 ** k)
+        model = g.write_sphere_gltf(work / ("positions_1e%d.gltf" % k), radius=10.0 ** k)
         result.append(render_case("positions_1e%d" % k, model, work, editor=k in (-30, 30)))
-        model = write_gltf(work / ("node_1e%d.gltf" % k), node_scale=10.0 ** k)
+        model = g.write_sphere_gltf(work / ("node_1e%d.gltf" % k), node_scale=10.0 ** k)
         result.append(render_case("node_scale_1e%d" % k, model, work, editor=k in (-27, 27)))
     for k in (-30, 30):
         model = str(work / ("positions_1e%d.gltf" % k))
@@ -89,18 +36,18 @@ def cases(work):
         for w in ("area", "max"):
             result.append(render_case("%s_weighting_1e%d" % (w, k), model, work, ["--weighting", w]))
     for e in range(3, 8):
-        model = write_gltf(work / ("offset_1e%d.gltf" % e), offset=(10.0 ** e, 0.5 * 10.0 ** e, 0.0))
+        model = g.write_sphere_gltf(work / ("offset_1e%d.gltf" % e), offset=(10.0 ** e, 0.5 * 10.0 ** e, 0.0))
         result.append(render_case("offset_1e%d" % e, model, work, editor=e == 5))
     # File normals 1e-22 long: renormalised, not repaired, and lit like analytic ones.
-    tiny = write_gltf(work / "tiny_normals.gltf", normals=lambda p: tuple(1e-22 * c for c in p))
+    tiny = g.write_sphere_gltf(work / "tiny_normals.gltf", normals=lambda p: tuple(1e-22 * c for c in p))
     result.append(render_case("tiny_file_normals", tiny, work, warnings=("NORMALs are not unit length",)))
     # A camera 1e20 from the target (the sphere 1e19 across): not "equal to the target".
-    big = write_gltf(work / "radius_1e19.gltf", radius=1e19)
+    big = g.write_sphere_gltf(work / "radius_1e19.gltf", radius=1e19)
     result.append(render_case("camera_eye_1e20", big, work,
                               ["--camera-eye", "0,0,1e20", "--camera-target", "0,0,0", "--fov", "15"],
                               editor=False))
     # Eye and target 6e38 apart: more than a float holds, not equal.
-    huge = write_gltf(work / "radius_1e38.gltf", radius=1e38)
+    huge = g.write_sphere_gltf(work / "radius_1e38.gltf", radius=1e38)
     result.append(render_case("camera_eye_3e38", huge, work,
                               ["--camera-eye", "0,0,3e38", "--camera-target", "0,0,-3e38"]))
     unit = str(work / "positions_1e0.gltf")
