@@ -107,16 +107,21 @@ Mesh makePlane(int n) {
 }
 
 // Splits "NAME:COUNT"; COUNT is 0 when absent.
+/// The triangle count in `digits`: a whole number from 2 to kMaxBuiltinTriangles, else 0.
+long parseCount(const std::string& digits) {
+  char* end = nullptr;
+  const long count = std::strtol(digits.c_str(), &end, 10);
+  if (digits.empty() || *end != '\0' || count < 2 || count > kMaxBuiltinTriangles) return 0;
+  return count;
+}
+
 void parseSpec(const std::string& spec, std::string& name, long& count) {
   const auto colon = spec.find(':');
   name = spec.substr(0, colon);
   count = 0;
   if (colon == std::string::npos) return;
-  const std::string digits = spec.substr(colon + 1);
-  char* end = nullptr;
-  count = std::strtol(digits.c_str(), &end, 10);
-  if (digits.empty() || *end != '\0' || count < 2 || count > kMaxBuiltinTriangles)
-    throw Error("builtin:" + spec, "the triangle count must be a whole number from 2 to 20000000");
+  count = parseCount(spec.substr(colon + 1));
+  if (count == 0) throw Error("builtin:" + spec, "the triangle count must be a whole number from 2 to 20000000");
 }
 
 int sideFor(long triangles, int fallback) {
@@ -208,10 +213,8 @@ Mesh makeTorus(float R, float r, int major, int minor) {
 MeshCost builtinRequest(const std::string& spec) {
   const auto colon = spec.find(':');
   if (colon == std::string::npos) return {};
-  const std::string digits = spec.substr(colon + 1, spec.find(':', colon + 1) - colon - 1);
-  char* end = nullptr;
-  const long count = std::strtol(digits.c_str(), &end, 10);
-  if (digits.empty() || *end != '\0' || count < 2 || count > kMaxBuiltinTriangles) return {};
+  const long count = parseCount(spec.substr(colon + 1, spec.find(':', colon + 1) - colon - 1));
+  if (count == 0) return {};  // makeBuiltin names what is wrong with it
   MeshCost cost;
   cost.triangles = std::uint64_t(count);
   cost.vertices = cost.triangles / 2;
