@@ -100,6 +100,22 @@ def main():
         ed.click("accuracy measure sidebar")
         ed.wait_for(lambda: state() == "measuring", "the measurement to start")
         check(ed.item("accuracy cancel") is not None, "while measuring, the window shows Cancel beside its progress")
+        # Frames while it measures: each reading of the UI map (written by a frame) that still says
+        # "measuring" with a new elapsed text is a frame drawn during the measurement. A measurement that
+        # blocked the UI would leave one text on show for as long as it ran; one that ended first leaves
+        # no readings that say "measuring", and fails too: it showed nothing about frames. Read from the
+        # start, the drag included: on an idle machine the measurement is over about a second in.
+        seen = set()
+        t_start = time.time()
+
+        def sample():
+            values = (ed.map() or {}).get("values", {})
+            if values.get("accuracy state") != "measuring":
+                return False
+            seen.add(values.get("accuracy elapsed"))
+            return True
+
+        sample()
         dragged = False
         if sun is not None:
             ed.xdo("mousemove", sun[0], sun[1])
@@ -112,19 +128,10 @@ def main():
             ed.xdo("mousedown", 1, "mousemove", sun[0] - 8, sun[1] - 16)
             for i in range(3, 16):
                 time.sleep(0.03)
+                sample()
                 ed.xdo("mousemove", sun[0] - 4 * i, sun[1] - 8 * i)
             ed.xdo("mouseup", 1)
-        # Frames while it measures: each reading of the UI map (written by a frame) that still says
-        # "measuring" with a new elapsed text is a frame drawn during the measurement. A measurement that
-        # blocked the UI would leave one text on show for as long as it ran; one that ended first leaves
-        # no readings that say "measuring", and fails too: it showed nothing about frames.
-        seen = set()
-        t_start = time.time()
-        while time.time() < t_start + 5.0 and len(seen) < 5:
-            values = (ed.map() or {}).get("values", {})
-            if values.get("accuracy state") != "measuring":
-                break
-            seen.add(values.get("accuracy elapsed"))
+        while time.time() < t_start + 5.0 and len(seen) < 5 and sample():
             time.sleep(0.05)
         still = state()
         check(len(seen) >= 3, "frames keep coming while it measures (%d progress texts in readings that say "
